@@ -1,0 +1,1 @@
+# grf-agent: issue 3

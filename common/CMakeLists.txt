@@ -1,0 +1,12 @@
+# grf_core: the model, sampler, sensing emulation, kinematics, metrics, scenarios, outputs.
+# No DDS in it: the agent core runs unchanged in grf-sim, grf-agent and on a robot.
+file(GLOB GRF_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/src/*.cpp)
+add_library(grf_core STATIC ${GRF_CORE_SOURCES})
+target_include_directories(grf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
+target_link_libraries(grf_core
+  PUBLIC Threads::Threads
+  PRIVATE grf_build_flags yaml-cpp nlohmann_json::nlohmann_json Eigen3::Eigen)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dds/CMakeLists.txt)
+  add_subdirectory(dds)
+endif()

@@ -1,0 +1,59 @@
+// The energy E(u) of a candidate velocity u for one robot (grf-model.md), both profiles.
+// prepare() does the per-step work once (neighbour predictions, charges); energies() then
+// evaluates a whole batch of candidates, the inner loops running over candidates so the
+// compiler vectorises them.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "grf/neighbourhood.hpp"
+#include "grf/params.hpp"
+#include "grf/potential.hpp"
+
+namespace grf {
+
+class EnergyModel {
+ public:
+  explicit EnergyModel(const ModelParams& params);
+
+  // Per-step preparation from what the robot senses. Keeps a pointer to nb's obstacles.
+  void prepare(const Neighbourhood& nb);
+
+  // out[k] = E(u_k) for the n candidates (ux[k], uy[k]), already speed-limited.
+  void energies(const double* ux, const double* uy, std::size_t n, double* out);
+
+  double energy(Vec2 u);
+
+  const ModelParams& params() const { return params_; }
+  const Potential& potential() const { return phi_; }
+
+  // Obstacle term alone, for one candidate (exposed for tests).
+  double obstacleEnergy(Vec2 u);
+
+ private:
+  std::size_t load(const double* ux, const double* uy, std::size_t n);
+  void obstacleTerms(std::size_t n, double* out);
+  void pairAndKineticReference(std::size_t n, std::size_t padded, double* out);
+  void pairAndKineticPaper(std::size_t n, std::size_t padded, double* out);
+
+  ModelParams params_;
+  Potential phi_;
+  double obstacle_range_;
+  const ObstacleSet* obstacles_ = nullptr;
+
+  // Per-neighbour predictions of the current step (structure of arrays).
+  std::vector<double> px_, py_, vx_, vy_;
+  std::vector<unsigned char> same_;
+  std::vector<std::uint32_t> order_;
+  double paper_consensus_ = 0.0;  // paper profile: 0.5 m V.V, constant over candidates
+
+  // Per-candidate scratch.
+  std::vector<double> pair_, gx_, gy_, mass_, broken_, ox_, oy_, cux_, cuy_;
+  std::vector<Vec2> points_;
+  std::vector<std::size_t> point_end_;
+  std::vector<double> point_phi_;
+};
+
+}  // namespace grf

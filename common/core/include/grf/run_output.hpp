@@ -1,0 +1,71 @@
+// The outputs of a run, written identically by grf-sim and grf-monitor (architecture.md,
+// "Outputs of a run"): metrics.csv, summary.json, trajectory.csv.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <optional>
+#include <string>
+
+#include "grf/metrics.hpp"
+#include "grf/scenario.hpp"
+#include "grf/types.hpp"
+
+namespace grf {
+
+// Shortest decimal form that reads back to the same double.
+std::string formatDouble(double v);
+
+class MetricsCsvWriter {
+ public:
+  MetricsCsvWriter(const std::string& path, std::uint32_t groups);
+  ~MetricsCsvWriter();
+  MetricsCsvWriter(const MetricsCsvWriter&) = delete;
+  MetricsCsvWriter& operator=(const MetricsCsvWriter&) = delete;
+  void write(const SwarmMetrics& m);
+  void flush();
+
+ private:
+  std::FILE* f_;
+  std::uint32_t groups_;
+  std::string path_;  // for error messages
+  std::string row_;   // reused row buffer
+};
+
+class TrajectoryCsvWriter {
+ public:
+  explicit TrajectoryCsvWriter(const std::string& path);
+  ~TrajectoryCsvWriter();
+  TrajectoryCsvWriter(const TrajectoryCsvWriter&) = delete;
+  TrajectoryCsvWriter& operator=(const TrajectoryCsvWriter&) = delete;
+  void write(const SwarmState& s);
+  void flush();
+
+ private:
+  std::FILE* f_;
+  std::string path_;  // for error messages
+  std::string line_;  // reused text of one step (all robots), written with one fwrite
+};
+
+struct RunSummary {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  std::uint64_t steps = 0;               // steps actually run
+  std::uint32_t robots = 0;
+  std::uint32_t groups = 0;
+  int min_clusters = 0;
+  std::optional<std::uint64_t> first_step_at_min;
+  std::optional<std::uint64_t> first_step_at_groups;
+  SwarmMetrics final_metrics;
+  double wall_s = 0.0;
+  double robot_steps_per_s = 0.0;
+  bool interrupted = false;
+  std::string controller = "grf";
+};
+
+void writeSummaryJson(const std::string& path, const RunSummary& s);
+
+// An SVG picture of the swarm coloured by group, with the arena and its obstacles.
+void writeSnapshotSvg(const std::string& path, const SwarmState& s, const Scenario& scenario);
+
+}  // namespace grf

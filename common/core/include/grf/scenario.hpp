@@ -1,0 +1,76 @@
+// A run described by one YAML file (architecture.md, "Scenario files"). Every key has a
+// default; unknown keys, wrong types and out-of-range values raise ScenarioError naming the
+// file, the key and the line.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "grf/metrics.hpp"
+#include "grf/obstacles.hpp"
+#include "grf/params.hpp"
+
+namespace grf {
+
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class RunMode { LockStep, RealTime };
+enum class NeighbourSource { Sensing, Peer };
+
+struct InitParams {
+  double spread = 0.9;  // positions and velocities uniform in [-spread W, spread W]^2
+};
+
+struct RunParams {
+  RunMode mode = RunMode::LockStep;
+  double rate_hz = 20.0;                  // real-time tick rate
+  double command_timeout_s = 2.0;         // lock-step: a silent robot is stopped after this
+  double command_deadline_s = 0.5;        // real-time: an older command stops the robot
+  NeighbourSource source = NeighbourSource::Sensing;
+  std::string transport = "shm";          // deploy/fastdds profile: shm | udp | discovery | secure
+  std::uint32_t domain = 0;
+};
+
+struct Scenario {
+  std::string name = "default";
+  std::string source;                     // file the scenario came from ("" if built in code)
+  std::uint64_t seed = 1;
+  std::uint64_t steps = 20000;
+  double arena_half_width = 5.0;          // W: the arena is [-W, W]^2
+  ObstacleSet obstacles;                  // scenario obstacles (the walls are added by worldObstacles())
+  std::vector<std::uint32_t> group_sizes = std::vector<std::uint32_t>(5, 10);
+  Controller controller = Controller::Grf;
+  ModelParams model;
+  SamplerParams sampler;
+  NoiseParams noise;
+  InitParams init;
+  MetricsParams metrics;
+  RunParams run;
+  GradientParams gradient;
+  GlobalPotentialParams global_potential;
+
+  std::uint32_t robotCount() const;
+  std::uint32_t groupCount() const { return static_cast<std::uint32_t>(group_sizes.size()); }
+  // Group of each robot id: contiguous blocks in group order.
+  std::vector<std::uint32_t> groupOfRobots() const;
+  // Walls plus scenario obstacles.
+  ObstacleSet worldObstacles() const;
+};
+
+// Parses YAML text; `origin` names it in errors (a file path, or "<string>").
+// `overrides` are "dotted.key=value" strings applied on top (errors name "--set").
+Scenario parseScenario(const std::string& yaml_text, const std::string& origin,
+                       const std::vector<std::string>& overrides = {});
+
+// Reads and parses a scenario file.
+Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// The scenario as YAML with every key (what a run actually used), for run outputs.
+std::string scenarioToYaml(const Scenario& s);
+
+}  // namespace grf

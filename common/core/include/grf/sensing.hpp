@@ -1,0 +1,42 @@
+// Emulation of each robot's sensing from the true swarm state (world side): the range-limited
+// neighbourhood with noise, and the obstacles near the robot. grf-sim and grf-world both use it.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "grf/neighbourhood.hpp"
+#include "grf/obstacles.hpp"
+#include "grf/params.hpp"
+#include "grf/spatial_grid.hpp"
+#include "grf/types.hpp"
+
+namespace grf {
+
+class SensingModel {
+ public:
+  SensingModel(const ModelParams& model, const NoiseParams& noise, ObstacleSet world_obstacles,
+               std::uint64_t seed);
+
+  // Indexes the swarm of this step; must precede sense() for the step.
+  void update(const SwarmState& state);
+
+  // What robot `index` senses this step. Const and thread-safe after update().
+  void sense(std::uint32_t index, Neighbourhood& out) const;
+
+  double positionSigma() const { return pos_sigma_; }
+  double velocitySigma() const { return vel_sigma_; }
+
+ private:
+  ModelParams model_;
+  NoiseParams noise_;
+  ObstacleSet obstacles_;
+  std::uint64_t seed_;
+  double pos_sigma_, vel_sigma_, search_range_, obstacle_reach_;
+  const SwarmState* state_ = nullptr;
+  std::vector<Vec2> positions_;
+  std::vector<Vec2> noisy_pos_, noisy_vel_;  // per-robot noise mode
+  SpatialGrid grid_;
+};
+
+}  // namespace grf

@@ -1,0 +1,29 @@
+// One complete grf-sim run: the simulation, its metrics and its output files. Shared by the
+// grf-sim command and by batch experiment runners.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "grf/run_output.hpp"
+#include "grf/scenario.hpp"
+
+namespace grf {
+
+struct SimRunOptions {
+  unsigned threads = 1;
+  std::string out_dir;            // empty: write nothing
+  bool trajectory = false;        // also write trajectory.csv
+  bool stop_at_groups = false;    // end when the cluster count equals the number of groups
+  const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to end early, outputs kept
+  // Called after every step with the step's metrics and the run's minimum so far.
+  std::function<void(const SwarmMetrics&, int min_clusters)> on_step;
+};
+
+// Runs scenario.steps steps (or fewer, see options) and writes metrics.csv, summary.json,
+// scenario.yaml, snapshot.svg (final state) and optionally trajectory.csv into out_dir.
+RunSummary runSimulation(const Scenario& scenario, const SimRunOptions& options);
+
+}  // namespace grf

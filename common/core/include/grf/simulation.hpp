@@ -1,0 +1,59 @@
+// The whole swarm in one process (grf-sim): sensing emulation, one controller per robot and
+// the kinematics, with robots updated in parallel. Every robot's update depends only on the
+// step-t state and its own keyed random streams, so the result is the same bit for bit for
+// any number of threads.
+#pragma once
+
+#include <atomic>
+#include <barrier>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include "grf/controller.hpp"
+#include "grf/metrics.hpp"
+#include "grf/scenario.hpp"
+#include "grf/sensing.hpp"
+#include "grf/types.hpp"
+
+namespace grf {
+
+class Simulation {
+ public:
+  Simulation(const Scenario& scenario, unsigned threads);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // Advances one step: every robot chooses its velocity from the current state, then all move.
+  void step();
+
+  const SwarmState& state() const { return state_; }
+  // Metrics of the current state (computed at construction and after every step).
+  const SwarmMetrics& metrics() const { return metrics_; }
+  const Scenario& scenario() const { return scenario_; }
+
+ private:
+  void work(unsigned worker);
+  void workerLoop(unsigned worker);
+
+  Scenario scenario_;
+  SwarmState state_;
+  SensingModel sensing_;
+  MetricsComputer metrics_computer_;
+  SwarmMetrics metrics_;
+  std::vector<Vec2> commands_;
+
+  // Per worker: its controller and its neighbourhood buffer (controllers keep scratch space).
+  std::vector<std::unique_ptr<VelocityController>> controllers_;
+  std::vector<Neighbourhood> neighbourhoods_;
+
+  unsigned threads_;
+  std::atomic<std::uint32_t> next_robot_{0};
+  std::atomic<bool> stopping_{false};
+  std::barrier<> start_;
+  std::barrier<> done_;
+  std::vector<std::thread> workers_;
+};
+
+}  // namespace grf

@@ -1,0 +1,72 @@
+// Uniform grid over points for range queries in O(N) per step instead of O(N^2).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "grf/types.hpp"
+
+namespace grf {
+
+class SpatialGrid {
+ public:
+  // Rebuilds the grid over `points` with square cells of side `cell` (> 0).
+  void build(const std::vector<Vec2>& points, double cell);
+
+  // Calls f(j) for every point j with |points[j] - p| <= r (r <= cell for one ring of cells;
+  // larger r visits more rings). Order is by cell, not by index: sort if order matters.
+  template <class F>
+  void forEachWithin(Vec2 p, double r, F&& f) const {
+    if (points_ == nullptr || points_->empty()) return;
+    const int reach = reachFor(r);
+    const int cx = cellX(p.x), cy = cellY(p.y);
+    const double r2 = r * r;
+    for (int y = std::max(0, cy - reach); y <= std::min(ny_ - 1, cy + reach); ++y) {
+      for (int x = std::max(0, cx - reach); x <= std::min(nx_ - 1, cx + reach); ++x) {
+        const std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
+        for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k) {
+          const std::uint32_t j = order_[k];
+          const Vec2 d = (*points_)[j] - p;
+          if (d.x * d.x + d.y * d.y <= r2) f(j);
+        }
+      }
+    }
+  }
+
+  // Calls f(i, j) once for every unordered pair i < j with |points[i] - points[j]| <= r.
+  template <class F>
+  void forEachPairWithin(double r, F&& f) const {
+    if (points_ == nullptr) return;
+    for (std::uint32_t i = 0; i < points_->size(); ++i) {
+      forEachWithin((*points_)[i], r, [&](std::uint32_t j) {
+        if (j > i) f(i, j);
+      });
+    }
+  }
+
+ private:
+  int cellX(double x) const { return clampCell(std::floor((x - min_x_) / cell_), nx_); }
+  int cellY(double y) const { return clampCell(std::floor((y - min_y_) / cell_), ny_); }
+  // Clamps in double before converting, so far-away, infinite or NaN coordinates stay defined.
+  static int clampCell(double c, int n) {
+    if (!(c > 0.0)) return 0;
+    if (c >= static_cast<double>(n - 1)) return n - 1;
+    return static_cast<int>(c);
+  }
+  // Rings of cells to visit for radius r; capped so huge (or NaN) radii stay defined.
+  int reachFor(double r) const {
+    const double rc = std::ceil(r / cell_);
+    const int most = nx_ + ny_;
+    return rc >= 0.0 && rc < static_cast<double>(most) ? static_cast<int>(rc) : (rc < 0.0 ? -1 : most);
+  }
+
+  const std::vector<Vec2>* points_ = nullptr;
+  double cell_ = 1.0, min_x_ = 0.0, min_y_ = 0.0;
+  int nx_ = 1, ny_ = 1;
+  std::vector<std::uint32_t> start_;  // cell c holds order_[start_[c] .. start_[c+1])
+  std::vector<std::uint32_t> order_;
+};
+
+}  // namespace grf

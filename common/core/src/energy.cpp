@@ -1,0 +1,255 @@
+#include "grf/energy.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+// The candidate loops are built for several instruction sets and chosen at run time. Only
+// +, *, /, sqrt and selects are used there (no contraction: -ffp-contract=off), all exactly
+// rounded in every instruction set, so each clone gives the same bits.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__) && \
+    !defined(__SANITIZE_THREAD__)
+#define GRF_CANDIDATE_LOOP __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define GRF_CANDIDATE_LOOP
+#endif
+
+namespace grf {
+namespace {
+
+// One group mate against every candidate k: pair term within lambda, consensus between
+// r_safe and lambda, and a count of candidates that would lose it (E_break). Free functions
+// with restrict pointers and 0/1 masks so that the loop vectorises.
+GRF_CANDIDATE_LOOP void sameGroupTerms(const Potential phi, std::size_t n, const double* __restrict ox,
+                                       const double* __restrict oy, const double* __restrict ux,
+                                       const double* __restrict uy, double qx, double qy, double wx, double wy,
+                                       double lambda, double r_safe, double k_pair, double c, double m,
+                                       double* __restrict broken, double* __restrict pair, double* __restrict gx,
+                                       double* __restrict gy, double* __restrict mass) {
+  for (std::size_t k = 0; k < n; ++k) {
+    const double dx = ox[k] - qx, dy = oy[k] - qy;
+    const double d = std::sqrt(dx * dx + dy * dy);
+    const double e = phi(k_pair * d, c);
+    // Masks multiply finite values, so the sums are exactly those of branches.
+    const double in_range = d <= lambda ? 1.0 : 0.0;
+    const double consensus = (d > r_safe ? 1.0 : 0.0) * (d < lambda ? 1.0 : 0.0);
+    broken[k] += 1.0 - in_range;
+    pair[k] += in_range * e;
+    gx[k] += consensus * (wx - ux[k]);
+    gy[k] += consensus * (wy - uy[k]);
+    mass[k] += consensus * m;
+  }
+}
+
+// One robot of another group: repulsion only within r_safe, skipped beyond.
+GRF_CANDIDATE_LOOP void otherGroupTerms(const Potential phi, std::size_t n, const double* __restrict ox,
+                                        const double* __restrict oy, double qx, double qy, double r_safe,
+                                        double k_pair, double c, double* __restrict pair) {
+  for (std::size_t k = 0; k < n; ++k) {
+    const double dx = ox[k] - qx, dy = oy[k] - qy;
+    const double d = std::sqrt(dx * dx + dy * dy);
+    pair[k] += (d <= r_safe ? 1.0 : 0.0) * phi(k_pair * d, c);
+  }
+}
+
+// Phi of every gathered obstacle point: on entry dx[i] and pts[i].y hold the offset from the
+// candidate to the point (the sign does not matter, only the distance).
+GRF_CANDIDATE_LOOP void obstaclePotentials(const Potential phi, std::size_t m, const Vec2* __restrict pts,
+                                           double k_obs, double c, double* __restrict dx_then_phi) {
+  for (std::size_t i = 0; i < m; ++i) {
+    const double dx = dx_then_phi[i], dy = pts[i].y;
+    dx_then_phi[i] = phi(std::sqrt(dx * dx + dy * dy) * k_obs, c);
+  }
+}
+
+}  // namespace
+
+EnergyModel::EnergyModel(const ModelParams& params)
+    : params_(params), phi_(params.potential), obstacle_range_(params.obstacle_range) {}
+
+// Copies the candidates into padded scratch arrays: the candidate loops then run over a
+// multiple of 8 lanes with no scalar remainder (padding repeats the last candidate).
+std::size_t EnergyModel::load(const double* ux, const double* uy, std::size_t n) {
+  const std::size_t padded = (n + 7) / 8 * 8;
+  if (pair_.size() < padded) {
+    for (auto* v : {&pair_, &gx_, &gy_, &mass_, &broken_, &ox_, &oy_, &cux_, &cuy_}) v->resize(padded);
+  }
+  const double dt = params_.dt;
+  for (std::size_t k = 0; k < padded; ++k) {
+    const std::size_t src = k < n ? k : n - 1;
+    cux_[k] = ux[src];
+    cuy_[k] = uy[src];
+    ox_[k] = ux[src] * dt;
+    oy_[k] = uy[src] * dt;
+  }
+  return padded;
+}
+
+void EnergyModel::prepare(const Neighbourhood& nb) {
+  obstacles_ = &nb.obstacles;
+  const std::size_t n = nb.neighbours.size();
+  px_.resize(n);
+  py_.resize(n);
+  vx_.resize(n);
+  vy_.resize(n);
+  same_.resize(n);
+  // Sums run over neighbours by increasing id whatever order they arrived in.
+  order_.resize(n);
+  std::iota(order_.begin(), order_.end(), 0u);
+  const auto& ns = nb.neighbours;
+  if (!std::is_sorted(ns.begin(), ns.end(), [](const Neighbour& a, const Neighbour& b) { return a.id < b.id; })) {
+    std::sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) { return ns[a].id < ns[b].id; });
+  }
+  const double dt = params_.dt;
+  double sum_vx = 0.0, sum_vy = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Neighbour& nj = ns[order_[k]];
+    // Absolute neighbour velocity from the sensed relative one; constant-velocity prediction.
+    const Vec2 v = nb.own_velocity + nj.rel_velocity;
+    const Vec2 p = nj.rel_position + v * dt;
+    px_[k] = p.x;
+    py_[k] = p.y;
+    vx_[k] = v.x;
+    vy_[k] = v.y;
+    same_[k] = nj.group == nb.self_group ? 1 : 0;
+    if (same_[k]) {
+      sum_vx += v.x;
+      sum_vy += v.y;
+    }
+  }
+  paper_consensus_ = 0.5 * params_.mass * (sum_vx * sum_vx + sum_vy * sum_vy);
+}
+
+double EnergyModel::obstacleEnergy(Vec2 u) {
+  double e = 0.0;
+  const double x = u.x, y = u.y;
+  load(&x, &y, 1);
+  obstacleTerms(1, &e);
+  return e;
+}
+
+// The obstacle term of candidates 0..n-1 (positions already in ox_/oy_): every candidate's
+// points are gathered first, their potentials computed in one vectorised pass, then summed
+// per candidate in point order.
+void EnergyModel::obstacleTerms(std::size_t n, double* out) {
+  if (obstacles_ == nullptr || obstacles_->empty()) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = 0.0;
+    return;
+  }
+  points_.clear();
+  point_end_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    sampleObstaclePoints(*obstacles_, {ox_[k], oy_[k]}, obstacle_range_, params_.obstacle_spacing, points_);
+    point_end_[k] = points_.size();
+  }
+  const std::size_t m = points_.size();
+  point_phi_.resize(m);
+  std::size_t begin = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t i = begin; i < point_end_[k]; ++i) {
+      point_phi_[i] = points_[i].x - ox_[k];  // reuse as dx; dy goes in points_[i].y
+      points_[i].y -= oy_[k];
+    }
+    begin = point_end_[k];
+  }
+  obstaclePotentials(phi_, m, points_.data(), params_.obstacle_scale, params_.charge_obstacle, point_phi_.data());
+  begin = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    double e = 0.0;
+    for (std::size_t i = begin; i < point_end_[k]; ++i) e += point_phi_[i];
+    out[k] = e;
+    begin = point_end_[k];
+  }
+}
+
+void EnergyModel::energies(const double* ux, const double* uy, std::size_t n, double* out) {
+  if (n == 0) return;
+  const std::size_t padded = load(ux, uy, n);
+  obstacleTerms(n, out);
+  if (params_.profile == Profile::Reference) {
+    pairAndKineticReference(n, padded, out);
+  } else {
+    pairAndKineticPaper(n, padded, out);
+  }
+}
+
+double EnergyModel::energy(Vec2 u) {
+  double e = 0.0;
+  energies(&u.x, &u.y, 1, &e);
+  return e;
+}
+
+// Reference profile. Inner loops run over candidates and are branch-free, so they vectorise.
+void EnergyModel::pairAndKineticReference(std::size_t n, std::size_t padded, double* out) {
+  const double lambda = params_.sensing_range, r_safe = params_.safe_range;
+  const double k_pair = params_.pair_scale, m = params_.mass;
+  double* __restrict pair = pair_.data();
+  double* __restrict gx = gx_.data();
+  double* __restrict gy = gy_.data();
+  double* __restrict mass = mass_.data();
+  double* __restrict broken = broken_.data();
+  const double* __restrict ox = ox_.data();
+  const double* __restrict oy = oy_.data();
+  const double* __restrict ux = cux_.data();
+  const double* __restrict uy = cuy_.data();
+  for (std::size_t k = 0; k < padded; ++k) {
+    pair[k] = 0.0;
+    gx[k] = 0.0;
+    gy[k] = 0.0;
+    mass[k] = m;
+    broken[k] = 0.0;
+  }
+  const Potential phi = phi_;
+  for (std::size_t j = 0; j < px_.size(); ++j) {
+    const double qx = px_[j], qy = py_[j], wx = vx_[j], wy = vy_[j];
+    if (same_[j]) {
+      const double c = params_.charge_same;
+      sameGroupTerms(phi, padded, ox, oy, ux, uy, qx, qy, wx, wy, lambda, r_safe, k_pair, c, m, broken, pair, gx, gy, mass);
+    } else {
+      const double c = params_.charge_other;
+      otherGroupTerms(phi, padded, ox, oy, qx, qy, r_safe, k_pair, c, pair);
+    }
+  }
+  const double vmax = params_.max_speed, floor = params_.kinetic_floor;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (broken[k] != 0.0) {
+      out[k] += params_.break_energy;
+      continue;
+    }
+    const Vec2 g = limitSpeed({gx[k], gy[k]}, params_.consensus_limit, params_.speed_limit);
+    const double consensus = 0.5 * mass[k] * (g.x * g.x + g.y * g.y + floor);
+    const double drive = 0.5 * mass[k] * (vmax - (ux[k] * ux[k] + uy[k] * uy[k]));
+    out[k] += pair[k];
+    out[k] += consensus;
+    out[k] += drive;
+  }
+}
+
+// Paper profile: every neighbour at every distance, constant consensus term, E_k(vmax - |u|).
+GRF_CANDIDATE_LOOP void EnergyModel::pairAndKineticPaper(std::size_t n, std::size_t padded, double* out) {
+  const double k_pair = params_.pair_scale;
+  double* __restrict pair = pair_.data();
+  const double* __restrict ox = ox_.data();
+  const double* __restrict oy = oy_.data();
+  const double* __restrict ux = cux_.data();
+  const double* __restrict uy = cuy_.data();
+  for (std::size_t k = 0; k < padded; ++k) pair[k] = 0.0;
+  const Potential phi = phi_;
+  for (std::size_t j = 0; j < px_.size(); ++j) {
+    const double qx = px_[j], qy = py_[j];
+    const double c = same_[j] ? params_.charge_same : params_.charge_other;
+    for (std::size_t k = 0; k < padded; ++k) {
+      const double dx = ox[k] - qx, dy = oy[k] - qy;
+      pair[k] += phi(k_pair * std::sqrt(dx * dx + dy * dy), c);
+    }
+  }
+  const double vmax = params_.max_speed, m = params_.mass;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double speed_gap = vmax - std::sqrt(ux[k] * ux[k] + uy[k] * uy[k]);
+    out[k] += pair[k];
+    out[k] += paper_consensus_;
+    out[k] += 0.5 * m * speed_gap * speed_gap;
+  }
+}
+
+}  // namespace grf

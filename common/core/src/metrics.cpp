@@ -1,0 +1,143 @@
+// Swarm metrics (grf-model.md, "Metrics"): clusters and collisions through the spatial grid,
+// cohesion and velocity error exactly over all same-group pairs, in a fixed order.
+#include "grf/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace grf {
+
+namespace {
+
+// Root of i with path halving; parents always point to smaller-or-equal indices.
+std::uint32_t findRoot(std::vector<std::uint32_t>& parent, std::uint32_t i) {
+  while (parent[i] != i) {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
+
+// Joins the sets of a and b; the smaller root index becomes the root (deterministic).
+void unite(std::vector<std::uint32_t>& parent, std::uint32_t a, std::uint32_t b) {
+  a = findRoot(parent, a);
+  b = findRoot(parent, b);
+  if (a == b) return;
+  if (a < b) {
+    parent[b] = a;
+  } else {
+    parent[a] = b;
+  }
+}
+
+double norm(Vec2 d) { return std::sqrt(d.x * d.x + d.y * d.y); }
+
+}  // namespace
+
+MetricsComputer::MetricsComputer(const MetricsParams& params, std::uint32_t groups)
+    : params_(params), groups_(groups), members_(groups) {}
+
+SwarmMetrics MetricsComputer::compute(const SwarmState& state) {
+  SwarmMetrics m;
+  compute(state, m);
+  return m;
+}
+
+void MetricsComputer::compute(const SwarmState& state, SwarmMetrics& out) {
+  const auto& robots = state.robots;
+  const std::size_t n = robots.size();
+
+  out.step = state.step;
+  out.clusters = 0;
+  out.cohesion = 0.0;
+  out.velocity_error = 0.0;
+  out.collisions = 0;
+  out.group_clusters.assign(groups_, 0);
+  out.group_cohesion.assign(groups_, 0.0);
+  out.group_velocity_error.assign(groups_, 0.0);
+
+  // Members of each group, by increasing id (robots are normally indexed by id already).
+  for (auto& g : members_) g.clear();
+  positions_.resize(n);
+  parent_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const RobotState& r = robots[i];
+    if (r.group >= groups_) {
+      throw std::invalid_argument("MetricsComputer: robot " + std::to_string(r.id) + " has group " +
+                                  std::to_string(r.group) + " but there are " +
+                                  std::to_string(groups_) + " groups");
+    }
+    positions_[i] = r.position;
+    parent_[i] = static_cast<std::uint32_t>(i);
+    members_[r.group].push_back(static_cast<std::uint32_t>(i));
+  }
+  const auto byId = [&robots](std::uint32_t a, std::uint32_t b) {
+    return robots[a].id < robots[b].id || (robots[a].id == robots[b].id && a < b);
+  };
+  for (auto& g : members_) {
+    if (!std::is_sorted(g.begin(), g.end(), byId)) std::sort(g.begin(), g.end(), byId);
+  }
+
+  // Clusters and collisions: one pass over the grid pairs within the larger of the two ranges.
+  const double link = params_.cluster_range;
+  const double touch = 2.0 * params_.robot_radius;
+  const double link2 = link * link;
+  const double touch2 = touch * touch;
+  const double reach = std::max(link, touch);
+  if (n > 0) {
+    // A zero, infinite or NaN range still gets a usable cell; the query radius decides.
+    grid_.build(positions_, reach > 0.0 && std::isfinite(reach) ? reach : 1.0);
+    int collisions = 0;
+    grid_.forEachPairWithin(reach, [&](std::uint32_t i, std::uint32_t j) {
+      const Vec2 d = positions_[j] - positions_[i];
+      const double d2 = d.x * d.x + d.y * d.y;
+      if (d2 <= link2 && link >= 0.0 && robots[i].group == robots[j].group) unite(parent_, i, j);
+      if (touch > 0.0 && d2 < touch2) ++collisions;
+    });
+    out.collisions = collisions;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (parent_[i] == i) ++out.group_clusters[robots[i].group];
+    }
+  }
+
+  // Cohesion and velocity error: all unordered same-group pairs (the mean over ordered pairs
+  // is the same), summed by increasing id within each group, then pooled in group order.
+  double dist_total = 0.0, vel_total = 0.0, pairs_total = 0.0;
+  for (std::uint32_t g = 0; g < groups_; ++g) {
+    const auto& mem = members_[g];
+    out.clusters += out.group_clusters[g];
+    const std::size_t k = mem.size();
+    if (k < 2) continue;
+    double dist_sum = 0.0, vel_sum = 0.0;
+    for (std::size_t a = 0; a + 1 < k; ++a) {
+      const RobotState& ra = robots[mem[a]];
+      for (std::size_t b = a + 1; b < k; ++b) {
+        const RobotState& rb = robots[mem[b]];
+        dist_sum += norm(rb.position - ra.position);
+        vel_sum += norm(rb.velocity - ra.velocity);
+      }
+    }
+    const double pairs = static_cast<double>(k) * static_cast<double>(k - 1) / 2.0;
+    out.group_cohesion[g] = dist_sum / pairs;
+    out.group_velocity_error[g] = vel_sum / pairs;
+    dist_total += dist_sum;
+    vel_total += vel_sum;
+    pairs_total += pairs;
+  }
+  if (pairs_total > 0.0) {
+    out.cohesion = dist_total / pairs_total;
+    out.velocity_error = vel_total / pairs_total;
+  }
+}
+
+void RunTracker::add(const SwarmMetrics& m) {
+  if (min_clusters_ < 0 || m.clusters < min_clusters_) {
+    min_clusters_ = m.clusters;
+    first_at_min_ = m.step;
+  }
+  if (!first_at_groups_ && m.clusters == static_cast<int>(groups_)) first_at_groups_ = m.step;
+}
+
+}  // namespace grf

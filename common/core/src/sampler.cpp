@@ -1,0 +1,81 @@
+#include "grf/sampler.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "grf/potential.hpp"
+#include "grf/random.hpp"
+
+namespace grf {
+Vec2 runChain(Vec2 x0, double e0, const double* ux, const double* uy, const double* energies,
+              const double* exp_draws, int k_max, double temperature, double burn_in,
+              SamplerOutput output) {
+  // States x_0 .. x_K; the output averages x_b .. x_K.
+  const int b = std::min(static_cast<int>(std::floor(burn_in * (k_max + 1))), k_max);
+  Vec2 current = x0;
+  double e_current = e0;
+  double sum_x = 0.0, sum_y = 0.0;
+  int count = 0;
+  if (b == 0) {
+    sum_x = x0.x;
+    sum_y = x0.y;
+    count = 1;
+  }
+  for (int k = 1; k <= k_max; ++k) {
+    const double e = energies[k - 1];
+    // Metropolis: accept with probability min(1, exp(-(E(u) - E_{k-1}) / T)). With xi a
+    // standard exponential draw, P(xi >= dE / T) is exactly that, and downhill moves
+    // (dE <= 0 <= xi) always pass: no exp, and selects instead of branches.
+    const bool accept = e - e_current <= temperature * exp_draws[k - 1];
+    current.x = accept ? ux[k - 1] : current.x;
+    current.y = accept ? uy[k - 1] : current.y;
+    e_current = accept ? e : e_current;
+    if (k >= b) {
+      sum_x += current.x;
+      sum_y += current.y;
+      ++count;
+    }
+  }
+  if (output == SamplerOutput::Sample) return current;
+  return {sum_x / count, sum_y / count};
+}
+
+GrfSampler::GrfSampler(const ModelParams& model, const SamplerParams& sampler, std::uint64_t seed)
+    : sp_(sampler), seed_(seed), energy_(model) {
+  const std::size_t n = static_cast<std::size_t>(sp_.proposals) + 1;
+  ux_.resize(n);
+  uy_.resize(n);
+  e_.resize(n);
+  exp_draws_.resize(n);
+}
+
+double GrfSampler::temperatureAt(std::uint64_t step) const {
+  if (sp_.schedule == TemperatureSchedule::Constant) return sp_.temperature;
+  return std::max(sp_.temperature_min, sp_.temperature * std::pow(sp_.cooling_rate, static_cast<double>(step)));
+}
+
+Vec2 GrfSampler::nextVelocity(const Neighbourhood& nb) {
+  const ModelParams& mp = energy_.params();
+  energy_.prepare(nb);
+  const int k_max = sp_.proposals;
+  const Vec2 v = nb.own_velocity;
+  // Slot 0 is the chain start x_0 = v_i(t); slots 1..K are the proposals, all centred on v.
+  ux_[0] = v.x;
+  uy_[0] = v.y;
+  RandomStream proposals(seed_, nb.self_id, nb.step, Purpose::Proposal);
+  for (int k = 1; k <= k_max; ++k) {
+    const double nx = proposals.normal();
+    const double ny = proposals.normal();
+    const Vec2 u = limitSpeed({v.x + sp_.sigma * nx, v.y + sp_.sigma * ny}, mp.max_speed, mp.speed_limit);
+    ux_[k] = u.x;
+    uy_[k] = u.y;
+  }
+  energy_.energies(ux_.data(), uy_.data(), static_cast<std::size_t>(k_max) + 1, e_.data());
+  RandomStream accept(seed_, nb.self_id, nb.step, Purpose::Accept);
+  for (int k = 0; k < k_max; ++k) exp_draws_[k] = accept.exponential();
+  const Vec2 x = runChain(v, e_[0], ux_.data() + 1, uy_.data() + 1, e_.data() + 1, exp_draws_.data(), k_max,
+                          temperatureAt(nb.step), sp_.burn_in, sp_.output);
+  return limitSpeed(x, mp.max_speed, mp.speed_limit);
+}
+
+}  // namespace grf

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Every test: install what is missing, build, run the whole suite with ctest; then the unit
+# tests again under AddressSanitizer + UndefinedBehaviorSanitizer and under ThreadSanitizer.
+# GRF_SANITIZERS=0 skips the sanitizer passes (for a quick local run).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+"$root/deploy/setup.sh"
+"$root/deploy/build.sh"
+(cd "$root/build" && ctest --output-on-failure -j "$(nproc)" --timeout 600)
+
+if [ "${GRF_SANITIZERS:-1}" != 0 ]; then
+  for san in address thread; do
+    dir=$root/build-$san
+    echo "== unit tests under GRF_SANITIZE=$san"
+    BUILD_DIR=$dir BUILD_TYPE=RelWithDebInfo "$root/deploy/build.sh" -DGRF_SANITIZE=$san -DGRF_BUILD_BENCHMARKS=OFF
+    (cd "$dir" && ctest --output-on-failure -j "$(nproc)" --timeout 900 -L sanitize)
+  done
+fi

@@ -1,0 +1,1 @@
+# grf-monitor: issue 3

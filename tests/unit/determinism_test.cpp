@@ -1,0 +1,64 @@
+// Same seed, same run, bit for bit, whatever the number of threads; another seed differs.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "grf/scenario.hpp"
+#include "grf/sim_run.hpp"
+
+namespace grf {
+namespace {
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string runTrajectory(const Scenario& s, unsigned threads, const std::string& tag) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / ("grf_determinism_" + tag);
+  std::filesystem::remove_all(dir);
+  SimRunOptions o;
+  o.threads = threads;
+  o.out_dir = dir.string();
+  o.trajectory = true;
+  runSimulation(s, o);
+  return slurp(dir / "trajectory.csv");
+}
+
+Scenario small(const std::string& extra = "", const std::string& arena = "{half_width: 1.5}") {
+  return parseScenario("name: det\nseed: 5\nsteps: 150\narena: " + arena + "\ngroups: {count: 3, size: 8}\n" + extra,
+                       "<determinism>");
+}
+
+TEST(Determinism, ThreadCountDoesNotChangeTheTrajectory) {
+  const Scenario s = small();
+  const std::string one = runTrajectory(s, 1, "t1");
+  ASSERT_GT(one.size(), 150u * 24u * 20u);
+  EXPECT_EQ(one, runTrajectory(s, 2, "t2"));
+  EXPECT_EQ(one, runTrajectory(s, 3, "t3"));
+}
+
+TEST(Determinism, WithNoiseAndObstaclesToo) {
+  const Scenario s = small("noise: {level: 0.06}\n",
+                           "{half_width: 1.5, obstacles: [{circle: {x: 0.0, y: 0.0, radius: 0.3}}]}");
+  EXPECT_EQ(runTrajectory(s, 1, "n1"), runTrajectory(s, 2, "n2"));
+}
+
+TEST(Determinism, AnotherSeedDiffers) {
+  Scenario a = small();
+  Scenario b = small();
+  b.seed = 6;
+  EXPECT_NE(runTrajectory(a, 2, "s5"), runTrajectory(b, 2, "s6"));
+}
+
+TEST(Determinism, RepeatedRunsIdentical) {
+  const Scenario s = small("noise: {level: 0.02, mode: per_robot}\n");
+  EXPECT_EQ(runTrajectory(s, 2, "r1"), runTrajectory(s, 2, "r2"));
+}
+
+}  // namespace
+}  // namespace grf
