@@ -75,6 +75,7 @@ msg::Segment segment(std::size_t i)
     s.ay(value(i, 1));
     s.bx(value(i, 2));
     s.by(value(i, 3));
+    s.line(i % 3 == 1);  // both values, and not the default on every element
     return s;
 }
 
@@ -225,6 +226,7 @@ void expectEqual(const msg::Segment& a, const msg::Segment& b)
     EXPECT_SAME_DOUBLE(a.ay(), b.ay());
     EXPECT_SAME_DOUBLE(a.bx(), b.bx());
     EXPECT_SAME_DOUBLE(a.by(), b.by());
+    EXPECT_EQ(a.line(), b.line());
 }
 
 void expectEqual(const msg::Circle& a, const msg::Circle& b)

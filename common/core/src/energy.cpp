@@ -1,18 +1,10 @@
+#include "candidate_loop.hpp"
 #include "grf/energy.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
-// The candidate loops are built for several instruction sets and chosen at run time. Only
-// +, *, /, sqrt and selects are used there (no contraction: -ffp-contract=off), all exactly
-// rounded in every instruction set, so each clone gives the same bits.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__) && \
-    !defined(__SANITIZE_THREAD__)
-#define GRF_CANDIDATE_LOOP __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define GRF_CANDIDATE_LOOP
-#endif
 
 namespace grf {
 namespace {
@@ -52,13 +44,37 @@ GRF_CANDIDATE_LOOP void otherGroupTerms(const Potential phi, std::size_t n, cons
   }
 }
 
-// Phi of every gathered obstacle point: on entry dx[i] and pts[i].y hold the offset from the
-// candidate to the point (the sign does not matter, only the distance).
-GRF_CANDIDATE_LOOP void obstaclePotentials(const Potential phi, std::size_t m, const Vec2* __restrict pts,
-                                           double k_obs, double c, double* __restrict dx_then_phi) {
-  for (std::size_t i = 0; i < m; ++i) {
-    const double dx = dx_then_phi[i], dy = pts[i].y;
-    dx_then_phi[i] = phi(std::sqrt(dx * dx + dy * dy) * k_obs, c);
+// Phi of every gathered obstacle point, from its offset to its candidate.
+GRF_CANDIDATE_LOOP void obstaclePotentials(const Potential phi, std::size_t m, const double* __restrict dx,
+                                           const double* __restrict dy, double k_obs, double c,
+                                           double* __restrict out) {
+  for (std::size_t i = 0; i < m; ++i) out[i] = phi(std::sqrt(dx[i] * dx[i] + dy[i] * dy[i]) * k_obs, c);
+}
+
+// Adds pair and kinetic terms to the obstacle term in out[k] (E = U_obs + pair + consensus +
+// drive), or E_break where a group mate would be lost; branch-free, as limitSpeeds().
+GRF_CANDIDATE_LOOP void kineticTerms(std::size_t n, const double* __restrict pair, const double* __restrict gx,
+                                     const double* __restrict gy, const double* __restrict mass,
+                                     const double* __restrict broken, const double* __restrict ux,
+                                     const double* __restrict uy, double g_limit, SpeedLimit kind, double vmax,
+                                     double floor, double e_break, double* __restrict out) {
+  for (std::size_t k = 0; k < n; ++k) {
+    double g_x = gx[k], g_y = gy[k];
+    double s;
+    if (kind == SpeedLimit::Box) {
+      const double ax = std::fabs(g_x), ay = std::fabs(g_y);
+      const double m = ax > ay ? ax : ay;
+      s = m > g_limit ? g_limit / m : 1.0;
+    } else {
+      const double n2 = g_x * g_x + g_y * g_y;
+      s = n2 > g_limit * g_limit ? g_limit / std::sqrt(n2) : 1.0;
+    }
+    g_x *= s;
+    g_y *= s;
+    const double consensus = 0.5 * mass[k] * (g_x * g_x + g_y * g_y + floor);
+    const double drive = 0.5 * mass[k] * (vmax - (ux[k] * ux[k] + uy[k] * uy[k]));
+    const double normal = out[k] + pair[k] + consensus + drive;
+    out[k] = broken[k] != 0.0 ? out[k] + e_break : normal;
   }
 }
 
@@ -86,7 +102,7 @@ std::size_t EnergyModel::load(const double* ux, const double* uy, std::size_t n)
 }
 
 void EnergyModel::prepare(const Neighbourhood& nb) {
-  obstacles_ = &nb.obstacles;
+  prepared_obstacles_.prepare(nb.obstacles);
   const std::size_t n = nb.neighbours.size();
   px_.resize(n);
   py_.resize(n);
@@ -132,28 +148,26 @@ double EnergyModel::obstacleEnergy(Vec2 u) {
 // points are gathered first, their potentials computed in one vectorised pass, then summed
 // per candidate in point order.
 void EnergyModel::obstacleTerms(std::size_t n, double* out) {
-  if (obstacles_ == nullptr || obstacles_->empty()) {
+  if (prepared_obstacles_.empty()) {
     for (std::size_t k = 0; k < n; ++k) out[k] = 0.0;
     return;
   }
-  points_.clear();
+  point_dx_.clear();
+  point_dy_.clear();
   point_end_.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    sampleObstaclePoints(*obstacles_, {ox_[k], oy_[k]}, obstacle_range_, params_.obstacle_spacing, points_);
-    point_end_[k] = points_.size();
+    const Vec2 p{ox_[k], oy_[k]};
+    prepared_obstacles_.sample(p, obstacle_range_, params_.obstacle_spacing, [&](Vec2 o) {
+      point_dx_.push_back(p.x - o.x);
+      point_dy_.push_back(p.y - o.y);
+    });
+    point_end_[k] = point_dx_.size();
   }
-  const std::size_t m = points_.size();
+  const std::size_t m = point_dx_.size();
   point_phi_.resize(m);
+  obstaclePotentials(phi_, m, point_dx_.data(), point_dy_.data(), params_.obstacle_scale, params_.charge_obstacle,
+                     point_phi_.data());
   std::size_t begin = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    for (std::size_t i = begin; i < point_end_[k]; ++i) {
-      point_phi_[i] = points_[i].x - ox_[k];  // reuse as dx; dy goes in points_[i].y
-      points_[i].y -= oy_[k];
-    }
-    begin = point_end_[k];
-  }
-  obstaclePotentials(phi_, m, points_.data(), params_.obstacle_scale, params_.charge_obstacle, point_phi_.data());
-  begin = 0;
   for (std::size_t k = 0; k < n; ++k) {
     double e = 0.0;
     for (std::size_t i = begin; i < point_end_[k]; ++i) e += point_phi_[i];
@@ -210,19 +224,8 @@ void EnergyModel::pairAndKineticReference(std::size_t n, std::size_t padded, dou
       otherGroupTerms(phi, padded, ox, oy, qx, qy, r_safe, k_pair, c, pair);
     }
   }
-  const double vmax = params_.max_speed, floor = params_.kinetic_floor;
-  for (std::size_t k = 0; k < n; ++k) {
-    if (broken[k] != 0.0) {
-      out[k] += params_.break_energy;
-      continue;
-    }
-    const Vec2 g = limitSpeed({gx[k], gy[k]}, params_.consensus_limit, params_.speed_limit);
-    const double consensus = 0.5 * mass[k] * (g.x * g.x + g.y * g.y + floor);
-    const double drive = 0.5 * mass[k] * (vmax - (ux[k] * ux[k] + uy[k] * uy[k]));
-    out[k] += pair[k];
-    out[k] += consensus;
-    out[k] += drive;
-  }
+  kineticTerms(n, pair, gx, gy, mass, broken, ux, uy, params_.consensus_limit, params_.speed_limit, params_.max_speed,
+               params_.kinetic_floor, params_.break_energy, out);
 }
 
 // Paper profile: every neighbour at every distance, constant consensus term, E_k(vmax - |u|).

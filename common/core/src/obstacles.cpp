@@ -2,66 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace grf {
 namespace {
 
 double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 double norm(Vec2 a) { return std::sqrt(dot(a, a)); }
-
-// Points of the parameter interval [lo, hi] along a + t s: both ends, then every `spacing`
-// strictly inside, from lo + spacing.
-void emitChord(Vec2 a, Vec2 t, double lo, double hi, double spacing, std::vector<Vec2>& out) {
-  out.push_back(a + t * lo);
-  if (hi > lo) out.push_back(a + t * hi);
-  for (double s = lo + spacing; s < hi; s += spacing) out.push_back(a + t * s);
-}
-
-void segmentPoints(const Segment& seg, Vec2 p, double range, double spacing, std::vector<Vec2>& out) {
-  const Vec2 d = seg.b - seg.a;
-  const double length = norm(d);
-  if (!(length > 0.0)) {
-    if (norm(seg.a - p) <= range) out.push_back(seg.a);
-    return;
-  }
-  const Vec2 t = d * (1.0 / length);
-  const Vec2 ap = p - seg.a;
-  const double foot = dot(ap, t);
-  const double h = std::fabs(ap.x * t.y - ap.y * t.x);
-  if (h > range) return;
-  const double half = std::sqrt(range * range - h * h);
-  double lo = foot - half, hi = foot + half;
-  if (!seg.line) {
-    lo = std::max(lo, 0.0);
-    hi = std::min(hi, length);
-    if (lo > hi) return;
-  }
-  emitChord(seg.a, t, lo, hi, spacing, out);
-}
-
-void circlePoints(const Circle& c, Vec2 p, double range, double spacing, std::vector<Vec2>& out) {
-  const double rho = c.radius;
-  if (!(rho > 0.0)) return;
-  const Vec2 cp = p - c.centre;
-  const double dist = norm(cp);
-  if (dist > range + rho || dist + range < rho) return;  // no boundary point within range
-  auto at = [&](double angle) { return c.centre + Vec2{std::cos(angle), std::sin(angle)} * rho; };
-  if (dist + rho <= range) {  // the whole boundary is in range
-    const double circumference = 2.0 * std::numbers::pi * rho;
-    for (double s = 0.0; s < circumference; s += spacing) out.push_back(at(s / rho));
-    return;
-  }
-  // Arc of the boundary within range, centred on the direction towards p (law of cosines).
-  const double centre_angle = std::atan2(cp.y, cp.x);
-  const double cos_half = std::clamp((rho * rho + dist * dist - range * range) / (2.0 * rho * dist), -1.0, 1.0);
-  const double half = std::acos(cos_half);
-  const double lo = centre_angle - half, hi = centre_angle + half;
-  out.push_back(at(lo));
-  if (hi > lo) out.push_back(at(hi));
-  const double step = spacing / rho;
-  for (double a = lo + step; a < hi; a += step) out.push_back(at(a));
-}
 
 double distanceToSegment(const Segment& seg, Vec2 p) {
   const Vec2 d = seg.b - seg.a;
@@ -90,10 +36,26 @@ std::vector<Segment> polygonEdges(const std::vector<Vec2>& v) {
   return edges;
 }
 
+void PreparedObstacles::prepare(const ObstacleSet& set) {
+  lines_.clear();
+  for (const Segment& s : set.segments) {
+    const Vec2 d = s.b - s.a;
+    const double length = norm(d);
+    Line l;
+    l.a = s.a;
+    l.length = length > 0.0 ? length : 0.0;
+    l.t = length > 0.0 ? d * (1.0 / length) : Vec2{};
+    l.line = s.line;
+    lines_.push_back(l);
+  }
+  circles_ = set.circles;
+}
+
 void sampleObstaclePoints(const ObstacleSet& obstacles, Vec2 p, double range, double spacing,
                           std::vector<Vec2>& out) {
-  for (const Segment& s : obstacles.segments) segmentPoints(s, p, range, spacing, out);
-  for (const Circle& c : obstacles.circles) circlePoints(c, p, range, spacing, out);
+  PreparedObstacles prepared;
+  prepared.prepare(obstacles);
+  prepared.sample(p, range, spacing, [&](Vec2 o) { out.push_back(o); });
 }
 
 void senseObstacles(const ObstacleSet& world, Vec2 centre, double reach, ObstacleSet& local) {

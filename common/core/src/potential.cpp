@@ -1,10 +1,32 @@
+#include "candidate_loop.hpp"
 #include "grf/potential.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
+
 namespace grf {
+
+GRF_CANDIDATE_LOOP void limitSpeeds(double* __restrict ux, double* __restrict uy, std::size_t n, double vmax,
+                                    SpeedLimit kind) {
+  if (kind == SpeedLimit::Box) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const double ax = std::fabs(ux[k]), ay = std::fabs(uy[k]);
+      const double m = ax > ay ? ax : ay;
+      const double s = m > vmax ? vmax / m : 1.0;  // x * 1.0 is x: unchanged when within
+      ux[k] *= s;
+      uy[k] *= s;
+    }
+  } else {
+    for (std::size_t k = 0; k < n; ++k) {
+      const double n2 = ux[k] * ux[k] + uy[k] * uy[k];
+      const double s = n2 > vmax * vmax ? vmax / std::sqrt(n2) : 1.0;
+      ux[k] *= s;
+      uy[k] *= s;
+    }
+  }
+}
 
 Potential::Potential(const PotentialParams& p)
     : floor_(p.distance_floor),
@@ -33,12 +55,12 @@ Vec2 limitSpeedSlow(Vec2 u, double vmax, SpeedLimit kind) {
     }
     return {x, y};
   }
-  double n = std::hypot(x, y);
+  double n = std::sqrt(x * x + y * y);
   if (std::isinf(n)) {  // huge finite components: normalise first so the norm is finite
     const double m = std::max(std::fabs(x), std::fabs(y));
     x /= m;
     y /= m;
-    n = std::hypot(x, y);
+    n = std::sqrt(x * x + y * y);
   }
   if (n > vmax) {
     const double s = vmax / n;

@@ -66,10 +66,10 @@ Vec2 GrfSampler::nextVelocity(const Neighbourhood& nb) {
   for (int k = 1; k <= k_max; ++k) {
     const double nx = proposals.normal();
     const double ny = proposals.normal();
-    const Vec2 u = limitSpeed({v.x + sp_.sigma * nx, v.y + sp_.sigma * ny}, mp.max_speed, mp.speed_limit);
-    ux_[k] = u.x;
-    uy_[k] = u.y;
+    ux_[k] = v.x + sp_.sigma * nx;
+    uy_[k] = v.y + sp_.sigma * ny;
   }
+  limitSpeeds(ux_.data() + 1, uy_.data() + 1, static_cast<std::size_t>(k_max), mp.max_speed, mp.speed_limit);
   energy_.energies(ux_.data(), uy_.data(), static_cast<std::size_t>(k_max) + 1, e_.data());
   RandomStream accept(seed_, nb.self_id, nb.step, Purpose::Accept);
   for (int k = 0; k < k_max; ++k) exp_draws_[k] = accept.exponential();

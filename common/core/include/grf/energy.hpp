@@ -18,7 +18,7 @@ class EnergyModel {
  public:
   explicit EnergyModel(const ModelParams& params);
 
-  // Per-step preparation from what the robot senses. Keeps a pointer to nb's obstacles.
+  // Per-step preparation from what the robot senses.
   void prepare(const Neighbourhood& nb);
 
   // out[k] = E(u_k) for the n candidates (ux[k], uy[k]), already speed-limited.
@@ -41,7 +41,7 @@ class EnergyModel {
   ModelParams params_;
   Potential phi_;
   double obstacle_range_;
-  const ObstacleSet* obstacles_ = nullptr;
+  PreparedObstacles prepared_obstacles_;
 
   // Per-neighbour predictions of the current step (structure of arrays).
   std::vector<double> px_, py_, vx_, vy_;
@@ -51,9 +51,8 @@ class EnergyModel {
 
   // Per-candidate scratch.
   std::vector<double> pair_, gx_, gy_, mass_, broken_, ox_, oy_, cux_, cuy_;
-  std::vector<Vec2> points_;
+  std::vector<double> point_dx_, point_dy_, point_phi_;
   std::vector<std::size_t> point_end_;
-  std::vector<double> point_phi_;
 };
 
 }  // namespace grf

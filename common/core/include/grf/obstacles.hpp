@@ -2,6 +2,7 @@
 // around a position, as the model's obstacle term needs (grf-model.md).
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "grf/types.hpp"
@@ -42,6 +43,78 @@ std::vector<Segment> polygonEdges(const std::vector<Vec2>& vertices);
 // arc. Deterministic order: segments first in order, then circles.
 void sampleObstaclePoints(const ObstacleSet& obstacles, Vec2 p, double range, double spacing,
                           std::vector<Vec2>& out);
+
+// An ObstacleSet with each segment's direction and length computed once, so that sampling
+// around many candidate positions (the sampler's batch) only does the per-position work.
+// sampleObstaclePoints() is this, so both give the same points.
+class PreparedObstacles {
+ public:
+  void prepare(const ObstacleSet& set);
+  bool empty() const { return lines_.empty() && circles_.empty(); }
+
+  // Calls emit(point) for every obstacle point within `range` of p, in the order documented
+  // at sampleObstaclePoints().
+  template <class Emit>
+  void sample(Vec2 p, double range, double spacing, Emit&& emit) const {
+    for (const Line& l : lines_) {
+      if (l.length <= 0.0) {  // a degenerate segment is a point
+        const Vec2 d = l.a - p;
+        if (std::sqrt(d.x * d.x + d.y * d.y) <= range) emit(l.a);
+        continue;
+      }
+      const Vec2 ap = p - l.a;
+      const double foot = ap.x * l.t.x + ap.y * l.t.y;
+      const double h = std::fabs(ap.x * l.t.y - ap.y * l.t.x);
+      if (h > range) continue;
+      const double half = std::sqrt(range * range - h * h);
+      double lo = foot - half, hi = foot + half;
+      if (!l.line) {
+        lo = lo > 0.0 ? lo : 0.0;
+        hi = hi < l.length ? hi : l.length;
+        if (lo > hi) continue;
+      }
+      // Both chord ends, then every `spacing` strictly inside from the lower end.
+      emit(l.a + l.t * lo);
+      if (hi > lo) emit(l.a + l.t * hi);
+      for (double s = lo + spacing; s < hi; s += spacing) emit(l.a + l.t * s);
+    }
+    for (const Circle& c : circles_) sampleCircle(c, p, range, spacing, emit);
+  }
+
+ private:
+  struct Line {
+    Vec2 a, t;  // first end and unit direction
+    double length = 0.0;
+    bool line = false;
+  };
+  template <class Emit>
+  static void sampleCircle(const Circle& c, Vec2 p, double range, double spacing, Emit& emit) {
+    const double rho = c.radius;
+    if (!(rho > 0.0)) return;
+    const Vec2 cp = p - c.centre;
+    const double dist = std::sqrt(cp.x * cp.x + cp.y * cp.y);
+    if (dist > range + rho || dist + range < rho) return;  // no boundary point within range
+    auto at = [&](double angle) { return c.centre + Vec2{std::cos(angle), std::sin(angle)} * rho; };
+    if (dist + rho <= range) {  // the whole boundary is in range
+      const double circumference = 2.0 * 3.14159265358979323846 * rho;
+      for (double s = 0.0; s < circumference; s += spacing) emit(at(s / rho));
+      return;
+    }
+    // The arc within range, centred on the direction towards p (law of cosines).
+    const double centre_angle = std::atan2(cp.y, cp.x);
+    double cos_half = (rho * rho + dist * dist - range * range) / (2.0 * rho * dist);
+    cos_half = cos_half < -1.0 ? -1.0 : (cos_half > 1.0 ? 1.0 : cos_half);
+    const double half = std::acos(cos_half);
+    const double lo = centre_angle - half, hi = centre_angle + half;
+    emit(at(lo));
+    if (hi > lo) emit(at(hi));
+    const double step = spacing / rho;
+    for (double a = lo + step; a < hi; a += step) emit(at(a));
+  }
+
+  std::vector<Line> lines_;
+  std::vector<Circle> circles_;
+};
 
 // The obstacles that can matter to a robot at `centre` (within `reach`), translated so that
 // `centre` is the origin: what a range sensor reports. `out` is cleared first.

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 #include "grf/params.hpp"
@@ -27,6 +28,10 @@ class Potential {
  private:
   double floor_, r0_, inv_r0_, linear_, repulsive_, coulomb_;
 };
+
+// limitSpeed() over arrays of finite candidates, branch-free and vectorised; the same results
+// as limitSpeed() on each (used for the sampler's proposals).
+void limitSpeeds(double* ux, double* uy, std::size_t n, double vmax, SpeedLimit kind);
 
 // The cases limitSpeed() does not settle inline: over the limit, NaN, infinite.
 Vec2 limitSpeedSlow(Vec2 u, double vmax, SpeedLimit kind);
