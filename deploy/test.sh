@@ -12,7 +12,8 @@ if [ "${GRF_SANITIZERS:-1}" != 0 ]; then
   for san in address thread; do
     dir=$root/build-$san
     echo "== unit tests under GRF_SANITIZE=$san"
-    BUILD_DIR=$dir BUILD_TYPE=RelWithDebInfo "$root/deploy/build.sh" -DGRF_SANITIZE=$san -DGRF_BUILD_BENCHMARKS=OFF
-    (cd "$dir" && ctest --output-on-failure -j "$(nproc)" --timeout 900 -L sanitize)
+    BUILD_DIR=$dir BUILD_TYPE=RelWithDebInfo TARGETS="grf_unit_tests grf_idl_tests" \
+      "$root/deploy/build.sh" -DGRF_SANITIZE=$san -DGRF_BUILD_BENCHMARKS=OFF
+    (cd "$dir" && ctest --output-on-failure -j "$(nproc)" --timeout 900 -L "^(unit|idl)$")
   done
 fi

@@ -38,9 +38,8 @@ void BM_SamplerRobotStep(benchmark::State& state) {
     nb.step++;
     benchmark::DoNotOptimize(sampler.nextVelocity(nb));
   }
-  state.counters["us_per_robot_step"] = benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6,
-                                                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
+// One iteration is one robot-step: the Time column is the cost of a robot-step.
 BENCHMARK(BM_SamplerRobotStep)->ArgsProduct({{0, 5, 10, 20}, {0, 1}})->ArgNames({"neighbours", "wall"});
 
 // Baseline: the same model computed the straightforward way, one candidate at a time, with
@@ -89,8 +88,6 @@ void BM_NaiveBaselineRobotStep(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(sx + sy);
   }
-  state.counters["us_per_robot_step"] = benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6,
-                                                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_NaiveBaselineRobotStep)->Arg(0)->Arg(5)->Arg(10)->Arg(20)->ArgName("neighbours");
 
@@ -104,8 +101,6 @@ void BM_SimulationStep(benchmark::State& state) {
   for (auto _ : state) sim.step();
   state.counters["robot_steps_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * robots, benchmark::Counter::kIsRate);
-  state.counters["us_per_robot_step"] = benchmark::Counter(static_cast<double>(state.iterations()) * robots * 1e-6,
-                                                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_SimulationStep)->ArgsProduct({{50, 150, 300}, {1, 2}})->ArgNames({"robots", "threads"})->UseRealTime();
 

@@ -6,4 +6,4 @@ set_target_properties(grf_idl_tests PROPERTIES
   CXX_STANDARD_REQUIRED ON
   CXX_EXTENSIONS OFF)
 target_link_libraries(grf_idl_tests PRIVATE grf_idl grf_build_flags GTest::gtest_main)
-gtest_discover_tests(grf_idl_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(grf_idl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS idl)

@@ -1,0 +1,70 @@
+// grf-launch: one whole distributed run on this host (architecture.md, "launcher"): one monitor,
+// one world and one agent process per robot; waits until the world has seen every agent, lets
+// the run go to its end, and stops everything cleanly on the way out.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "child_process.hpp"
+#include "grf/scenario.hpp"
+
+namespace grf::launch {
+
+enum class Role { Monitor, World, Agent };
+
+struct LaunchOptions {
+  std::string scenario_path;
+  std::vector<std::string> overrides;  // "key=value", in order (--seed/--steps/--mode become ones)
+  std::string out_dir = "out";
+  bool trajectory = false;
+  bool quiet = false;
+  std::string bin_dir;                 // where grf-world/-agent/-monitor are; "" = next to grf-launch
+  std::string run_id;                  // "" = a fresh one
+  bool start_world = true, start_monitor = true, start_agents = true;  // --only
+  std::optional<std::pair<std::uint32_t, std::uint32_t>> agent_range;  // --agents FIRST-LAST
+  std::string source;                  // grf-agent --source; "" = the scenario's run.source
+  double discovery_timeout_s = 120;    // the world gives up waiting for agents after this
+  double end_grace_s = 10;             // after the world's end, for the others to end by themselves
+  double int_grace_s = 3;              // after SIGINT, before SIGTERM
+  double term_grace_s = 2;             // after SIGTERM, before SIGKILL
+  double timeout_s = 0;                // the whole run; 0 = none
+  std::string ready_regex;             // a line of the world's log saying all agents are there
+  std::string shm_dir = "/dev/shm";
+};
+
+// The default ready_regex: matches what grf-world logs once every expected agent is present.
+extern const char* const kDefaultReadyRegex;
+
+struct Binaries {
+  std::string world, agent, monitor;
+};
+
+// Finds grf-world, grf-agent and grf-monitor: in `bin_dir` (or its world/, agent/, monitor/
+// subfolders, a build tree) when given; else next to `self_exe`, in the build tree it lies in
+// (BUILD/deploy/launcher/grf-launch), then on PATH. Throws std::runtime_error naming what is
+// missing and where it looked. Only the binaries of `roles` are required.
+Binaries findBinaries(const std::string& bin_dir, const std::string& self_exe, const LaunchOptions& roles);
+
+// "<scenario name>-<UTC yyyymmddThhmmss>-<pid>".
+std::string freshRunId(const Scenario& scenario);
+
+// The processes of the run in start order (monitor, world, agents), each with its arguments,
+// environment (`base_env` plus GRF_RUN_ID) and log file (OUT/logs/<name>.log).
+struct PlannedChild {
+  Role role;
+  std::uint32_t robot_id = 0;  // agents only
+  ChildSpec spec;
+};
+std::vector<PlannedChild> buildPlan(const LaunchOptions& options, const Scenario& scenario, const Binaries& bins,
+                                    const std::string& run_id, const std::vector<std::string>& base_env);
+
+// Runs the whole launch; returns the process exit code: 0 when every child ended well, 1 when one
+// failed (or discovery or the run timed out), 2 for a bad scenario or setup, 128 + signal when
+// the launcher was stopped by SIGINT (130), SIGTERM (143) or SIGHUP (129).
+int runLaunch(const LaunchOptions& options, const std::string& self_exe);
+
+}  // namespace grf::launch
