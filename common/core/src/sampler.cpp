@@ -1,19 +1,30 @@
 #include "grf/sampler.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "grf/potential.hpp"
 #include "grf/random.hpp"
 
 namespace grf {
+namespace {
+
+// a ? x : y without a branch (the accept decision is a coin flip the predictor cannot learn).
+inline double select(bool a, double x, double y) {
+  const std::uint64_t mask = 0 - static_cast<std::uint64_t>(a);
+  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(x) & mask) | (std::bit_cast<std::uint64_t>(y) & ~mask));
+}
+
+}  // namespace
+
 Vec2 runChain(Vec2 x0, double e0, const double* ux, const double* uy, const double* energies,
               const double* exp_draws, int k_max, double temperature, double burn_in,
               SamplerOutput output) {
   // States x_0 .. x_K; the output averages x_b .. x_K.
   const int b = std::min(static_cast<int>(std::floor(burn_in * (k_max + 1))), k_max);
-  Vec2 current = x0;
-  double e_current = e0;
+  double cx = x0.x, cy = x0.y, e_current = e0;
   double sum_x = 0.0, sum_y = 0.0;
   int count = 0;
   if (b == 0) {
@@ -21,22 +32,25 @@ Vec2 runChain(Vec2 x0, double e0, const double* ux, const double* uy, const doub
     sum_y = x0.y;
     count = 1;
   }
-  for (int k = 1; k <= k_max; ++k) {
+  // Metropolis: accept with probability min(1, exp(-(E(u) - E_{k-1}) / T)). With xi a standard
+  // exponential draw, P(xi >= dE / T) is exactly that, and downhill moves (dE <= 0 <= xi)
+  // always pass: no exp, no branch.
+  auto step = [&](int k) {
     const double e = energies[k - 1];
-    // Metropolis: accept with probability min(1, exp(-(E(u) - E_{k-1}) / T)). With xi a
-    // standard exponential draw, P(xi >= dE / T) is exactly that, and downhill moves
-    // (dE <= 0 <= xi) always pass: no exp, and selects instead of branches.
     const bool accept = e - e_current <= temperature * exp_draws[k - 1];
-    current.x = accept ? ux[k - 1] : current.x;
-    current.y = accept ? uy[k - 1] : current.y;
-    e_current = accept ? e : e_current;
-    if (k >= b) {
-      sum_x += current.x;
-      sum_y += current.y;
-      ++count;
-    }
+    cx = select(accept, ux[k - 1], cx);
+    cy = select(accept, uy[k - 1], cy);
+    e_current = select(accept, e, e_current);
+  };
+  int k = 1;
+  for (; k < b; ++k) step(k);  // burn-in
+  for (; k <= k_max; ++k) {
+    step(k);
+    sum_x += cx;
+    sum_y += cy;
+    ++count;
   }
-  if (output == SamplerOutput::Sample) return current;
+  if (output == SamplerOutput::Sample) return {cx, cy};
   return {sum_x / count, sum_y / count};
 }
 
