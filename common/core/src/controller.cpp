@@ -1,5 +1,6 @@
 #include "grf/controller.hpp"
 
+#include "grf/global_potential_controller.hpp"
 #include "grf/gradient_controller.hpp"
 #include "grf/sampler.hpp"
 #include "grf/scenario.hpp"
@@ -13,9 +14,11 @@ std::unique_ptr<VelocityController> makeController(const Scenario& s) {
     case Controller::Gradient:
       return std::make_unique<GradientController>(s.model, s.gradient);
     case Controller::GlobalPotential:
-      break;
+      return std::make_unique<GlobalPotentialController>(s.model, s.global_potential);
   }
-  throw ScenarioError(s.source + ": controller: global-potential is not available in this build yet");
+  throw ScenarioError(s.source + ": controller: unknown controller");
 }
+
+bool needsGlobalView(const Scenario& s) { return s.controller == Controller::GlobalPotential; }
 
 }  // namespace grf

@@ -8,11 +8,12 @@
 namespace grf {
 
 SensingModel::SensingModel(const ModelParams& model, const NoiseParams& noise, ObstacleSet world_obstacles,
-                           std::uint64_t seed)
+                           std::uint64_t seed, bool global_view)
     : model_(model),
       noise_(noise),
       obstacles_(std::move(world_obstacles)),
       seed_(seed),
+      global_view_(global_view),
       pos_sigma_(noise.level * model.sensing_range / 3.0),
       vel_sigma_(noise.level * model.max_speed / 3.0) {
   // Neighbours are decided from noisy positions: look a little beyond lambda (6 sigma per
@@ -50,9 +51,14 @@ void SensingModel::sense(std::uint32_t index, Neighbourhood& out) const {
   out.step = state_->step;
   out.own_velocity = self.velocity;
   out.neighbours.clear();
-  grid_.forEachWithin(self.position, search_range_, [&](std::uint32_t j) {
-    if (j != index) out.neighbours.push_back({state_->robots[j].id, state_->robots[j].group, {}, {}});
-  });
+  if (global_view_) {
+    for (std::uint32_t j = 0; j < state_->robots.size(); ++j)
+      if (j != index) out.neighbours.push_back({state_->robots[j].id, state_->robots[j].group, {}, {}});
+  } else {
+    grid_.forEachWithin(self.position, search_range_, [&](std::uint32_t j) {
+      if (j != index) out.neighbours.push_back({state_->robots[j].id, state_->robots[j].group, {}, {}});
+    });
+  }
   std::sort(out.neighbours.begin(), out.neighbours.end(),
             [](const Neighbour& a, const Neighbour& b) { return a.id < b.id; });
   const double range2 = model_.sensing_range * model_.sensing_range;
@@ -73,7 +79,7 @@ void SensingModel::sense(std::uint32_t index, Neighbourhood& out) const {
       nj.rel_velocity = noisy_vel_[nj.id] - self.velocity;
     }
     const Vec2 r = nj.rel_position;
-    if (r.x * r.x + r.y * r.y <= range2) out.neighbours[kept++] = nj;
+    if (global_view_ || r.x * r.x + r.y * r.y <= range2) out.neighbours[kept++] = nj;
   }
   out.neighbours.resize(kept);
   senseObstacles(obstacles_, self.position, obstacle_reach_, out.obstacles);

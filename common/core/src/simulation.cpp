@@ -12,7 +12,7 @@ constexpr std::uint32_t kChunk = 4;  // robots taken at a time by a worker (dyna
 Simulation::Simulation(const Scenario& scenario, unsigned threads)
     : scenario_(scenario),
       state_(initialState(scenario)),
-      sensing_(scenario.model, scenario.noise, scenario.worldObstacles(), scenario.seed),
+      sensing_(scenario.model, scenario.noise, scenario.worldObstacles(), scenario.seed, needsGlobalView(scenario)),
       metrics_computer_(scenario.metrics, scenario.groupCount()),
       commands_(state_.robots.size()),
       threads_(std::max(1u, threads)),

@@ -22,4 +22,8 @@ class VelocityController {
 // The controller the scenario selects (controller: grf | gradient | global-potential).
 std::unique_ptr<VelocityController> makeController(const Scenario& scenario);
 
+// Whether the scenario's controller needs every robot in its neighbourhood (global
+// knowledge) rather than those within sensing range.
+bool needsGlobalView(const Scenario& scenario);
+
 }  // namespace grf

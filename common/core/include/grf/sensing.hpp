@@ -15,8 +15,10 @@ namespace grf {
 
 class SensingModel {
  public:
+  // global_view: every other robot is a neighbour, whatever its distance (for baselines that
+  // assume global knowledge); otherwise those within sensing range.
   SensingModel(const ModelParams& model, const NoiseParams& noise, ObstacleSet world_obstacles,
-               std::uint64_t seed);
+               std::uint64_t seed, bool global_view = false);
 
   // Indexes the swarm of this step; must precede sense() for the step.
   void update(const SwarmState& state);
@@ -32,6 +34,7 @@ class SensingModel {
   NoiseParams noise_;
   ObstacleSet obstacles_;
   std::uint64_t seed_;
+  bool global_view_;
   double pos_sigma_, vel_sigma_, search_range_, obstacle_reach_;
   const SwarmState* state_ = nullptr;
   std::vector<Vec2> positions_;
