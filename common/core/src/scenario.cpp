@@ -831,6 +831,8 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   return parseScenario(text.str(), path, overrides);
 }
 
+const char* controllerName(Controller c) { return enumName(kControllers, c); }
+
 std::string scenarioToYaml(const Scenario& s) {
   std::ostringstream o;
   auto d = [](double v) { return formatDouble(v); };

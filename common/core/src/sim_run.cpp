@@ -1,5 +1,6 @@
 #include "grf/sim_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -25,11 +26,19 @@ RunSummary runSimulation(const Scenario& scenario, const SimRunOptions& options)
 
   Simulation sim(scenario, options.threads);
   RunTracker tracker(scenario.groupCount());
+  const std::uint64_t every = options.metrics_every > 0 ? options.metrics_every : 1;
+  std::uint64_t last_written = ~std::uint64_t{0};
   auto record = [&] {
     const SwarmMetrics& m = sim.metrics();
     tracker.add(m);
-    if (metrics_csv) metrics_csv->write(m);
+    if (metrics_csv && m.step % every == 0) {
+      metrics_csv->write(m);
+      last_written = m.step;
+    }
     if (trajectory_csv) trajectory_csv->write(sim.state());
+    if (!options.out_dir.empty() &&
+        std::find(options.snapshot_steps.begin(), options.snapshot_steps.end(), m.step) != options.snapshot_steps.end())
+      writeSnapshotSvg((dir / ("snapshot-" + std::to_string(m.step) + ".svg")).string(), sim.state(), scenario);
     if (options.on_step) options.on_step(m, tracker.minClusters());
   };
   record();
@@ -58,9 +67,8 @@ RunSummary runSimulation(const Scenario& scenario, const SimRunOptions& options)
   s.wall_s = wall;
   s.robot_steps_per_s = wall > 0.0 ? static_cast<double>(s.steps) * s.robots / wall : 0.0;
   s.interrupted = interrupted;
-  s.controller = scenario.controller == Controller::Grf        ? "grf"
-                 : scenario.controller == Controller::Gradient ? "gradient"
-                                                               : "global-potential";
+  s.controller = controllerName(scenario.controller);
+  if (metrics_csv && last_written != sim.metrics().step) metrics_csv->write(sim.metrics());  // the last step
   if (!options.out_dir.empty()) {
     if (metrics_csv) metrics_csv->flush();
     if (trajectory_csv) trajectory_csv->flush();

@@ -70,6 +70,9 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& origin,
 // Reads and parses a scenario file.
 Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
 
+// The scenario-file name of a controller ("grf", "gradient", "global-potential").
+const char* controllerName(Controller c);
+
 // The scenario as YAML with every key (what a run actually used), for run outputs.
 std::string scenarioToYaml(const Scenario& s);
 

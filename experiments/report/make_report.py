@@ -1,0 +1,203 @@
+#!/usr/bin/python3
+"""Turns grf-experiment results into a Markdown report with SVG figures.
+
+    make_report.py --out REPORT_DIR [--segregation RESULTS_DIR]... [--noise RESULTS_DIR]
+                   [--snapshots RESULTS_DIR] [--discussion FILE]
+
+Each RESULTS_DIR is a grf-experiment output folder (aggregate.json, <config>/<method>/curve.csv,
+<config>/<method>/seed-N/). Writes REPORT_DIR/README.md and REPORT_DIR/figures/*.svg.
+Runs with Debian's python3 and python3-matplotlib (deploy/setup.sh installs them).
+"""
+import argparse
+import csv
+import json
+import os
+import shutil
+import sys
+
+import matplotlib
+
+matplotlib.use("svg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+# The published code's measured cost on this machine (experiments.md): 23 to 50 us per robot-step.
+PUBLISHED_US = (23.0, 50.0)
+METHOD_LABELS = {"grf": "GRF", "gradient": "gradient descent", "global-potential": "global potential"}
+COLOURS = {"grf": "#1f77b4", "gradient": "#d62728", "global-potential": "#2ca02c"}
+
+
+def load_aggregate(folder):
+    path = os.path.join(folder, "aggregate.json")
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except FileNotFoundError:
+        sys.exit(f"make_report: {path}: not found (run grf-experiment first)")
+    except json.JSONDecodeError as e:
+        sys.exit(f"make_report: {path}:{e.lineno}: invalid JSON: {e.msg}")
+
+
+def read_curve(folder, config, method):
+    path = os.path.join(folder, config, method, "curve.csv")
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        sys.exit(f"make_report: {path}: no rows")
+    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+
+
+def fmt_interval(d, centre, digits=1):
+    if d is None:
+        return "-"
+    return f"{d[centre]:.{digits}f} [{d['ci_low']:.{digits}f}, {d['ci_high']:.{digits}f}]"
+
+
+def fmt_duration(seconds):
+    if seconds < 120:
+        return f"{seconds:.0f} s"
+    if seconds < 7200:
+        return f"{seconds / 60:.1f} min"
+    return f"{seconds / 3600:.1f} h"
+
+
+def plot_band(ax, curve, quantity, level, label, colour):
+    ax.plot(curve["step"], curve[f"{quantity}_mean"], label=label, color=colour, linewidth=1.2)
+    ax.fill_between(curve["step"], curve[f"{quantity}_ci{level}_low"], curve[f"{quantity}_ci{level}_high"],
+                    color=colour, alpha=0.25, linewidth=0)
+
+
+def segregation_section(folder, figures, lines):
+    agg = load_aggregate(folder)
+    seeds = agg["seeds"]
+    lines.append(f"## Segregation: {agg['experiment']}\n")
+    lines.append(f"Seeds {seeds[0]} to {seeds[1]} for every method and configuration (the same initial state "
+                 f"for every method of a seed); `stop_at_groups: {str(agg['stop_at_groups']).lower()}`. "
+                 f"Batch wall time on this machine: **{fmt_duration(agg['batch_wall_s'])}**.\n")
+    total_robot_steps = 0.0
+    for conf in agg["configurations"]:
+        name = conf["name"]
+        methods = conf["methods"]
+        robots = max(m["robots"] for m in methods)
+        groups = max(m["groups"] for m in methods)
+        lines.append(f"### {name}: {robots} robots, {groups} groups\n")
+        lines.append("| method | runs | reached the number of groups | min clusters, mean [99 % CI] | "
+                     "steps to minimum, median [99 % CI] | steps to the number of groups, median [99 % CI] | "
+                     "us per robot-step |")
+        lines.append("|---|---|---|---|---|---|---|")
+        for m in methods:
+            total_robot_steps += m["robot_steps"]
+            lines.append(f"| {METHOD_LABELS.get(m['method'], m['method'])} | {m['runs']} | {m['reached_groups']} "
+                         f"({100.0 * m['reached_groups'] / max(1, m['runs']):.0f} %) | "
+                         f"{fmt_interval(m['min_clusters'], 'mean', 2)} | {fmt_interval(m['steps_to_min'], 'median', 0)} | "
+                         f"{fmt_interval(m['steps_to_groups'], 'median', 0)} | {m['us_per_robot_step']:.2f} |")
+        fig, ax = plt.subplots(figsize=(6.4, 3.6))
+        for m in methods:
+            if m["runs"] == 0:
+                continue
+            curve = read_curve(folder, name, m["method"])
+            plot_band(ax, curve, "clusters", 99, METHOD_LABELS.get(m["method"], m["method"]),
+                      COLOURS.get(m["method"], "black"))
+        ax.axhline(groups, color="grey", linestyle=":", linewidth=1, label="number of groups")
+        ax.set_xlabel("step")
+        ax.set_ylabel("clusters (mean, 99 % CI)")
+        ax.set_title(f"{name}: {robots} robots, {groups} groups")
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        figure = f"{agg['experiment']}-{name}-clusters.svg"
+        fig.savefig(os.path.join(figures, figure))
+        plt.close(fig)
+        lines.append(f"\n![mean clusters over steps, {name}](figures/{figure})\n")
+    lines.append(f"Robot-steps in this batch: {total_robot_steps:.3g}; at the published code's "
+                 f"{PUBLISHED_US[0]:.0f} to {PUBLISHED_US[1]:.0f} us per robot-step on one core that is "
+                 f"{fmt_duration(total_robot_steps * PUBLISHED_US[0] * 1e-6)} to "
+                 f"{fmt_duration(total_robot_steps * PUBLISHED_US[1] * 1e-6)}.\n")
+
+
+def noise_section(folder, figures, lines):
+    agg = load_aggregate(folder)
+    seeds = agg["seeds"]
+    lines.append(f"## Flocking under noise: {agg['experiment']}\n")
+    lines.append(f"Seeds {seeds[0]} to {seeds[1]} per noise level; mean and 95 % CI over runs. Batch wall time: "
+                 f"**{fmt_duration(agg['batch_wall_s'])}**.\n")
+    quantities = [("clusters", "clusters"), ("cohesion", "cohesion: mean same-group distance (m)"),
+                  ("velocity_error", "velocity error (m/s)")]
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.6))
+    cmap = plt.get_cmap("viridis")
+    confs = agg["configurations"]
+    lines.append("| noise configuration | runs | reached the number of groups | final clusters | final cohesion | "
+                 "final velocity error |")
+    lines.append("|---|---|---|---|---|---|")
+    for i, conf in enumerate(confs):
+        m = conf["methods"][0]
+        if m["runs"] == 0:
+            continue
+        curve = read_curve(folder, conf["name"], m["method"])
+        colour = cmap(i / max(1, len(confs) - 1))
+        for ax, (q, label) in zip(axes, quantities):
+            plot_band(ax, curve, q, 95, conf["name"], colour)
+            ax.set_xlabel("step")
+            ax.set_ylabel(label)
+        lines.append(f"| {conf['name']} | {m['runs']} | {m['reached_groups']} | {curve['clusters_mean'][-1]:.2f} | "
+                     f"{curve['cohesion_mean'][-1]:.3f} | {curve['velocity_error_mean'][-1]:.3f} |")
+    axes[0].legend(fontsize=8)
+    fig.tight_layout()
+    figure = f"{agg['experiment']}-noise.svg"
+    fig.savefig(os.path.join(figures, figure))
+    plt.close(fig)
+    lines.append(f"\n![clusters, cohesion and velocity error per noise level](figures/{figure})\n")
+
+
+def snapshot_section(folder, figures, lines):
+    agg = load_aggregate(folder)
+    lines.append(f"## Snapshots: {agg['experiment']}\n")
+    for conf in agg["configurations"]:
+        for m in conf["methods"]:
+            run = os.path.join(folder, conf["name"], m["method"], f"seed-{agg['seeds'][0]}")
+            shots = sorted((int(f[len("snapshot-"):-4]), f) for f in os.listdir(run)
+                           if f.startswith("snapshot-") and f.endswith(".svg"))
+            if not shots:
+                sys.exit(f"make_report: {run}: no snapshot-<step>.svg (set snapshot_steps in the experiment)")
+            lines.append(f"{conf['name']}, {METHOD_LABELS.get(m['method'], m['method'])}, seed {agg['seeds'][0]}, "
+                         f"coloured by group:\n")
+            cells = []
+            for step, f in shots:
+                target = f"{agg['experiment']}-{conf['name']}-{m['method']}-{f}"
+                shutil.copyfile(os.path.join(run, f), os.path.join(figures, target))
+                cells.append(f"![step {step}](figures/{target})")
+            lines.append("| " + " | ".join(f"step {s}" for s, _ in shots) + " |")
+            lines.append("|" + "---|" * len(shots))
+            lines.append("| " + " | ".join(cells) + " |\n")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--out", required=True)
+    p.add_argument("--segregation", action="append", default=[])
+    p.add_argument("--noise", action="append", default=[])
+    p.add_argument("--snapshots", action="append", default=[])
+    p.add_argument("--discussion", help="Markdown appended after the generated sections")
+    p.add_argument("--title", default="grf-swarm: reproduction of Rezeck et al. (ICRA 2021)")
+    a = p.parse_args()
+    if not (a.segregation or a.noise or a.snapshots):
+        p.error("nothing to report: give --segregation, --noise or --snapshots")
+    figures = os.path.join(a.out, "figures")
+    os.makedirs(figures, exist_ok=True)
+    lines = [f"# {a.title}\n",
+             "Generated by `experiments/report/make_report.py` from grf-experiment results; "
+             "every number below comes from those files.\n"]
+    for folder in a.segregation:
+        segregation_section(folder, figures, lines)
+    for folder in a.noise:
+        noise_section(folder, figures, lines)
+    for folder in a.snapshots:
+        snapshot_section(folder, figures, lines)
+    if a.discussion:
+        with open(a.discussion) as f:
+            lines.append(f.read())
+    with open(os.path.join(a.out, "README.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print(f"report written to {os.path.join(a.out, 'README.md')}")
+
+
+if __name__ == "__main__":
+    main()

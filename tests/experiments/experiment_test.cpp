@@ -1,0 +1,139 @@
+// The experiment runner: file errors, one initial state per seed for every method, resuming
+// without redoing finished runs, interruption, and aggregation on known inputs.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "experiment.hpp"
+#include "grf/world.hpp"
+
+namespace grf::experiments {
+namespace {
+namespace fs = std::filesystem;
+
+class ExperimentTest : public ::testing::Test {
+ protected:
+  fs::path dir;
+  void SetUp() override {
+    dir = fs::path(::testing::TempDir()) / ("grf_experiment_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::ofstream(dir / "small.yaml") << "name: small\nsteps: 60\narena: {half_width: 1.0}\ngroups: {count: 2, size: 3}\n";
+  }
+  fs::path write(const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return dir / name;
+  }
+  Experiment tiny(std::uint32_t runs = 2) {
+    return loadExperiment(write("e.yaml", "name: tiny\nruns: " + std::to_string(runs) +
+                                              "\nmethods: [grf, gradient]\nconfigurations:\n"
+                                              "  - name: small\n    scenario: small.yaml\n"));
+  }
+};
+
+TEST_F(ExperimentTest, ErrorsNameFileKeyAndLine) {
+  const auto p = write("bad.yaml", "name: x\nruns: 0\nconfigurations: []\n");
+  try {
+    loadExperiment(p.string());
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), p.string() + ":2: runs: must be >= 1");
+  }
+  const auto q = write("bad2.yaml", "name: x\nmethods: [grf, magic]\nconfigurations:\n  - {name: a, scenario: small.yaml}\n");
+  EXPECT_THROW(loadExperiment(q.string()), ScenarioError);
+  const auto r = write("bad3.yaml", "name: x\nconfigurations:\n  - {name: a, scenario: small.yaml, set: [model.dt=-1]}\n");
+  try {
+    loadExperiment(r.string());
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("model.dt"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(ExperimentTest, EveryMethodStartsFromTheSameStatePerSeed) {
+  const auto runs = planRuns(tiny(), dir / "out");
+  ASSERT_EQ(runs.size(), 4u);
+  EXPECT_EQ(runs[0].method, "grf");
+  EXPECT_EQ(runs[2].method, "gradient");
+  EXPECT_EQ(runs[0].seed, runs[2].seed);
+  const SwarmState a = initialState(runs[0].scenario), b = initialState(runs[2].scenario);
+  for (std::size_t i = 0; i < a.robots.size(); ++i) {
+    EXPECT_EQ(a.robots[i].position.x, b.robots[i].position.x);
+    EXPECT_EQ(a.robots[i].velocity.y, b.robots[i].velocity.y);
+  }
+  EXPECT_NE(initialState(runs[0].scenario).robots[0].position.x, initialState(runs[1].scenario).robots[0].position.x);
+}
+
+TEST_F(ExperimentTest, ResumesWithoutRedoingFinishedRuns) {
+  const auto runs = planRuns(tiny(), dir / "out");
+  EXPECT_EQ(runBatch(runs, 2, nullptr, {}), 4u);
+  for (const auto& r : runs) EXPECT_TRUE(runFinished(r.dir));
+  const auto stamp = fs::last_write_time(runs[1].dir / "summary.json");
+  EXPECT_EQ(runBatch(runs, 2, nullptr, {}), 0u);  // nothing left to do
+  fs::remove_all(runs[3].dir);                     // as if it had been interrupted
+  fs::create_directories(runs[3].dir.string() + ".partial");
+  std::size_t reported = 0;
+  EXPECT_EQ(runBatch(runs, 2, nullptr, [&](const BatchProgress& p) { reported = p.done; }), 1u);
+  EXPECT_EQ(reported, 4u);
+  EXPECT_TRUE(runFinished(runs[3].dir));
+  EXPECT_FALSE(fs::exists(runs[3].dir.string() + ".partial"));
+  EXPECT_EQ(fs::last_write_time(runs[1].dir / "summary.json"), stamp);
+}
+
+TEST_F(ExperimentTest, StoppedBatchKeepsNoPartialRun) {
+  const auto runs = planRuns(tiny(), dir / "out");
+  std::atomic<bool> stop{true};
+  EXPECT_EQ(runBatch(runs, 2, &stop, {}), 0u);
+  for (const auto& r : runs) EXPECT_FALSE(runFinished(r.dir));
+}
+
+// Hand-written run outputs, so the aggregate can be checked exactly.
+void fakeRun(const RunSpec& r, int min_clusters, std::uint64_t at_min, bool reached, const std::string& metrics) {
+  fs::create_directories(r.dir);
+  nlohmann::json s{{"robots", 6},       {"groups", 2},         {"min_clusters", min_clusters},
+                   {"first_step_at_min", at_min}, {"wall_s", 0.5}, {"steps", 100}, {"interrupted", false}};
+  s["first_step_at_groups"] = reached ? nlohmann::json(at_min) : nlohmann::json(nullptr);
+  std::ofstream(r.dir / "summary.json") << s.dump();
+  std::ofstream(r.dir / "metrics.csv") << "step,clusters,cohesion,velocity_error,collisions\n" << metrics;
+}
+
+TEST_F(ExperimentTest, AggregatesKnownInputs) {
+  const Experiment e = tiny(2);
+  const auto runs = planRuns(e, dir / "out");
+  fakeRun(runs[0], 2, 40, true, "0,6,1.0,0.5,0\n50,2,0.5,0.1,0\n");            // grf seed 1: stopped at 50
+  fakeRun(runs[1], 3, 80, false, "0,6,1.0,0.5,0\n50,4,0.7,0.3,0\n100,3,0.6,0.2,0\n");  // grf seed 2
+  fakeRun(runs[2], 5, 10, false, "0,6,1.0,0.5,0\n100,5,0.9,0.4,0\n");          // gradient seed 1
+  // gradient seed 2 missing: not finished, left out
+  aggregate(e, runs, dir / "out", 12.5);
+  std::ifstream in(dir / "out" / "aggregate.json");
+  const auto a = nlohmann::json::parse(in);
+  EXPECT_EQ(a["batch_wall_s"], 12.5);
+  const auto& grf = a["configurations"][0]["methods"][0];
+  EXPECT_EQ(grf["method"], "grf");
+  EXPECT_EQ(grf["runs"], 2);
+  EXPECT_EQ(grf["reached_groups"], 1);
+  EXPECT_DOUBLE_EQ(grf["min_clusters"]["mean"].get<double>(), 2.5);
+  EXPECT_DOUBLE_EQ(grf["steps_to_min"]["median"].get<double>(), 60.0);
+  EXPECT_DOUBLE_EQ(grf["steps_to_groups"]["median"].get<double>(), 40.0);
+  EXPECT_DOUBLE_EQ(grf["robot_steps"].get<double>(), 1200.0);
+  const auto& grad = a["configurations"][0]["methods"][1];
+  EXPECT_EQ(grad["runs"], 1);
+  EXPECT_TRUE(grad["steps_to_groups"].is_null());
+
+  // Curve: step 100 averages seed 2's value (3) with seed 1's last value (2).
+  std::ifstream curve(dir / "out" / "small" / "grf" / "curve.csv");
+  std::string header, row0, row50, row100;
+  std::getline(curve, header);
+  std::getline(curve, row0);
+  std::getline(curve, row50);
+  std::getline(curve, row100);
+  EXPECT_EQ(row0.substr(0, 8), "0,2,6,6,");
+  EXPECT_EQ(row50.substr(0, 7), "50,2,3,");
+  EXPECT_EQ(row100.substr(0, 10), "100,2,2.5,");
+}
+
+}  // namespace
+}  // namespace grf::experiments

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# The report generator on a tiny experiment: runs it, generates the report, checks the table,
+# the figures and the snapshots are there, and that a missing results folder is an error.
+set -euo pipefail
+runner=$1
+root=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cat > "$work/scenario.yaml" <<YAML
+name: tiny
+steps: 120
+arena: {half_width: 1.0}
+groups: {count: 2, size: 3}
+YAML
+cat > "$work/tiny.yaml" <<YAML
+name: tiny-seg
+runs: 3
+metrics_every: 20
+snapshot_steps: [0, 60]
+methods: [grf, global-potential]
+configurations:
+  - {name: small, scenario: scenario.yaml}
+YAML
+"$runner" "$work/tiny.yaml" --out "$work/results" --jobs 2 --quiet
+/usr/bin/python3 "$root/experiments/report/make_report.py" --out "$work/report" \
+  --segregation "$work/results" --noise "$work/results" --snapshots "$work/results"
+report=$work/report/README.md
+grep -q "^| GRF | 3 |" "$report" || { echo "no GRF row with 3 runs"; cat "$report"; exit 1; }
+grep -q "^| global potential | 3 |" "$report" || { echo "no global potential row"; exit 1; }
+grep -q "Batch wall time" "$report" || { echo "no wall time"; exit 1; }
+grep -q "Seeds 1 to 3" "$report" || { echo "no seeds"; exit 1; }
+test -s "$work/report/figures/tiny-seg-small-clusters.svg" || { echo "no clusters figure"; exit 1; }
+test -s "$work/report/figures/tiny-seg-noise.svg" || { echo "no noise figure"; exit 1; }
+test -s "$work/report/figures/tiny-seg-small-grf-snapshot-60.svg" || { echo "no snapshot"; exit 1; }
+grep -q "<svg" "$work/report/figures/tiny-seg-small-clusters.svg"
+if /usr/bin/python3 "$root/experiments/report/make_report.py" --out "$work/r2" --segregation "$work/nothing" 2>/dev/null; then
+  echo "a missing results folder was not an error"; exit 1
+fi
+echo "report test passed"
