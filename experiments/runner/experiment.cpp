@@ -194,6 +194,7 @@ std::size_t runBatch(const std::vector<RunSpec>& runs, unsigned jobs, const std:
         o.stop_at_groups = r.stop_at_groups;
         o.metrics_every = r.metrics_every;
         o.snapshot_steps = r.snapshot_steps;
+        o.final_snapshot = false;  // thousands of runs: only the snapshots asked for
         o.stop = stop;
         const RunSummary s = runSimulation(r.scenario, o);
         if (s.interrupted) {

@@ -73,7 +73,7 @@ RunSummary runSimulation(const Scenario& scenario, const SimRunOptions& options)
     if (metrics_csv) metrics_csv->flush();
     if (trajectory_csv) trajectory_csv->flush();
     writeSummaryJson((dir / "summary.json").string(), s);
-    writeSnapshotSvg((dir / "snapshot.svg").string(), sim.state(), scenario);
+    if (options.final_snapshot) writeSnapshotSvg((dir / "snapshot.svg").string(), sim.state(), scenario);
   }
   return s;
 }
