@@ -2,6 +2,8 @@
 // cohesion and velocity error exactly over all same-group pairs, in a fixed order.
 #include "grf/metrics.hpp"
 
+#include "candidate_loop.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -32,7 +34,15 @@ void unite(std::vector<std::uint32_t>& parent, std::uint32_t a, std::uint32_t b)
   }
 }
 
-double norm(Vec2 d) { return std::sqrt(d.x * d.x + d.y * d.y); }
+
+// out[b] = |(xs[b], ys[b]) - (x, y)| for b < n.
+GRF_CANDIDATE_LOOP void pairNorms(std::size_t n, double x, double y, const double* __restrict xs,
+                                  const double* __restrict ys, double* __restrict out) {
+  for (std::size_t b = 0; b < n; ++b) {
+    const double dx = xs[b] - x, dy = ys[b] - y;
+    out[b] = std::sqrt(dx * dx + dy * dy);
+  }
+}
 
 }  // namespace
 
@@ -110,13 +120,28 @@ void MetricsComputer::compute(const SwarmState& state, SwarmMetrics& out) {
     out.clusters += out.group_clusters[g];
     const std::size_t k = mem.size();
     if (k < 2) continue;
+    // Members' states as arrays; for each a, the distances to every b > a in one vectorised
+    // pass, then summed in order b = a+1, a+2, ... (the same sums, bit for bit, as one loop).
+    px_.resize(k);
+    py_.resize(k);
+    vx_.resize(k);
+    vy_.resize(k);
+    dist_.resize(k);
+    vel_.resize(k);
+    for (std::size_t a = 0; a < k; ++a) {
+      const RobotState& r = robots[mem[a]];
+      px_[a] = r.position.x;
+      py_[a] = r.position.y;
+      vx_[a] = r.velocity.x;
+      vy_[a] = r.velocity.y;
+    }
     double dist_sum = 0.0, vel_sum = 0.0;
     for (std::size_t a = 0; a + 1 < k; ++a) {
-      const RobotState& ra = robots[mem[a]];
-      for (std::size_t b = a + 1; b < k; ++b) {
-        const RobotState& rb = robots[mem[b]];
-        dist_sum += norm(rb.position - ra.position);
-        vel_sum += norm(rb.velocity - ra.velocity);
+      pairNorms(k - a - 1, px_[a], py_[a], px_.data() + a + 1, py_.data() + a + 1, dist_.data());
+      pairNorms(k - a - 1, vx_[a], vy_[a], vx_.data() + a + 1, vy_.data() + a + 1, vel_.data());
+      for (std::size_t b = 0; b + a + 1 < k; ++b) {
+        dist_sum += dist_[b];
+        vel_sum += vel_[b];
       }
     }
     const double pairs = static_cast<double>(k) * static_cast<double>(k - 1) / 2.0;

@@ -16,23 +16,23 @@ Simulation::Simulation(const Scenario& scenario, unsigned threads)
       metrics_computer_(scenario.metrics, scenario.groupCount()),
       commands_(state_.robots.size()),
       threads_(std::max(1u, threads)),
-      start_(static_cast<std::ptrdiff_t>(threads_)),
-      done_(static_cast<std::ptrdiff_t>(threads_)) {
+      start_(threads_),
+      done_(threads_) {
   for (unsigned w = 0; w < threads_; ++w) controllers_.push_back(makeController(scenario_));
-  neighbourhoods_.resize(threads_);
+  buffers_.resize(threads_);
   metrics_computer_.compute(state_, metrics_);
   for (unsigned w = 1; w < threads_; ++w) workers_.emplace_back([this, w] { workerLoop(w); });
 }
 
 Simulation::~Simulation() {
   stopping_.store(true);
-  if (!workers_.empty()) start_.arrive_and_wait();
+  if (!workers_.empty()) start_.arriveAndWait();
   for (auto& t : workers_) t.join();
 }
 
 void Simulation::work(unsigned worker) {
   const auto n = static_cast<std::uint32_t>(state_.robots.size());
-  Neighbourhood& nb = neighbourhoods_[worker];
+  Neighbourhood& nb = buffers_[worker].nb;
   VelocityController& controller = *controllers_[worker];
   for (;;) {
     const std::uint32_t begin = next_robot_.fetch_add(kChunk, std::memory_order_relaxed);
@@ -47,19 +47,19 @@ void Simulation::work(unsigned worker) {
 
 void Simulation::workerLoop(unsigned worker) {
   for (;;) {
-    start_.arrive_and_wait();
+    start_.arriveAndWait();
     if (stopping_.load()) return;
     work(worker);
-    done_.arrive_and_wait();
+    done_.arriveAndWait();
   }
 }
 
 void Simulation::step() {
   sensing_.update(state_);
   next_robot_.store(0, std::memory_order_relaxed);
-  if (!workers_.empty()) start_.arrive_and_wait();
+  if (!workers_.empty()) start_.arriveAndWait();
   work(0);
-  if (!workers_.empty()) done_.arrive_and_wait();
+  if (!workers_.empty()) done_.arriveAndWait();
   integrate(state_, commands_, scenario_);
   metrics_computer_.compute(state_, metrics_);
 }

@@ -40,6 +40,7 @@ class MetricsComputer {
   std::vector<Vec2> positions_;
   std::vector<std::uint32_t> parent_;
   std::vector<std::vector<std::uint32_t>> members_;
+  std::vector<double> px_, py_, vx_, vy_, dist_, vel_;  // one group's states and pair norms
   SpatialGrid grid_;
 };
 

@@ -5,7 +5,6 @@
 #pragma once
 
 #include <atomic>
-#include <barrier>
 #include <memory>
 #include <thread>
 #include <vector>
@@ -14,6 +13,7 @@
 #include "grf/metrics.hpp"
 #include "grf/scenario.hpp"
 #include "grf/sensing.hpp"
+#include "grf/spin_barrier.hpp"
 #include "grf/types.hpp"
 
 namespace grf {
@@ -46,13 +46,17 @@ class Simulation {
 
   // Per worker: its controller and its neighbourhood buffer (controllers keep scratch space).
   std::vector<std::unique_ptr<VelocityController>> controllers_;
-  std::vector<Neighbourhood> neighbourhoods_;
+  // One cache line apart at least: workers write their own neighbourhood buffer constantly.
+  struct alignas(64) WorkerBuffer {
+    Neighbourhood nb;
+  };
+  std::vector<WorkerBuffer> buffers_;
 
   unsigned threads_;
   std::atomic<std::uint32_t> next_robot_{0};
   std::atomic<bool> stopping_{false};
-  std::barrier<> start_;
-  std::barrier<> done_;
+  SpinBarrier start_;
+  SpinBarrier done_;
   std::vector<std::thread> workers_;
 };
 
