@@ -4,6 +4,9 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "grf/potential.hpp"
 #include "grf/random.hpp"
@@ -11,11 +14,13 @@
 namespace grf {
 namespace {
 
+#if !defined(__SSE2__)
 // a ? x : y without a branch (the accept decision is a coin flip the predictor cannot learn).
 inline double select(bool a, double x, double y) {
   const std::uint64_t mask = 0 - static_cast<std::uint64_t>(a);
   return std::bit_cast<double>((std::bit_cast<std::uint64_t>(x) & mask) | (std::bit_cast<std::uint64_t>(y) & ~mask));
 }
+#endif
 
 }  // namespace
 
@@ -35,6 +40,37 @@ Vec2 runChain(Vec2 x0, double e0, const double* ux, const double* uy, const doub
   // Metropolis: accept with probability min(1, exp(-(E(u) - E_{k-1}) / T)). With xi a standard
   // exponential draw, P(xi >= dE / T) is exactly that, and downhill moves (dE <= 0 <= xi)
   // always pass: no exp, no branch.
+#if defined(__SSE2__)
+  // The same selects in SSE2 registers: the chain's critical path (E_{k-1} -> compare ->
+  // select) then never leaves the floating-point unit.
+  __m128d cur = _mm_set_pd(cy, cx);
+  __m128d e_cur = _mm_set_sd(e_current);
+  const __m128d t = _mm_set_sd(temperature);
+  auto step = [&](int k) {
+    const __m128d e = _mm_set_sd(energies[k - 1]);
+    const __m128d threshold = _mm_mul_sd(t, _mm_set_sd(exp_draws[k - 1]));
+    const __m128d accept_sd = _mm_cmple_sd(_mm_sub_sd(e, e_cur), threshold);
+    const __m128d accept = _mm_unpacklo_pd(accept_sd, accept_sd);  // both lanes
+    const __m128d u = _mm_set_pd(uy[k - 1], ux[k - 1]);
+    cur = _mm_or_pd(_mm_and_pd(accept, u), _mm_andnot_pd(accept, cur));
+    e_cur = _mm_or_pd(_mm_and_pd(accept_sd, e), _mm_andnot_pd(accept_sd, e_cur));
+  };
+  auto current = [&] {
+    cx = _mm_cvtsd_f64(cur);
+    cy = _mm_cvtsd_f64(_mm_unpackhi_pd(cur, cur));
+  };
+  int k = 1;
+  for (; k < b; ++k) step(k);  // burn-in
+  __m128d sum = _mm_set_pd(sum_y, sum_x);
+  for (; k <= k_max; ++k) {
+    step(k);
+    sum = _mm_add_pd(sum, cur);
+    ++count;
+  }
+  sum_x = _mm_cvtsd_f64(sum);
+  sum_y = _mm_cvtsd_f64(_mm_unpackhi_pd(sum, sum));
+  current();
+#else
   auto step = [&](int k) {
     const double e = energies[k - 1];
     const bool accept = e - e_current <= temperature * exp_draws[k - 1];
@@ -50,6 +86,7 @@ Vec2 runChain(Vec2 x0, double e0, const double* ux, const double* uy, const doub
     sum_y += cy;
     ++count;
   }
+#endif
   if (output == SamplerOutput::Sample) return {cx, cy};
   return {sum_x / count, sum_y / count};
 }
