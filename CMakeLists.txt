@@ -48,6 +48,7 @@ add_subdirectory(common)
 add_subdirectory(agent)
 add_subdirectory(world)
 add_subdirectory(monitor)
+add_subdirectory(deploy/launcher)
 add_subdirectory(experiments)
 
 if(GRF_BUILD_TESTS)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The main job: install what is missing, build, and run the default scenario.
-# Usage: deploy/run.sh [SCENARIO] [grf-sim options...]   (outputs in runs/default/)
+# The main job: install what is missing, build, and run the default scenario distributed: one
+# grf-world, one grf-monitor and one grf-agent process per robot over Fast DDS (grf-launch).
+# Usage: deploy/run.sh [SCENARIO] [grf-launch options...]   (outputs in runs/<scenario>/)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/deploy/setup.sh"
@@ -8,5 +9,6 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 scenario=${1:-$root/deploy/scenarios/default.yaml}
 shift || true
 out=$root/runs/$(basename "$scenario" .yaml)
-"$root/build/world/grf-sim" "$scenario" --out "$out" "$@"
-echo "Look at: $out/snapshot.svg (final swarm), $out/metrics.csv, $out/summary.json"
+"$root/build/deploy/launcher/grf-launch" "$scenario" --out "$out" "$@"
+echo "Look at: $out/snapshot.svg (the swarm at the end, coloured by group), $out/metrics.csv (clusters,"
+echo "cohesion, velocity error per step), $out/summary.json, and each process's log in $out/logs/."

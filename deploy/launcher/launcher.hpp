@@ -14,7 +14,12 @@
 
 namespace grf::launch {
 
-enum class Role { Monitor, World, Agent };
+// DiscoveryServer: a fast-discovery-server this launch starts for run.transport "discovery"
+// (when ROS_DISCOVERY_SERVER is not set); it is stopped once the run's other processes ended.
+enum class Role { DiscoveryServer, Monitor, World, Agent };
+
+// The default ready_regex: matches what grf-world logs once every expected agent is present.
+extern const char* const kDefaultReadyRegex;
 
 struct LaunchOptions {
   std::string scenario_path;
@@ -27,33 +32,43 @@ struct LaunchOptions {
   bool start_world = true, start_monitor = true, start_agents = true;  // --only
   std::optional<std::pair<std::uint32_t, std::uint32_t>> agent_range;  // --agents FIRST-LAST
   std::string source;                  // grf-agent --source; "" = the scenario's run.source
+  std::string profiles_dir;            // GRF_FASTDDS_PROFILES for the children; "" = inherited
   double discovery_timeout_s = 120;    // the world gives up waiting for agents after this
   double end_grace_s = 10;             // after the world's end, for the others to end by themselves
   double int_grace_s = 3;              // after SIGINT, before SIGTERM
   double term_grace_s = 2;             // after SIGTERM, before SIGKILL
   double timeout_s = 0;                // the whole run; 0 = none
-  std::string ready_regex;             // a line of the world's log saying all agents are there
+  std::string ready_regex = kDefaultReadyRegex;  // a line of the world's log: all agents are there
   std::string shm_dir = "/dev/shm";
 };
 
-// The default ready_regex: matches what grf-world logs once every expected agent is present.
-extern const char* const kDefaultReadyRegex;
-
 struct Binaries {
   std::string world, agent, monitor;
+  std::string discovery_server;  // only for run.transport "discovery" without ROS_DISCOVERY_SERVER
 };
+
+// The UDP port of the Discovery Server a launch starts for `domain`: 11811 (the profile's
+// default) + domain, so runs on different domains do not collide.
+constexpr unsigned discoveryServerPort(std::uint32_t domain) { return 11811 + domain; }
 
 // Finds grf-world, grf-agent and grf-monitor: in `bin_dir` (or its world/, agent/, monitor/
 // subfolders, a build tree) when given; else next to `self_exe`, in the build tree it lies in
 // (BUILD/deploy/launcher/grf-launch), then on PATH. Throws std::runtime_error naming what is
-// missing and where it looked. Only the binaries of `roles` are required.
-Binaries findBinaries(const std::string& bin_dir, const std::string& self_exe, const LaunchOptions& roles);
+// missing and where it looked. Only the binaries of `roles` are required; fast-discovery-server
+// (on PATH) only when `discovery_server`.
+Binaries findBinaries(const std::string& bin_dir, const std::string& self_exe, const LaunchOptions& roles,
+                      bool discovery_server = false);
+
+// True when the launch starts its own Discovery Server: run.transport "discovery", the world is
+// started here, and ROS_DISCOVERY_SERVER is unset or empty in `base_env`.
+bool needsDiscoveryServer(const LaunchOptions& options, const Scenario& scenario, const std::vector<std::string>& base_env);
 
 // "<scenario name>-<UTC yyyymmddThhmmss>-<pid>".
 std::string freshRunId(const Scenario& scenario);
 
-// The processes of the run in start order (monitor, world, agents), each with its arguments,
-// environment (`base_env` plus GRF_RUN_ID) and log file (OUT/logs/<name>.log).
+// The processes of the run in start order ([discovery server,] monitor, world, agents), each with
+// its arguments, environment (`base_env` plus GRF_RUN_ID, plus ROS_DISCOVERY_SERVER when a server
+// is started here) and log file (OUT/logs/<name>.log).
 struct PlannedChild {
   Role role;
   std::uint32_t robot_id = 0;  // agents only

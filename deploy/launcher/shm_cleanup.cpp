@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <optional>
 #include <string_view>
 
 namespace grf::launch {
@@ -92,7 +93,13 @@ std::vector<std::string> ShmCleaner::newFiles() const {
   return out;
 }
 
-std::vector<std::string> ShmCleaner::cleanNew(std::optional<std::uint32_t> domain) const {
+std::vector<std::string> ShmCleaner::cleanNew(const std::vector<std::uint32_t>& domains) const {
+  const auto inDomains = [&](std::uint32_t port) {
+    if (domains.empty()) return true;
+    for (auto d : domains)
+      if (port >= domainFirstPort(d) && port < domainEndPort(d)) return true;
+    return false;
+  };
   const auto present = list();
   const std::set<std::string> present_set(present.begin(), present.end());
   std::map<std::string, Unit> units;  // units with at least one new file
@@ -100,7 +107,7 @@ std::vector<std::string> ShmCleaner::cleanNew(std::optional<std::uint32_t> domai
     if (before_.count(n)) continue;
     auto u = unitOf(n);
     if (!u) continue;
-    if (u->port && domain && (u->number < domainFirstPort(*domain) || u->number >= domainEndPort(*domain))) continue;
+    if (u->port && !inDomains(u->number)) continue;
     units.emplace(u->base, *u);
   }
 

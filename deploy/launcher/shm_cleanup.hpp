@@ -15,7 +15,6 @@
 #pragma once
 
 #include <cstdint>
-#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -34,8 +33,8 @@ class ShmCleaner {
 
   // Removes the run's files whose owners are gone: each unit (segment or port with its lock files
   // and mutex) with at least one file new since snapshot(), none of its lock files held, and for a
-  // port, its number in `domain`'s range when a domain is given. Returns the removed names.
-  std::vector<std::string> cleanNew(std::optional<std::uint32_t> domain) const;
+  // port, its number in the range of one of `domains` (any port when empty). Returns the names.
+  std::vector<std::string> cleanNew(const std::vector<std::uint32_t>& domains) const;
 
   // True for the names Fast DDS uses in /dev/shm.
   static bool isFastDdsName(const std::string& name);

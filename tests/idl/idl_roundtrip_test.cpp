@@ -215,6 +215,12 @@ msg::AgentStatus makeStatus(std::uint32_t id)
     a.rejected_oversize(0x5000000000000005ULL);
     a.rejected_stale_step(0x6000000000000006ULL);
     a.rejected_duplicate(0x7000000000000007ULL);
+    a.rejected_unknown_id(0x8000000000000008ULL);
+    a.commands_published(0x9000000000000009ULL);
+    a.states_published(0xA00000000000000AULL);
+    a.peer_received(0xB00000000000000BULL);
+    a.peer_outside_box(0xC00000000000000CULL);
+    a.peer_in_range(0xD00000000000000DULL);
     return a;
 }
 
@@ -340,6 +346,12 @@ void expectEqual(const msg::AgentStatus& a, const msg::AgentStatus& b)
     EXPECT_EQ(a.rejected_oversize(), b.rejected_oversize());
     EXPECT_EQ(a.rejected_stale_step(), b.rejected_stale_step());
     EXPECT_EQ(a.rejected_duplicate(), b.rejected_duplicate());
+    EXPECT_EQ(a.rejected_unknown_id(), b.rejected_unknown_id());
+    EXPECT_EQ(a.commands_published(), b.commands_published());
+    EXPECT_EQ(a.states_published(), b.states_published());
+    EXPECT_EQ(a.peer_received(), b.peer_received());
+    EXPECT_EQ(a.peer_outside_box(), b.peer_outside_box());
+    EXPECT_EQ(a.peer_in_range(), b.peer_in_range());
 }
 
 // ---- serialization helpers ----------------------------------------------------------------------

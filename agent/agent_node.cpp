@@ -1,0 +1,634 @@
+#include "agent_node.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <spdlog/spdlog.h>
+
+#include "GrfTypesPubSubTypes.h"
+#include "grf/controller.hpp"
+#include "grf/dds/convert.hpp"
+#include "grf/dds/participant.hpp"
+#include "grf/dds/process.hpp"
+#include "grf/dds/pubsub.hpp"
+#include "grf/dds/qos.hpp"
+#include "grf/dds/topics.hpp"
+#include "grf/dds/validate.hpp"
+#include "grf/obstacles.hpp"
+#include "grf/world.hpp"
+
+namespace grf::agent {
+
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+namespace msg = grf_msgs;
+using Clock = std::chrono::steady_clock;
+using dds::Reject;
+
+double secondsBetween(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+const char* stateName(msg::AgentState s) {
+  switch (s) {
+    case msg::Starting: return "starting";
+    case msg::Running: return "running";
+    case msg::Stale: return "stale";
+    case msg::Stopping: return "stopping";
+  }
+  return "?";
+}
+
+struct Box {
+  double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+  bool contains(double x, double y) const { return x > x0 && x < x1 && y > y0 && y < y1; }
+};
+
+// A peer's latest state (peer mode).
+struct Peer {
+  bool known = false;
+  RobotState state;
+  std::uint64_t step = 0;
+};
+
+class AgentNode {
+ public:
+  explicit AgentNode(const AgentOptions& o) : o_(o), id_(o.id) {}
+
+  int run() {
+    // Domain and transport first: from the file, or the defaults with --set on top.
+    const Scenario boot = o_.scenario_file.empty() ? parseScenario("", "--set", o_.overrides)
+                                                   : loadScenario(o_.scenario_file, o_.overrides);
+    participant_ = std::make_unique<dds::Participant>(
+        dds::ParticipantOptions{boot.run.transport, boot.run.domain, "grf-agent-" + std::to_string(id_)});
+    dds::QosSettings boot_qs;
+    world_r_ = std::make_unique<dds::Reader<msg::WorldInfoPubSubType>>(
+        *participant_, dds::topics::kWorld, dds::readerQos(dds::TopicKind::World, boot_qs), &notifier_);
+
+    if (o_.scenario_file.empty()) {
+      if (!waitForWorld()) return finish(0);
+      scenario_ = dds::scenarioFromWorldInfo(*world_info_, o_.overrides);
+      world_obstacles_ = dds::obstaclesFromWorldInfo(*world_info_);
+    } else {
+      scenario_ = boot;
+      world_obstacles_ = scenario_.worldObstacles();
+    }
+    if (id_ >= scenario_.robotCount()) {
+      spdlog::error("--id {} is not a robot of scenario '{}' ({} robots: ids 0..{})", id_, scenario_.name,
+                    scenario_.robotCount(), scenario_.robotCount() - 1);
+      return finish(2);
+    }
+    shape_ = dds::SwarmShape::of(scenario_);
+    group_ = shape_.group_of[id_];
+    source_ = o_.source.value_or(scenario_.run.source);
+    realtime_ = scenario_.run.mode == RunMode::RealTime;
+    controller_ = makeController(scenario_);
+    stale_after_s_ = realtime_ ? scenario_.run.command_deadline_s : scenario_.run.command_timeout_s;
+    createEndpoints();
+    spdlog::info("robot {} (group {}) of '{}': {} robots, {}, neighbours from {}", id_, group_, scenario_.name,
+                 scenario_.robotCount(), realtime_ ? "real-time" : "lock-step",
+                 source_ == NeighbourSource::Sensing ? "sensing" : "peers");
+    loop();
+    return finish(exit_code_);
+  }
+
+ private:
+  // ---- setup ------------------------------------------------------------------------------------
+
+  bool waitForWorld() {
+    auto next_log = Clock::now() + std::chrono::seconds(5);
+    while (!dds::stopRequested()) {
+      const auto seen = notifier_.generation();
+      if (takeWorldInfo()) return true;
+      if (Clock::now() >= next_log) {
+        spdlog::info("waiting for a world on domain {} (grf/world)", participant_->options().domain);
+        next_log = Clock::now() + std::chrono::seconds(5);
+      }
+      notifier_.wait(seen, std::chrono::milliseconds(100));
+    }
+    return false;
+  }
+
+  // Takes WorldInfo samples; returns true when a (new) valid one arrived.
+  bool takeWorldInfo() {
+    bool got = false;
+    fdds::SampleInfo info;
+    if (!world_in_) world_in_ = std::make_unique<msg::WorldInfo>();
+    while (world_r_->take(*world_in_, info)) {
+      if (!info.valid_data) continue;
+      Reject r = dds::checkWorldInfo(*world_in_);
+      std::string detail = "run " + world_in_->run_id().to_string();
+      if (r == Reject::None) {
+        try {
+          Scenario s = dds::scenarioFromWorldInfo(*world_in_, o_.overrides);
+          if (s.robotCount() != world_in_->robot_count() || s.groupCount() != world_in_->group_count()) {
+            r = Reject::Invalid;
+            detail += ": robot or group count disagrees with its scenario";
+          }
+        } catch (const std::exception& e) {
+          r = Reject::Invalid;
+          detail += std::string(": ") + e.what();
+        }
+      }
+      if (!world_guard_.accept(r, detail)) continue;
+      if (world_info_ && world_info_->run_id() != world_in_->run_id()) {
+        spdlog::info("a new run ({}) replaced run {}: this agent's run is over", world_in_->run_id().to_string(),
+                     world_info_->run_id().to_string());
+        run_over_ = true;
+      }
+      if (!world_info_) {
+        spdlog::info("world found: run {}", world_in_->run_id().to_string());
+        if (!o_.scenario_file.empty() && world_in_->robot_count() != scenario_.robotCount()) {
+          spdlog::warn("the world's run has {} robots, --scenario {} has {}", world_in_->robot_count(),
+                       o_.scenario_file, scenario_.robotCount());
+        }
+      }
+      world_info_ = std::move(world_in_);
+      world_in_ = std::make_unique<msg::WorldInfo>();
+      got = true;
+    }
+    return got;
+  }
+
+  void createEndpoints() {
+    auto& p = *participant_;
+    dds::QosSettings qs;
+    qs.robots = scenario_.robotCount();
+    qs.realtime = realtime_;
+    qs.command_deadline_s = scenario_.run.command_deadline_s;
+    qs.status_lease_s = o_.status_lease_s;
+    qs.state_reliable = o_.state_reliable;
+    status_w_ = std::make_unique<dds::Writer<msg::AgentStatusPubSubType>>(
+        p, dds::topics::kStatus, dds::writerQos(dds::TopicKind::Status, qs), &notifier_);
+    cmd_w_ = std::make_unique<dds::Writer<msg::VelocityCommandPubSubType>>(
+        p, dds::topics::kCmd, dds::writerQos(dds::TopicKind::Cmd, qs), &notifier_);
+    const std::string me = std::to_string(id_);
+    if (source_ == NeighbourSource::Sensing) {
+      // Only this robot's samples: a content filter on the key (evaluated at the world's writer).
+      auto* cft = p.filteredTopic(p.topic<msg::SensingPubSubType>(dds::topics::kSensing), "grf/sensing/robot" + me,
+                                  "robot_id = %0", {me});
+      sensing_r_ = std::make_unique<dds::Reader<msg::SensingPubSubType>>(
+          p, cft, dds::readerQos(dds::TopicKind::Sensing, qs), &notifier_, [this] { onInput(); });
+    } else {
+      auto* pose_cft = p.filteredTopic(p.topic<msg::RobotStatePubSubType>(dds::topics::kPose), "grf/pose/robot" + me,
+                                       "id = %0", {me});
+      pose_r_ = std::make_unique<dds::Reader<msg::RobotStatePubSubType>>(
+          p, pose_cft, dds::readerQos(dds::TopicKind::Pose, qs), &notifier_, [this] { onInput(); });
+      state_w_ = std::make_unique<dds::Writer<msg::RobotStatePubSubType>>(
+          p, dds::topics::kState, dds::writerQos(dds::TopicKind::State, qs), &notifier_);
+      // The range-limited neighbourhood, filtered by the middleware: a box of half side
+      // lambda + margin around the pose (first guess: the scenario's initial pose).
+      half_ = scenario_.model.sensing_range + o_.box_margin;
+      const RobotState guess = initialState(scenario_).robots[id_];
+      box_ = boxAround(guess.position);
+      state_cft_ = p.filteredTopic(p.topic<msg::RobotStatePubSubType>(dds::topics::kState), "grf/state/near" + me,
+                                   "x > %0 AND x < %1 AND y > %2 AND y < %3", boxParameters(box_));
+      state_r_ = std::make_unique<dds::Reader<msg::RobotStatePubSubType>>(
+          p, state_cft_, dds::readerQos(dds::TopicKind::State, qs), &notifier_, [this] { onInput(); });
+      previous_box_ = box_;
+      peers_.resize(scenario_.robotCount());
+      // Same reach as the world's SensingModel: r_obs plus the farthest a candidate moves in one
+      // step (box limit: sqrt 2 vmax dt).
+      obstacle_reach_ = scenario_.model.obstacle_range + std::sqrt(2.0) * scenario_.model.max_speed * scenario_.model.dt + 1e-6;
+    }
+    nb_.self_id = id_;
+    nb_.self_group = group_;
+  }
+
+  Box boxAround(Vec2 c) const { return {c.x - half_, c.x + half_, c.y - half_, c.y + half_}; }
+
+  static std::vector<std::string> boxParameters(const Box& b) {
+    return {fmt::format("{:.6f}", b.x0), fmt::format("{:.6f}", b.x1), fmt::format("{:.6f}", b.y0),
+            fmt::format("{:.6f}", b.y1)};
+  }
+
+  // ---- the loop ---------------------------------------------------------------------------------
+
+  // Runs in the DDS thread that received an input sample: the answer is computed and published
+  // right there (no hand-over to the main thread). Before the endpoints are complete the main
+  // loop picks inputs up instead.
+  void onInput() {
+    if (!ready_.load()) return;  // taken with the next sample (nothing is sent to us before we are Running)
+    // Our own grf/state sample is delivered to our own state reader synchronously, inside our
+    // write, in this very thread (intra-process delivery), while mu_ is held: the sample is
+    // taken by the caller's loop, so there is nothing to do here (and locking would deadlock).
+    if (t_in_inputs) return;
+    std::lock_guard<std::mutex> lock(mu_);
+    t_in_inputs = true;
+    processInputs();
+    t_in_inputs = false;
+  }
+  static thread_local bool t_in_inputs;
+
+  void processInputs() {
+    if (source_ == NeighbourSource::Sensing) {
+      takeSensing();
+    } else {
+      takePeerInputs();
+      answerPeerStep();
+    }
+  }
+
+  bool endpointsMatched() const {
+    if (cmd_w_->matched() < 1) return false;
+    if (source_ == NeighbourSource::Sensing) return sensing_r_->matched() >= 1;
+    const int peers = static_cast<int>(scenario_.robotCount()) - 1;
+    // Every peer's state writer and reader (each agent's own writer matches its own reader too).
+    return pose_r_->matched() >= 1 && state_r_->matched() >= peers && state_w_->matched() >= peers;
+  }
+
+  void loop() {
+    auto next_status = Clock::now();
+    ready_.store(true);
+    while (!dds::stopRequested() && !run_over_) {
+      const auto seen = notifier_.generation();
+      std::unique_lock<std::mutex> lock(mu_);
+      takeWorldInfo();
+      if (world_r_->everMatched() > 0 && world_r_->matched() == 0) {
+        spdlog::info("the world left (grf/world unmatched): the run is over");
+        break;
+      }
+      if (run_over_) break;
+      if (state_ == msg::Starting && endpointsMatched()) {
+        setState(msg::Running);
+        next_status = Clock::now();
+      }
+      // Inputs are taken in their callbacks only: Fast DDS runs a callback holding its reader's
+      // lock, and the callback then takes mu_, so taking those readers here with mu_ held would
+      // deadlock. What the main loop does for inputs is the end of a peer-mode wait.
+      if (source_ == NeighbourSource::Peer) answerPeerStep();
+      const auto now = Clock::now();
+      checkStale(now);
+      if (now >= next_status || status_dirty_) {
+        publishStatus();
+        next_status = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o_.status_period_s));
+      }
+      auto wait = std::chrono::duration_cast<Clock::duration>(next_status - Clock::now());
+      if (pending_step_) wait = std::min<Clock::duration>(wait, std::chrono::milliseconds(1));
+      lock.unlock();
+      if (source_ == NeighbourSource::Peer) applyBox();
+      notifier_.wait(seen, std::clamp<Clock::duration>(wait, Clock::duration::zero(), std::chrono::milliseconds(100)));
+    }
+  }
+
+  void setState(msg::AgentState s) {
+    if (s == state_) return;
+    spdlog::debug("state {} -> {}", stateName(state_), stateName(s));
+    state_ = s;
+    status_dirty_ = true;
+  }
+
+  void checkStale(Clock::time_point now) {
+    if (state_ == msg::Starting || !last_input_) return;
+    const bool stale = secondsBetween(*last_input_, now) > stale_after_s_;
+    if (stale && state_ == msg::Running) {
+      setState(msg::Stale);
+      if (realtime_) {
+        // No fresh input: command a stop rather than let the last velocity run on.
+        publishCommand(last_step_.value_or(0), {0.0, 0.0});
+        spdlog::warn("no input for {} s: commanding zero velocity", stale_after_s_);
+      }
+    } else if (!stale && state_ == msg::Stale) {
+      setState(msg::Running);
+    }
+  }
+
+  void noteInput() {
+    last_input_ = Clock::now();
+    if (state_ == msg::Stale) setState(msg::Running);
+  }
+
+  // ---- sensing mode -----------------------------------------------------------------------------
+
+  void takeSensing() {
+    fdds::SampleInfo info;
+    while (sensing_r_->take(sensing_in_, info)) {
+      if (!info.valid_data) continue;
+      Reject r = dds::checkSensing(sensing_in_, shape_, id_);
+      if (r == Reject::None && last_step_ && sensing_in_.step() == *last_step_) {
+        repeat(sensing_in_.step());  // the world did not get our answer: the same again
+        continue;
+      }
+      if (r == Reject::None && last_step_ && sensing_in_.step() < *last_step_) r = Reject::StaleStep;
+      if (!sensing_guard_.check(r, [&] { return "step " + std::to_string(sensing_in_.step()); })) continue;
+      noteInput();
+      dds::fromMsg(sensing_in_, group_, nb_);
+      last_step_ = nb_.step;
+      answer();
+    }
+  }
+
+  // Runs the controller on nb_ and publishes the command for nb_.step.
+  void answer() {
+    if (spdlog::should_log(spdlog::level::trace)) {
+      std::string ids;
+      for (const auto& n : nb_.neighbours) ids += fmt::format(" {}({:.17g},{:.17g})", n.id, n.rel_position.x, n.rel_position.y);
+      spdlog::trace("step {} own v ({:.17g},{:.17g}) neighbours:{} obstacles {} segments {} circles", nb_.step,
+                    nb_.own_velocity.x, nb_.own_velocity.y, ids, nb_.obstacles.segments.size(), nb_.obstacles.circles.size());
+    }
+    const auto t0 = Clock::now();
+    const Vec2 v = controller_->nextVelocity(nb_);
+    const double us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+    sampler_total_us_ += us;
+    sampler_max_us_ = std::max(sampler_max_us_, us);
+    ++sampler_calls_;
+    publishCommand(nb_.step, v);
+  }
+
+  // A repeated input of a step already answered: the world lost the command (or the input
+  // was duplicated); send the same command again, without recomputing it.
+  void repeat(std::uint64_t step) {
+    ++repeats_;
+    if (commands_published_ > 0 && cmd_out_.step() == step) cmd_w_->write(cmd_out_);
+  }
+
+  void publishCommand(std::uint64_t step, Vec2 v) {
+    cmd_out_.robot_id(id_);
+    cmd_out_.step(step);
+    cmd_out_.vx(v.x);
+    cmd_out_.vy(v.y);
+    if (cmd_w_->write(cmd_out_)) {
+      ++commands_published_;
+    } else {
+      spdlog::warn("grf/cmd: write of step {} failed", step);
+    }
+  }
+
+  // ---- peer mode --------------------------------------------------------------------------------
+
+  void takePeerInputs() {
+    fdds::SampleInfo info;
+    while (pose_r_->take(pose_in_, info)) {
+      if (!info.valid_data) continue;
+      Reject r = dds::checkRobotState(pose_in_, shape_);
+      if (r == Reject::None && pose_in_.id() != id_) r = Reject::UnknownId;
+      if (r == Reject::None && last_step_ && pose_in_.step() == *last_step_) {
+        if (state_w_->write(state_out_)) ++states_published_;  // peers may have missed it too
+        repeat(pose_in_.step());
+        continue;
+      }
+      if (r == Reject::None && last_step_ && pose_in_.step() < *last_step_) r = Reject::StaleStep;
+      if (!pose_guard_.check(r, [&] { return "step " + std::to_string(pose_in_.step()); })) continue;
+      noteInput();
+      spdlog::trace("own pose step {} ({:.17g},{:.17g})", pose_in_.step(), pose_in_.x(), pose_in_.y());
+      own_ = dds::fromMsg(pose_in_);
+      last_step_ = pose_in_.step();
+      pending_step_ = true;
+      pending_since_ = Clock::now();
+      // Tell the peers first, so that their answers for this step can use it.
+      dds::toMsg(own_, pose_in_.step(), dds::nowNs(), state_out_);
+      if (state_w_->write(state_out_)) ++states_published_;
+      moveBox();
+    }
+    while (state_r_->take(state_in_, info)) {
+      if (!info.valid_data) continue;
+      if (state_in_.id() == id_) continue;  // our own state comes back through our own box
+      Reject r = dds::checkRobotState(state_in_, shape_);
+      if (r == Reject::None && peers_[state_in_.id()].known && state_in_.step() < peers_[state_in_.id()].step) {
+        r = Reject::StaleStep;
+      }
+      if (!state_guard_.check(r, [&] { return "robot " + std::to_string(state_in_.id()) + " step " + std::to_string(state_in_.step()); })) {
+        continue;
+      }
+      ++peer_received_;
+      if (!box_.contains(state_in_.x(), state_in_.y()) && !previous_box_.contains(state_in_.x(), state_in_.y())) {
+        ++peer_outside_box_;
+      }
+      const double dx = state_in_.x() - own_.position.x, dy = state_in_.y() - own_.position.y;
+      const double lambda = scenario_.model.sensing_range;
+      if (dx * dx + dy * dy <= lambda * lambda) ++peer_in_range_;
+      spdlog::trace("state of {} step {} ({:.17g},{:.17g})", state_in_.id(), state_in_.step(), state_in_.x(), state_in_.y());
+      Peer& peer = peers_[state_in_.id()];
+      peer.known = true;
+      peer.state = dds::fromMsg(state_in_);
+      peer.step = state_in_.step();
+    }
+  }
+
+  void moveBox() {
+    const Vec2 c{0.5 * (box_.x0 + box_.x1), 0.5 * (box_.y0 + box_.y1)};
+    const double drift = std::max(std::fabs(own_.position.x - c.x), std::fabs(own_.position.y - c.y));
+    // The box still holds every robot within lambda while the pose is within `margin` of its
+    // centre; move it at half of that, leaving the rest for the update to reach the writers.
+    if (drift <= 0.5 * o_.box_margin && box_set_from_pose_) return;
+    previous_box_ = box_;
+    box_ = boxAround(own_.position);
+    box_set_from_pose_ = true;
+    box_pending_ = true;  // applied by the main loop: see applyBox()
+    notifier_.notify();
+  }
+
+  // Sets the filter's new box. Not from a DDS callback: set_expression_parameters takes Fast DDS's
+  // discovery lock, and a callback holds its reader's lock, which discovery takes in the other
+  // order (a deadlock, seen here). Not with mu_ held either (callbacks of the state reader wait
+  // for mu_ while holding that reader's lock, which set_expression_parameters needs).
+  void applyBox() {
+    std::vector<std::string> parameters;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (!box_pending_) return;
+      box_pending_ = false;
+      parameters = boxParameters(box_);
+      ++box_updates_;
+    }
+    if (state_cft_->set_expression_parameters(parameters) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      spdlog::warn("grf/state: cannot update the content filter's box");
+    }
+  }
+
+  // A peer whose latest state is more than this many steps behind is ignored (gone, or far).
+  static constexpr std::uint64_t kPeerStaleSteps = 2;
+
+  void answerPeerStep() {
+    if (!pending_step_) return;
+    const std::uint64_t t = *last_step_;
+    const double waited = secondsBetween(pending_since_, Clock::now());
+    const double cap = realtime_ ? std::min(o_.peer_wait_s, 0.25 / scenario_.run.rate_hz) : o_.peer_wait_s;
+    if (waited < cap && first_peer_step_) return;  // nothing known yet: give every peer the whole wait
+    if (waited < cap) {
+      // Wait for this step's state of every peer that can be within lambda now: one last seen
+      // within lambda plus what both robots can have moved since (sqrt 2 vmax dt a step each).
+      // Peers farther away (or that left the box, whose states no longer reach us) do not matter.
+      const double per_step = 2.0 * std::sqrt(2.0) * scenario_.model.max_speed * scenario_.model.dt;
+      for (std::uint32_t j = 0; j < peers_.size(); ++j) {
+        const Peer& peer = peers_[j];
+        if (j == id_ || !peer.known || peer.step >= t || peer.step + kPeerStaleSteps < t) continue;
+        const double reach = scenario_.model.sensing_range + per_step * static_cast<double>(t - peer.step) + 1e-9;
+        const Vec2 d = peer.state.position - own_.position;
+        if (d.x * d.x + d.y * d.y <= reach * reach) return;
+      }
+    }
+    pending_step_ = false;
+    first_peer_step_ = false;
+    buildNeighbourhood(t);
+    answer();
+  }
+
+  // The Neighbourhood as the world's SensingModel builds it (noise-free): neighbours within
+  // lambda, by increasing id, relative to this robot; the obstacles near it.
+  void buildNeighbourhood(std::uint64_t t) {
+    nb_.step = t;
+    nb_.own_velocity = own_.velocity;
+    nb_.neighbours.clear();
+    const double range2 = scenario_.model.sensing_range * scenario_.model.sensing_range;
+    for (std::uint32_t j = 0; j < peers_.size(); ++j) {
+      const Peer& peer = peers_[j];
+      if (j == id_ || !peer.known || peer.step + kPeerStaleSteps < t) continue;
+      const Vec2 r = peer.state.position - own_.position;
+      if (r.x * r.x + r.y * r.y > range2) continue;
+      nb_.neighbours.push_back({j, peer.state.group, r, peer.state.velocity - own_.velocity});
+    }
+    senseObstacles(world_obstacles_, own_.position, obstacle_reach_, nb_.obstacles);
+  }
+
+  // ---- status -----------------------------------------------------------------------------------
+
+  dds::RejectCounters inputCounters() const {
+    dds::RejectCounters c = sensing_guard_.counters();
+    c += pose_guard_.counters();
+    c += state_guard_.counters();
+    c += world_guard_.counters();
+    return c;
+  }
+
+  void publishStatus() {
+    if (!status_w_) return;
+    const dds::RejectCounters c = inputCounters();
+    status_out_.id(id_);
+    status_out_.group(group_);
+    status_out_.state(state_);
+    status_out_.last_step(last_step_.value_or(0));
+    status_out_.sampler_mean_us(sampler_calls_ ? sampler_total_us_ / static_cast<double>(sampler_calls_) : 0.0);
+    status_out_.sampler_max_us(sampler_max_us_);
+    status_out_.samples_received(c.received);
+    status_out_.samples_rejected(c.rejected);
+    status_out_.rejected_nan(c.non_finite + c.invalid);
+    status_out_.rejected_unknown_group(c.unknown_group);
+    status_out_.rejected_oversize(c.oversize);
+    status_out_.rejected_stale_step(c.stale_step);
+    status_out_.rejected_duplicate(c.duplicate);
+    status_out_.rejected_unknown_id(c.unknown_id);
+    status_out_.commands_published(commands_published_);
+    status_out_.states_published(states_published_);
+    status_out_.peer_received(peer_received_);
+    status_out_.peer_outside_box(peer_outside_box_);
+    status_out_.peer_in_range(peer_in_range_);
+    status_w_->write(status_out_);
+    status_dirty_ = false;
+  }
+
+  int finish(int code) {
+    // Inputs first, without the lock (their callbacks take it): nothing runs behind our back after.
+    ready_.store(false);
+    sensing_r_.reset();
+    state_r_.reset();
+    pose_r_.reset();
+    if (status_w_) {
+      setState(msg::Stopping);
+      if (realtime_ && cmd_w_ && last_step_) publishCommand(*last_step_, {0.0, 0.0});
+      publishStatus();
+      status_w_->waitForAcknowledgments(0.2);
+    }
+    const dds::RejectCounters c = inputCounters();
+    // One summary line, in a fixed format tests and tools can read.
+    spdlog::info(
+        "summary: id {} last_step {} commands {} sampler_mean_us {:.1f} sampler_max_us {:.1f} received {} rejected {} "
+        "non_finite {} unknown_id {} unknown_group {} oversize {} stale_step {} duplicate {} invalid {} "
+        "states_published {} peer_received {} peer_outside_box {} peer_in_range {} box_updates {} repeats {}",
+        id_, last_step_ ? std::to_string(*last_step_) : std::string("none"), commands_published_,
+        sampler_calls_ ? sampler_total_us_ / static_cast<double>(sampler_calls_) : 0.0, sampler_max_us_, c.received,
+        c.rejected, c.non_finite, c.unknown_id, c.unknown_group, c.oversize, c.stale_step, c.duplicate, c.invalid,
+        states_published_, peer_received_, peer_outside_box_, peer_in_range_, box_updates_, repeats_);
+    // Endpoints before the participant (a filtered topic's readers before the filter).
+    state_w_.reset();
+    // A whole swarm leaves at once when the run ends; each leaving participant locks the
+    // shared-memory port of every other one to say so. On a loaded machine that contention
+    // outlasted Fast DDS's 2 s interprocess lock timeout (an uncaught boost interprocess_exception
+    // in one of 51 agents, measured): spread the departures over ~0.3 s.
+    if (scenario_.robotCount() > 16) std::this_thread::sleep_for(std::chrono::milliseconds(15 * (id_ % 20)));
+    cmd_w_.reset();
+    status_w_.reset();
+    world_r_.reset();
+    participant_.reset();
+    return code;
+  }
+
+  AgentOptions o_;
+  std::uint32_t id_;
+  Scenario scenario_;
+  ObstacleSet world_obstacles_;
+  dds::SwarmShape shape_;
+  std::uint32_t group_ = 0;
+  NeighbourSource source_ = NeighbourSource::Sensing;
+  bool realtime_ = false;
+  double stale_after_s_ = 1.0;
+  std::unique_ptr<VelocityController> controller_;
+  int exit_code_ = 0;
+  bool run_over_ = false;
+
+  dds::Notifier notifier_;
+  std::mutex mu_;                    // everything below, between the main loop and input callbacks
+  std::atomic<bool> ready_{false};   // the input callbacks may run
+  std::unique_ptr<dds::Participant> participant_;
+  std::unique_ptr<dds::Reader<msg::WorldInfoPubSubType>> world_r_;
+  std::unique_ptr<msg::WorldInfo> world_info_, world_in_;
+  std::unique_ptr<dds::Writer<msg::AgentStatusPubSubType>> status_w_;
+  std::unique_ptr<dds::Writer<msg::VelocityCommandPubSubType>> cmd_w_;
+  std::unique_ptr<dds::Reader<msg::SensingPubSubType>> sensing_r_;
+  std::unique_ptr<dds::Reader<msg::RobotStatePubSubType>> pose_r_;
+  std::unique_ptr<dds::Writer<msg::RobotStatePubSubType>> state_w_;
+  std::unique_ptr<dds::Reader<msg::RobotStatePubSubType>> state_r_;
+  fdds::ContentFilteredTopic* state_cft_ = nullptr;
+
+  msg::AgentState state_ = msg::Starting;
+  bool status_dirty_ = true;
+  std::optional<Clock::time_point> last_input_;
+  std::optional<std::uint64_t> last_step_;
+
+  // Peer mode.
+  double half_ = 0.0;
+  double obstacle_reach_ = 0.0;
+  Box box_, previous_box_;
+  bool box_set_from_pose_ = false;
+  bool box_pending_ = false;
+  RobotState own_;
+  std::vector<Peer> peers_;
+  bool pending_step_ = false;
+  bool first_peer_step_ = true;
+  Clock::time_point pending_since_{};
+
+  // Counters.
+  dds::InputGuard world_guard_{std::string(dds::topics::kWorld)};
+  dds::InputGuard sensing_guard_{std::string(dds::topics::kSensing)};
+  dds::InputGuard pose_guard_{std::string(dds::topics::kPose)};
+  dds::InputGuard state_guard_{std::string(dds::topics::kState)};
+  std::uint64_t commands_published_ = 0, states_published_ = 0;
+  std::uint64_t peer_received_ = 0, peer_outside_box_ = 0, peer_in_range_ = 0, box_updates_ = 0, repeats_ = 0;
+  double sampler_total_us_ = 0.0, sampler_max_us_ = 0.0;
+  std::uint64_t sampler_calls_ = 0;
+
+  // Reused buffers.
+  Neighbourhood nb_;
+  msg::Sensing sensing_in_;
+  msg::RobotState pose_in_, state_in_, state_out_;
+  msg::VelocityCommand cmd_out_;
+  msg::AgentStatus status_out_;
+};
+
+thread_local bool AgentNode::t_in_inputs = false;
+
+}  // namespace
+
+int runAgent(const AgentOptions& options) {
+  AgentNode node(options);
+  return node.run();
+}
+
+}  // namespace grf::agent

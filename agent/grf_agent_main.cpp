@@ -1,0 +1,42 @@
+// grf-agent: one robot's controller process (architecture.md). Command line parsed here; the
+// agent itself is grf::agent::runAgent (agent_node.cpp).
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include <spdlog/spdlog.h>
+
+#include "agent_node.hpp"
+#include "grf/dds/process.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"grf-agent: the GRF controller of one robot over DDS"};
+  grf::agent::AgentOptions o;
+  std::string source, log_level;
+  app.add_option("--id", o.id, "Robot id (0 .. robots-1)")->required();
+  app.add_option("--scenario", o.scenario_file, "Scenario YAML file (default: the one the world publishes on grf/world)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--source", source, "Where neighbours come from (default: the scenario's run.source)")
+      ->check(CLI::IsMember({"sensing", "peer"}));
+  app.add_option("--set", o.overrides, "Override one scenario key: --set run.domain=7");
+  app.add_option("--status-lease-s", o.status_lease_s, "Liveliness lease offered on grf/status")->check(CLI::PositiveNumber);
+  app.add_option("--status-period-s", o.status_period_s, "AgentStatus period")->check(CLI::PositiveNumber);
+  app.add_flag("--state-reliable", o.state_reliable, "Peer mode: publish grf/state reliably (default best-effort)");
+  app.add_option("--box-margin", o.box_margin, "Peer mode: filter box half side is lambda + this (m)")->check(CLI::PositiveNumber);
+  app.add_option("--peer-wait-s", o.peer_wait_s, "Peer mode: longest wait for the step's peer states")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--log-level", log_level, "trace|debug|info|warn|error|off (default $GRF_LOG_LEVEL or info)");
+  CLI11_PARSE(app, argc, argv);
+
+  grf::dds::setupLogging("grf-agent " + std::to_string(o.id), log_level);
+  grf::dds::installStopSignals();
+  if (source == "sensing") o.source = grf::NeighbourSource::Sensing;
+  if (source == "peer") o.source = grf::NeighbourSource::Peer;
+  try {
+    return grf::agent::runAgent(o);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+}

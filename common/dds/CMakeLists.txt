@@ -1,0 +1,17 @@
+# grf_dds: the DDS layer (participants from the XML profiles of deploy/fastdds/, topic QoS,
+# typed publish/subscribe helpers, IDL <-> core conversions, validation of received samples).
+# The core (grf_core) has no DDS in it; this library is what the processes add on top.
+add_library(grf_dds STATIC
+  src/content_filter.cpp
+  src/convert.cpp
+  src/participant.cpp
+  src/process.cpp
+  src/pubsub.cpp
+  src/qos.cpp
+  src/validate.cpp)
+target_include_directories(grf_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(grf_dds
+  PUBLIC grf_core grf_idl spdlog::spdlog fmt::fmt
+  PRIVATE grf_build_flags)
+# Where the profiles are when GRF_FASTDDS_PROFILES is not set: the source tree's deploy/fastdds.
+target_compile_definitions(grf_dds PRIVATE GRF_FASTDDS_PROFILES_DIR="${PROJECT_SOURCE_DIR}/deploy/fastdds")

@@ -1,0 +1,91 @@
+#pragma once
+// A DomainParticipant created from one of the XML profiles of deploy/fastdds/, with its one
+// publisher and one subscriber, and the topics it uses.
+//
+// The profile file is `<transport>.xml` (run.transport: shm | udp | discovery | secure) and
+// defines the participant profile `grf_<transport>`. The profile directory is $GRF_FASTDDS_PROFILES
+// when set, else the deploy/fastdds directory of the source tree this was built from.
+// The file is loaded with DomainParticipantFactory::load_XML_profiles_file and the QoS read
+// from the profile by name before the participant is created (a default-profile file given by
+// FASTRTPS_DEFAULT_PROFILES_FILE would be silently ignored otherwise, shared/notes/fastdds-2.9.md).
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace grf::dds {
+
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The directory of the XML profiles ($GRF_FASTDDS_PROFILES, else the compiled-in path).
+/// Throws DdsError naming both when it does not exist.
+std::filesystem::path profileDirectory();
+
+/// The XML file of a transport profile; throws DdsError when it is missing.
+std::filesystem::path profileFile(const std::string& transport);
+
+/// Must run before any participant exists: registers the generated TypeObjects (needed by
+/// ContentFilteredTopic). Called by the Participant constructor; idempotent and thread-safe.
+void registerTypes();
+
+struct ParticipantOptions {
+  std::string transport = "shm";  ///< profile: shm | udp | discovery | secure
+  std::uint32_t domain = 0;
+  std::string name = "grf";       ///< participant name, as discovery tools show it
+};
+
+/// The Discovery Server list of $ROS_DISCOVERY_SERVER ("host:port;host:port", position = id),
+/// applied to a CLIENT participant's QoS. Returns false (QoS untouched) when the variable is
+/// unset or empty; throws DdsError when it cannot be parsed.
+bool applyDiscoveryServerEnv(eprosima::fastdds::dds::DomainParticipantQos& qos, const char* value);
+
+class Participant {
+ public:
+  explicit Participant(const ParticipantOptions& options);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
+  eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
+  const ParticipantOptions& options() const { return options_; }
+
+  /// The topic `name` of type T (its PubSubType registered on first use); one per name.
+  template <class PubSubType>
+  eprosima::fastdds::dds::Topic* topic(const char* name) {
+    eprosima::fastdds::dds::TypeSupport type(new PubSubType());
+    return topic(name, type);
+  }
+
+  /// A content-filtered view of `topic` (DDS-SQL expression with %0.. parameters).
+  eprosima::fastdds::dds::ContentFilteredTopic* filteredTopic(eprosima::fastdds::dds::Topic* topic,
+                                                              const std::string& name,
+                                                              const std::string& expression,
+                                                              const std::vector<std::string>& parameters);
+
+ private:
+  eprosima::fastdds::dds::Topic* topic(const char* name, eprosima::fastdds::dds::TypeSupport& type);
+
+  ParticipantOptions options_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+};
+
+}  // namespace grf::dds

@@ -1,0 +1,183 @@
+#include "grf/dds/convert.hpp"
+
+#include <chrono>
+#include <string>
+
+#include "grf/dds/participant.hpp"
+
+namespace grf::dds {
+
+void toMsg(const Segment& in, grf_msgs::Segment& out) {
+  out.ax(in.a.x);
+  out.ay(in.a.y);
+  out.bx(in.b.x);
+  out.by(in.b.y);
+  out.line(in.line);
+}
+
+Segment fromMsg(const grf_msgs::Segment& in) { return {{in.ax(), in.ay()}, {in.bx(), in.by()}, in.line()}; }
+
+void toMsg(const Circle& in, grf_msgs::Circle& out) {
+  out.cx(in.centre.x);
+  out.cy(in.centre.y);
+  out.radius(in.radius);
+}
+
+Circle fromMsg(const grf_msgs::Circle& in) { return {{in.cx(), in.cy()}, in.radius()}; }
+
+namespace {
+
+void checkBound(std::size_t size, std::size_t bound, const char* what, const char* constant) {
+  if (size > bound) {
+    throw DdsError(std::string(what) + ": " + std::to_string(size) + " elements, more than " + constant + " = " +
+                   std::to_string(bound) + " of idl/GrfTypes.idl (raise it there)");
+  }
+}
+
+template <class Core, class Msg>
+void copySeq(const std::vector<Core>& in, std::vector<Msg>& out) {
+  out.resize(in.size());
+  for (std::size_t i = 0; i < in.size(); ++i) toMsg(in[i], out[i]);
+}
+
+template <class Msg, class Core>
+void copySeqBack(const std::vector<Msg>& in, std::vector<Core>& out) {
+  out.resize(in.size());
+  for (std::size_t i = 0; i < in.size(); ++i) out[i] = fromMsg(in[i]);
+}
+
+}  // namespace
+
+void toMsg(const Neighbourhood& in, grf_msgs::Sensing& out) {
+  checkBound(in.neighbours.size(), grf_msgs::MAX_NEIGHBOURS, "sensed neighbours", "MAX_NEIGHBOURS");
+  checkBound(in.obstacles.segments.size(), grf_msgs::MAX_SENSED_SEGMENTS, "sensed wall segments", "MAX_SENSED_SEGMENTS");
+  checkBound(in.obstacles.circles.size(), grf_msgs::MAX_SENSED_CIRCLES, "sensed circles", "MAX_SENSED_CIRCLES");
+  out.robot_id(in.self_id);
+  out.step(in.step);
+  out.vx(in.own_velocity.x);
+  out.vy(in.own_velocity.y);
+  auto& ns = out.neighbours();
+  ns.resize(in.neighbours.size());
+  for (std::size_t k = 0; k < in.neighbours.size(); ++k) {
+    const Neighbour& n = in.neighbours[k];
+    grf_msgs::Neighbour& m = ns[k];
+    m.id(n.id);
+    m.group(n.group);
+    m.rx(n.rel_position.x);
+    m.ry(n.rel_position.y);
+    m.rvx(n.rel_velocity.x);
+    m.rvy(n.rel_velocity.y);
+  }
+  copySeq(in.obstacles.segments, out.segments());
+  copySeq(in.obstacles.circles, out.circles());
+}
+
+void fromMsg(const grf_msgs::Sensing& in, std::uint32_t self_group, Neighbourhood& out) {
+  out.self_id = in.robot_id();
+  out.self_group = self_group;
+  out.step = in.step();
+  out.own_velocity = {in.vx(), in.vy()};
+  const auto& ns = in.neighbours();
+  out.neighbours.resize(ns.size());
+  for (std::size_t k = 0; k < ns.size(); ++k) {
+    const grf_msgs::Neighbour& m = ns[k];
+    out.neighbours[k] = {m.id(), m.group(), {m.rx(), m.ry()}, {m.rvx(), m.rvy()}};
+  }
+  copySeqBack(in.segments(), out.obstacles.segments);
+  copySeqBack(in.circles(), out.obstacles.circles);
+}
+
+void toMsg(const RobotState& in, std::uint64_t step, std::int64_t stamp_ns, grf_msgs::RobotState& out) {
+  out.id(in.id);
+  out.group(in.group);
+  out.x(in.position.x);
+  out.y(in.position.y);
+  out.vx(in.velocity.x);
+  out.vy(in.velocity.y);
+  out.step(step);
+  out.stamp_ns(stamp_ns);
+}
+
+RobotState fromMsg(const grf_msgs::RobotState& in) {
+  return {in.id(), in.group(), {in.x(), in.y()}, {in.vx(), in.vy()}};
+}
+
+void toMsgs(const SwarmState& in, std::int64_t stamp_ns, std::vector<grf_msgs::RobotState>& out) {
+  out.resize(in.robots.size());
+  for (std::size_t i = 0; i < in.robots.size(); ++i) toMsg(in.robots[i], in.step, stamp_ns, out[i]);
+}
+
+void fromMsgs(const std::vector<grf_msgs::RobotState>& samples, std::uint64_t step, SwarmState& out) {
+  out.step = step;
+  out.robots.resize(samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) out.robots[i] = fromMsg(samples[i]);
+}
+
+void toMsg(const SwarmMetrics& in, grf_msgs::SwarmMetrics& out) {
+  checkBound(in.group_clusters.size(), grf_msgs::MAX_GROUPS, "per-group metrics", "MAX_GROUPS");
+  out.step(in.step);
+  out.clusters(static_cast<std::uint32_t>(in.clusters));
+  out.cohesion(in.cohesion);
+  out.velocity_error(in.velocity_error);
+  out.collisions(static_cast<std::uint64_t>(in.collisions));
+  out.group_clusters().resize(in.group_clusters.size());
+  for (std::size_t g = 0; g < in.group_clusters.size(); ++g) {
+    out.group_clusters()[g] = static_cast<std::uint32_t>(in.group_clusters[g]);
+  }
+  out.group_cohesion() = in.group_cohesion;
+  out.group_velocity_error() = in.group_velocity_error;
+}
+
+void fromMsg(const grf_msgs::SwarmMetrics& in, SwarmMetrics& out) {
+  out.step = in.step();
+  out.clusters = static_cast<int>(in.clusters());
+  out.cohesion = in.cohesion();
+  out.velocity_error = in.velocity_error();
+  out.collisions = static_cast<int>(in.collisions());
+  out.group_clusters.resize(in.group_clusters().size());
+  for (std::size_t g = 0; g < in.group_clusters().size(); ++g) {
+    out.group_clusters[g] = static_cast<int>(in.group_clusters()[g]);
+  }
+  out.group_cohesion = in.group_cohesion();
+  out.group_velocity_error = in.group_velocity_error();
+}
+
+std::unique_ptr<grf_msgs::WorldInfo> makeWorldInfo(const Scenario& s, const std::string& run_id) {
+  auto info = std::make_unique<grf_msgs::WorldInfo>();  // ~66 KB: not on the stack
+  const ObstacleSet world = s.worldObstacles();
+  checkBound(world.segments.size(), grf_msgs::MAX_ARENA_SEGMENTS, "arena segments", "MAX_ARENA_SEGMENTS");
+  checkBound(world.circles.size(), grf_msgs::MAX_ARENA_CIRCLES, "arena circles", "MAX_ARENA_CIRCLES");
+  checkBound(s.groupCount(), grf_msgs::MAX_GROUPS, "groups", "MAX_GROUPS");
+  const std::string yaml = scenarioToYaml(s);
+  checkBound(yaml.size(), grf_msgs::MAX_SCENARIO_YAML, "scenario YAML characters", "MAX_SCENARIO_YAML");
+  checkBound(run_id.size(), grf_msgs::MAX_RUN_ID, "run id characters", "MAX_RUN_ID");
+  info->arena_half_width(s.arena_half_width);
+  copySeq(world.segments, info->segments());
+  copySeq(world.circles, info->circles());
+  info->scenario_yaml(yaml);
+  info->run_id(run_id);
+  info->seed(s.seed);
+  info->mode(s.run.mode == RunMode::RealTime ? grf_msgs::RealTime : grf_msgs::LockStep);
+  info->robot_count(s.robotCount());
+  info->group_count(s.groupCount());
+  return info;
+}
+
+Scenario scenarioFromWorldInfo(const grf_msgs::WorldInfo& info, const std::vector<std::string>& overrides) {
+  return parseScenario(info.scenario_yaml().to_string(), "grf/world (run " + info.run_id().to_string() + ")",
+                       overrides);
+}
+
+ObstacleSet obstaclesFromWorldInfo(const grf_msgs::WorldInfo& info) {
+  ObstacleSet set;
+  copySeqBack(info.segments(), set.segments);
+  copySeqBack(info.circles(), set.circles);
+  return set;
+}
+
+std::int64_t nowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+}  // namespace grf::dds

@@ -1,0 +1,153 @@
+#include "grf/dds/participant.hpp"
+
+#include "GrfTypesTypeObject.h"
+#include "grf/dds/content_filter.hpp"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/rtps/attributes/ServerAttributes.h>
+
+#include <spdlog/spdlog.h>
+
+#include <cstdlib>
+#include <mutex>
+#include <set>
+#include <system_error>
+
+#ifndef GRF_FASTDDS_PROFILES_DIR
+#error "GRF_FASTDDS_PROFILES_DIR must be defined by the build (common/dds/CMakeLists.txt)"
+#endif
+
+namespace grf::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+std::filesystem::path profileDirectory() {
+  const char* env = std::getenv("GRF_FASTDDS_PROFILES");
+  const bool from_env = env != nullptr && *env != '\0';
+  const std::filesystem::path dir = from_env ? std::filesystem::path(env) : std::filesystem::path(GRF_FASTDDS_PROFILES_DIR);
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) {
+    throw DdsError("Fast DDS profile directory '" + dir.string() + "' does not exist (" +
+                   (from_env ? "from GRF_FASTDDS_PROFILES" : "compiled in; set GRF_FASTDDS_PROFILES to the deploy/fastdds directory") +
+                   ")");
+  }
+  return dir;
+}
+
+std::filesystem::path profileFile(const std::string& transport) {
+  const std::filesystem::path file = profileDirectory() / (transport + ".xml");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    throw DdsError("Fast DDS profile '" + file.string() + "' for run.transport '" + transport + "' does not exist");
+  }
+  return file;
+}
+
+void registerTypes() {
+  static std::once_flag once;
+  std::call_once(once, [] { registerGrfTypesTypes(); });
+}
+
+bool applyDiscoveryServerEnv(fdds::DomainParticipantQos& qos, const char* value) {
+  if (value == nullptr || *value == '\0') return false;
+  eprosima::fastdds::rtps::RemoteServerList_t servers;
+  if (!eprosima::fastdds::rtps::load_environment_server_info(value, servers) || servers.empty()) {
+    throw DdsError(std::string("cannot parse ROS_DISCOVERY_SERVER='") + value +
+                   "' (expected host:port entries separated by ';', position = server id)");
+  }
+  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  discovery.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol::CLIENT;
+  discovery.m_DiscoveryServers = servers;
+  return true;
+}
+
+namespace {
+
+// Loads each profile file once per process (a second load of the same names fails).
+void loadProfileFile(const std::filesystem::path& file) {
+  static std::mutex mutex;
+  static std::set<std::string> loaded;
+  std::lock_guard<std::mutex> lock(mutex);
+  const std::string key = std::filesystem::weakly_canonical(file).string();
+  if (loaded.count(key) != 0) return;
+  if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(key) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("cannot load Fast DDS profile file '" + key + "' (see the Fast DDS XML error above)");
+  }
+  loaded.insert(key);
+}
+
+}  // namespace
+
+Participant::Participant(const ParticipantOptions& options) : options_(options) {
+  registerTypes();
+  const std::filesystem::path file = profileFile(options.transport);
+  loadProfileFile(file);
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  const std::string profile = "grf_" + options.transport;
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("profile file '" + file.string() + "' defines no participant profile '" + profile + "'");
+  }
+  qos.name(options.name);
+  if (options.transport == "discovery") {
+    const char* env = std::getenv("ROS_DISCOVERY_SERVER");
+    if (applyDiscoveryServerEnv(qos, env)) {
+      spdlog::debug("discovery servers from ROS_DISCOVERY_SERVER={}", env);
+    }
+  }
+  participant_ = factory->create_participant(options.domain, qos);
+  if (participant_ == nullptr) {
+    throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.domain) + " with profile '" +
+                   profile + "' of " + file.string());
+  }
+  // Every participant evaluates grf-swarm's filters cheaply (content_filter.hpp), as a writer
+  // for its matched readers and as a reader.
+  if (participant_->register_content_filter_factory(kFilterClass, &GrfContentFilterFactory::instance()) !=
+      ReturnCode_t::RETCODE_OK) {
+    factory->delete_participant(participant_);
+    throw DdsError("cannot register the content filter class " + std::string(kFilterClass));
+  }
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    participant_->delete_contained_entities();
+    factory->delete_participant(participant_);
+    throw DdsError("cannot create the DDS publisher and subscriber");
+  }
+}
+
+Participant::~Participant() {
+  if (participant_ == nullptr) return;
+  // Readers and writers owned by Reader/Writer objects are normally gone already; whatever is
+  // left goes here, so that the shared-memory segments and ports are released.
+  participant_->delete_contained_entities();
+  participant_->unregister_content_filter_factory(kFilterClass);
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+fdds::Topic* Participant::topic(const char* name, fdds::TypeSupport& type) {
+  auto it = topics_.find(name);
+  if (it != topics_.end()) return it->second;
+  const std::string type_name = type.get_type_name();
+  if (participant_->find_type(type_name).empty() && participant_->register_type(type) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("cannot register DDS type " + type_name);
+  }
+  fdds::Topic* t = participant_->create_topic(name, type_name, fdds::TOPIC_QOS_DEFAULT);
+  if (t == nullptr) throw DdsError(std::string("cannot create DDS topic ") + name);
+  topics_.emplace(name, t);
+  return t;
+}
+
+fdds::ContentFilteredTopic* Participant::filteredTopic(fdds::Topic* topic, const std::string& name,
+                                                       const std::string& expression,
+                                                       const std::vector<std::string>& parameters) {
+  fdds::ContentFilteredTopic* cft =
+      participant_->create_contentfilteredtopic(name, topic, expression, parameters, kFilterClass);
+  if (cft == nullptr) {
+    throw DdsError("cannot create content filter '" + name + "' on " + topic->get_name() + ": '" + expression + "'");
+  }
+  return cft;
+}
+
+}  // namespace grf::dds

@@ -1,0 +1,96 @@
+#include "grf/dds/pubsub.hpp"
+
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+
+#include <spdlog/spdlog.h>
+
+namespace grf::dds::detail {
+
+namespace fdds = eprosima::fastdds::dds;
+
+namespace {
+const char* policyName(fdds::QosPolicyId_t id) {
+  switch (id) {
+    case fdds::RELIABILITY_QOS_POLICY_ID: return "reliability";
+    case fdds::DURABILITY_QOS_POLICY_ID: return "durability";
+    case fdds::DEADLINE_QOS_POLICY_ID: return "deadline";
+    case fdds::LIVELINESS_QOS_POLICY_ID: return "liveliness";
+    case fdds::OWNERSHIP_QOS_POLICY_ID: return "ownership";
+    default: return "another policy";
+  }
+}
+}  // namespace
+
+void WriterListener::on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) {
+  counters.matched.store(s.current_count);
+  if (s.current_count_change > 0) counters.ever_matched += s.current_count_change;
+  if (notifier_ != nullptr) notifier_->notify();
+}
+
+void WriterListener::on_offered_incompatible_qos(fdds::DataWriter*, const fdds::OfferedIncompatibleQosStatus& s) {
+  ++counters.incompatible_qos;
+  spdlog::error("{}: a reader requests an incompatible QoS ({}): not matched; check that every process uses the "
+                "same scenario run settings and --status-lease-s",
+                topic_, policyName(s.last_policy_id));
+}
+
+void ReaderListener::on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) {
+  counters.matched.store(s.current_count);
+  if (s.current_count_change > 0) counters.ever_matched += s.current_count_change;
+  if (notifier_ != nullptr) notifier_->notify();
+}
+
+void ReaderListener::on_requested_incompatible_qos(fdds::DataReader*, const fdds::RequestedIncompatibleQosStatus& s) {
+  ++counters.incompatible_qos;
+  spdlog::error("{}: a writer offers an incompatible QoS ({}): not matched; check that every process uses the "
+                "same scenario run settings and --status-lease-s",
+                topic_, policyName(s.last_policy_id));
+}
+
+void ReaderListener::on_sample_rejected(fdds::DataReader*, const eprosima::fastrtps::SampleRejectedStatus& s) {
+  const auto before = counters.rejected_by_limits.exchange(s.total_count);
+  if (before == 0) {
+    spdlog::warn("{}: DDS rejected a sample (resource limits, reason {}); samples are being dropped", topic_,
+                 static_cast<int>(s.last_reason));
+  }
+}
+
+void ReaderListener::on_sample_lost(fdds::DataReader*, const fdds::SampleLostStatus& s) {
+  counters.lost.store(static_cast<std::uint64_t>(s.total_count));
+}
+
+void ReaderListener::on_liveliness_changed(fdds::DataReader*, const eprosima::fastrtps::LivelinessChangedStatus& s) {
+  counters.alive_writers.store(s.alive_count);
+  if (s.not_alive_count_change > 0) counters.liveliness_lost_events += static_cast<std::uint64_t>(s.not_alive_count_change);
+  if (notifier_ != nullptr) notifier_->notify();
+}
+
+fdds::DataWriter* createWriter(Participant& p, fdds::Topic* topic, const fdds::DataWriterQos& qos,
+                               WriterListener* listener) {
+  fdds::DataWriter* w = p.publisher()->create_datawriter(topic, qos, listener, fdds::StatusMask::all());
+  if (w == nullptr) throw DdsError("cannot create a DataWriter on " + topic->get_name() + " (inconsistent QoS?)");
+  return w;
+}
+
+fdds::DataReader* createReader(Participant& p, fdds::TopicDescription* topic, const fdds::DataReaderQos& qos,
+                               ReaderListener* listener) {
+  fdds::DataReader* r = p.subscriber()->create_datareader(topic, qos, listener, fdds::StatusMask::all());
+  if (r == nullptr) throw DdsError("cannot create a DataReader on " + topic->get_name() + " (inconsistent QoS?)");
+  return r;
+}
+
+void deleteWriter(Participant& p, fdds::DataWriter* w) {
+  if (w == nullptr) return;
+  w->set_listener(nullptr);
+  p.publisher()->delete_datawriter(w);
+}
+
+void deleteReader(Participant& p, fdds::DataReader* r) {
+  if (r == nullptr) return;
+  r->set_listener(nullptr);
+  // A reader holds no loans here (take copies), so delete cannot fail for outstanding loans.
+  p.subscriber()->delete_datareader(r);
+}
+
+}  // namespace grf::dds::detail

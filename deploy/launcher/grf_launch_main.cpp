@@ -1,0 +1,118 @@
+// grf-launch: a whole distributed run on this host (one monitor, one world, one agent process per
+// robot). Command line parsed here; the launch itself is grf::launch::runLaunch.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <climits>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "launcher.hpp"
+
+namespace {
+
+std::string selfExe(const char* argv0) {
+  char buf[PATH_MAX];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n > 0) return std::string(buf, static_cast<std::size_t>(n));
+  return argv0;
+}
+
+// "7" or "3-9" -> [first, last].
+std::optional<std::pair<std::uint32_t, std::uint32_t>> parseRange(const std::string& s) {
+  const auto dash = s.find('-');
+  try {
+    std::size_t used = 0;
+    const unsigned long a = std::stoul(s.substr(0, dash), &used);
+    if (used != (dash == std::string::npos ? s.size() : dash)) return std::nullopt;
+    unsigned long b = a;
+    if (dash != std::string::npos) {
+      b = std::stoul(s.substr(dash + 1), &used);
+      if (used != s.size() - dash - 1) return std::nullopt;
+    }
+    if (a > UINT32_MAX || b > UINT32_MAX || a > b) return std::nullopt;
+    return std::pair{static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b)};
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "grf-launch: run a GRF swarm scenario as a distributed system on this host: one grf-monitor, one\n"
+      "grf-world and one grf-agent process per robot, talking over Fast DDS. Outputs (metrics.csv,\n"
+      "summary.json, trajectory.csv) go to --out, each process's output to OUT/logs/<name>.log.\n"
+      "Exit code: 0 all went well, 1 a process failed, 2 bad arguments or scenario, 130 on SIGINT."};
+  grf::launch::LaunchOptions o;
+  std::uint64_t seed = 0, steps = 0;
+  std::string mode, agents;
+  std::vector<std::string> only;
+  app.add_option("scenario", o.scenario_path, "Scenario YAML file")->required()->check(CLI::ExistingFile);
+  auto* seed_opt = app.add_option("--seed", seed, "Run seed (overrides the scenario's)");
+  auto* steps_opt = app.add_option("--steps", steps, "Number of steps (overrides the scenario's)");
+  app.add_option("--out", o.out_dir, "Output directory (default: out)");
+  app.add_flag("--trajectory", o.trajectory, "Also write trajectory.csv");
+  app.add_option("--set", o.overrides, "Override one scenario key, for every process: --set model.sensing_range=0.3");
+  auto* mode_opt = app.add_option("--mode", mode, "Run mode (overrides the scenario's run.mode)")
+                       ->check(CLI::IsMember({"lockstep", "realtime"}));
+  app.add_option("--bin-dir", o.bin_dir,
+                 "Where grf-world, grf-agent and grf-monitor are (or a build tree); default: next to grf-launch, "
+                 "its build tree, then PATH");
+  app.add_flag("-q,--quiet", o.quiet, "Only errors (no progress line, no messages)");
+
+  auto* adv = "Distribution and timing";
+  app.add_option("--run-id", o.run_id, "Run id (default: <scenario>-<UTC time>-<pid>)")->group(adv);
+  app.add_option("--only", only, "Start only these: world, monitor, agents (comma-separated; for runs split over hosts)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"world", "monitor", "agents"}))
+      ->group(adv);
+  app.add_option("--agents", agents, "Start only the agents of these robot ids: N or FIRST-LAST")->group(adv);
+  app.add_option("--profiles", o.profiles_dir,
+                 "Folder of the Fast DDS XML profiles, for every child (GRF_FASTDDS_PROFILES; default: inherited, "
+                 "else the one compiled into each program)")
+      ->check(CLI::ExistingDirectory)
+      ->group(adv);
+  app.add_option("--source", o.source, "How agents learn their neighbourhood (default: the scenario's run.source)")
+      ->check(CLI::IsMember({"sensing", "peer"}))
+      ->group(adv);
+  app.add_option("--discovery-timeout", o.discovery_timeout_s, "Seconds the world waits for every agent (default 120)")
+      ->check(CLI::Range(1.0, 86400.0))
+      ->group(adv);
+  app.add_option("--timeout", o.timeout_s, "Stop and fail if the run lasts longer (seconds, 0 = no limit)")
+      ->check(CLI::Range(0.0, 1e7))
+      ->group(adv);
+  app.add_option("--end-grace", o.end_grace_s, "Seconds the others get to end by themselves after the world (default 10)")
+      ->check(CLI::Range(0.0, 3600.0))
+      ->group(adv);
+  app.add_option("--stop-grace", o.int_grace_s, "Seconds from SIGINT to SIGTERM when stopping the children (default 3; SIGKILL at most 2 s later)")
+      ->check(CLI::Range(0.1, 600.0))
+      ->group(adv);
+  app.add_option("--ready-regex", o.ready_regex, "POSIX extended regex of the world's log line saying all agents are present")
+      ->group(adv);
+  CLI11_PARSE(app, argc, argv);
+
+  // Same order as grf-sim: --set first, then --seed/--steps (and --mode) on top.
+  if (*seed_opt) o.overrides.push_back("seed=" + std::to_string(seed));
+  if (*steps_opt) o.overrides.push_back("steps=" + std::to_string(steps));
+  if (*mode_opt) o.overrides.push_back("run.mode=" + mode);
+  o.term_grace_s = std::min(o.int_grace_s, 2.0);
+  if (!only.empty()) {
+    o.start_world = o.start_monitor = o.start_agents = false;
+    for (const auto& r : only) {
+      if (r == "world") o.start_world = true;
+      if (r == "monitor") o.start_monitor = true;
+      if (r == "agents") o.start_agents = true;
+    }
+  }
+  if (!agents.empty()) {
+    o.agent_range = parseRange(agents);
+    if (!o.agent_range) {
+      std::fprintf(stderr, "grf-launch: --agents %s: expected N or FIRST-LAST\n", agents.c_str());
+      return 2;
+    }
+  }
+  return grf::launch::runLaunch(o, selfExe(argv[0]));
+}

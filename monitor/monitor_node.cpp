@@ -1,0 +1,422 @@
+#include "monitor_node.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <spdlog/spdlog.h>
+
+#include "GrfTypesPubSubTypes.h"
+#include "grf/dds/convert.hpp"
+#include "grf/dds/participant.hpp"
+#include "grf/dds/process.hpp"
+#include "grf/dds/pubsub.hpp"
+#include "grf/dds/qos.hpp"
+#include "grf/dds/topics.hpp"
+#include "grf/dds/validate.hpp"
+#include "grf/metrics.hpp"
+#include "grf/run_output.hpp"
+#include "grf/scenario.hpp"
+
+namespace grf::monitor {
+
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+namespace msg = grf_msgs;
+using Clock = std::chrono::steady_clock;
+using dds::Reject;
+
+// The poses of one step as they arrive (one sample per robot).
+struct Frame {
+  std::vector<RobotState> robots;
+  std::vector<bool> have;
+  std::uint32_t count = 0;
+  void reset(std::uint32_t n) {
+    robots.resize(n);
+    have.assign(n, false);
+    count = 0;
+  }
+};
+
+// At most this many steps are assembled at once; older incomplete ones are given up.
+constexpr std::size_t kMaxFrames = 64;
+
+class MonitorNode {
+ public:
+  explicit MonitorNode(const MonitorOptions& o) : o_(o), live_(!o.quiet && isatty(STDERR_FILENO)) {}
+
+  int run() {
+    const Scenario boot = o_.scenario_file.empty() ? parseScenario("", "--set", o_.overrides)
+                                                   : loadScenario(o_.scenario_file, o_.overrides);
+    participant_ = std::make_unique<dds::Participant>(
+        dds::ParticipantOptions{boot.run.transport, boot.run.domain, "grf-monitor"});
+    world_r_ = std::make_unique<dds::Reader<msg::WorldInfoPubSubType>>(
+        *participant_, dds::topics::kWorld, dds::readerQos(dds::TopicKind::World, dds::QosSettings{}), &notifier_);
+    if (o_.scenario_file.empty()) {
+      if (!waitForWorld()) return 0;
+      scenario_ = dds::scenarioFromWorldInfo(*world_info_, o_.overrides);
+    } else {
+      scenario_ = boot;
+    }
+    setup();
+    loop();
+    return finish();
+  }
+
+ private:
+  bool waitForWorld() {
+    auto next_log = Clock::now() + std::chrono::seconds(5);
+    while (!dds::stopRequested()) {
+      const auto seen = notifier_.generation();
+      if (takeWorldInfo()) return true;
+      if (Clock::now() >= next_log) {
+        spdlog::info("waiting for a world on domain {} (grf/world)", participant_->options().domain);
+        next_log = Clock::now() + std::chrono::seconds(5);
+      }
+      notifier_.wait(seen, std::chrono::milliseconds(100));
+    }
+    return false;
+  }
+
+  bool takeWorldInfo() {
+    bool got = false;
+    fdds::SampleInfo info;
+    if (!world_in_) world_in_ = std::make_unique<msg::WorldInfo>();  // ~66 KB: allocated once
+    auto& in = world_in_;
+    while (world_r_->take(*in, info)) {
+      if (!info.valid_data) continue;
+      Reject r = dds::checkWorldInfo(*in);
+      std::string detail = "run " + in->run_id().to_string();
+      if (r == Reject::None) {
+        try {
+          (void)dds::scenarioFromWorldInfo(*in, o_.overrides);
+        } catch (const std::exception& e) {
+          r = Reject::Invalid;
+          detail += std::string(": ") + e.what();
+        }
+      }
+      if (!world_guard_.accept(r, detail)) continue;
+      if (world_info_ && world_info_->run_id() != in->run_id()) {
+        spdlog::info("a new run ({}) replaced run {}: this run is over", in->run_id().to_string(),
+                     world_info_->run_id().to_string());
+        run_over_ = true;
+        continue;  // keep the run being monitored
+      }
+      if (!world_info_) spdlog::info("world found: run {}", in->run_id().to_string());
+      world_info_ = std::move(in);
+      in = std::make_unique<msg::WorldInfo>();
+      got = true;
+    }
+    return got;
+  }
+
+  void setup() {
+    n_ = scenario_.robotCount();
+    shape_ = dds::SwarmShape::of(scenario_);
+    metrics_computer_ = std::make_unique<MetricsComputer>(scenario_.metrics, scenario_.groupCount());
+    tracker_ = std::make_unique<RunTracker>(scenario_.groupCount());
+    last_pose_step_.assign(n_, std::nullopt);
+    agents_.assign(n_, msg::AgentState::Stopping);
+    agent_seen_.assign(n_, false);
+
+    dds::QosSettings qs;
+    qs.robots = n_;
+    qs.status_lease_s = o_.status_lease_s;
+    auto& p = *participant_;
+    // Poses are assembled, and a complete step's metrics computed and published, in the DDS
+    // thread that receives them (no hand-over per pose sample).
+    pose_r_ = std::make_unique<dds::Reader<msg::RobotStatePubSubType>>(
+        p, dds::topics::kPose, dds::readerQos(dds::TopicKind::Pose, qs), &notifier_, [this] {
+          if (!ready_.load()) return;
+          std::lock_guard<std::mutex> lock(mu_);
+          takePoses();
+        });
+    metrics_w_ = std::make_unique<dds::Writer<msg::SwarmMetricsPubSubType>>(
+        p, dds::topics::kMetrics, dds::writerQos(dds::TopicKind::Metrics, qs), &notifier_);
+    status_r_ = std::make_unique<dds::Reader<msg::AgentStatusPubSubType>>(
+        p, dds::topics::kStatus, dds::readerQos(dds::TopicKind::Status, qs), &notifier_);
+
+    if (!o_.out_dir.empty()) {
+      dir_ = o_.out_dir;
+      std::filesystem::create_directories(dir_);
+      std::ofstream(dir_ / "scenario.yaml") << scenarioToYaml(scenario_);
+      metrics_csv_ = std::make_unique<MetricsCsvWriter>((dir_ / "metrics.csv").string(), scenario_.groupCount());
+      if (o_.trajectory) trajectory_csv_ = std::make_unique<TrajectoryCsvWriter>((dir_ / "trajectory.csv").string());
+    }
+    spdlog::info("monitoring '{}': {} robots in {} groups, {} steps; outputs in {}", scenario_.name, n_,
+                 scenario_.groupCount(), scenario_.steps, o_.out_dir.empty() ? "(none)" : o_.out_dir);
+  }
+
+  void loop() {
+    ready_.store(true);
+    while (!dds::stopRequested() && !run_over_) {
+      const auto seen = notifier_.generation();
+      std::unique_lock<std::mutex> lock(mu_);
+      takeWorldInfo();
+      // (poses are taken in their callback only: see drainPoses)
+      takeStatus();
+      if (world_r_->everMatched() > 0 && world_r_->matched() == 0) {
+        spdlog::info("the world left (grf/world unmatched): the run is over");
+        break;
+      }
+      liveLine(false);
+      lock.unlock();
+      notifier_.wait(seen, std::chrono::milliseconds(100));
+    }
+    drainPoses();  // what the world sent before it left (its last poses precede its leaving)
+  }
+
+  // In the pose callback (Fast DDS holds the reader's lock, then we take mu_).
+  void takePoses() {
+    fdds::SampleInfo info;
+    while (pose_r_->take(pose_in_, info)) {
+      if (info.valid_data) handlePose(pose_in_);
+    }
+  }
+
+  // From the main thread, which must not hold mu_ while it takes from the reader (lock order:
+  // reader, then mu_, as in the callback).
+  void drainPoses() {
+    fdds::SampleInfo info;
+    while (pose_r_->take(drain_in_, info)) {
+      if (!info.valid_data) continue;
+      std::lock_guard<std::mutex> lock(mu_);
+      handlePose(drain_in_);
+    }
+  }
+
+  void handlePose(const msg::RobotState& pose) {
+    const std::uint32_t id = pose.id();
+    Reject r = dds::checkRobotState(pose, shape_);
+    if (r == Reject::None && last_pose_step_[id] && pose.step() == *last_pose_step_[id]) {
+      // Sent again: the world is missing our metrics of that step (lock-step repair), or the
+      // pose itself was repeated for an agent. Publish the step's metrics again if we have them.
+      if (last_emitted_ && pose.step() == *last_emitted_ && Clock::now() - last_republish_ > std::chrono::milliseconds(20)) {
+        metrics_w_->write(metrics_out_);
+        last_republish_ = Clock::now();
+        ++republished_;
+      }
+      return;
+    }
+    if (r == Reject::None && last_pose_step_[id] && pose.step() < *last_pose_step_[id]) r = Reject::StaleStep;
+    if (!pose_guard_.check(r, [&] { return "robot " + std::to_string(id) + " step " + std::to_string(pose.step()); })) {
+      return;
+    }
+    last_pose_step_[id] = pose.step();
+    const std::uint64_t step = pose.step();
+    if (last_emitted_ && step <= *last_emitted_) return;
+    Frame& f = frame(step);
+    if (!f.have[id]) {
+      f.have[id] = true;
+      f.robots[id] = dds::fromMsg(pose);
+      ++f.count;
+    }
+    if (f.count == n_) emit(step);
+  }
+
+  Frame& frame(std::uint64_t step) {
+    auto it = frames_.find(step);
+    if (it != frames_.end()) return *it->second;
+    if (frames_.size() >= kMaxFrames) {
+      recycle(frames_.begin());
+      ++skipped_steps_;
+    }
+    std::unique_ptr<Frame> f;
+    if (!free_.empty()) {
+      f = std::move(free_.back());
+      free_.pop_back();
+    } else {
+      f = std::make_unique<Frame>();
+    }
+    f->reset(n_);
+    return *frames_.emplace(step, std::move(f)).first->second;
+  }
+
+  void recycle(std::map<std::uint64_t, std::unique_ptr<Frame>>::iterator it) {
+    free_.push_back(std::move(it->second));
+    frames_.erase(it);
+  }
+
+  void emit(std::uint64_t step) {
+    if (!first_frame_) first_frame_ = Clock::now();
+    // Incomplete older steps will not complete any more (keep-last 1): give them up.
+    while (!frames_.empty() && frames_.begin()->first < step) {
+      recycle(frames_.begin());
+      ++skipped_steps_;
+    }
+    auto it = frames_.find(step);
+    state_.step = step;
+    state_.robots.swap(it->second->robots);
+    recycle(it);
+    metrics_computer_->compute(state_, metrics_);
+    tracker_->add(metrics_);
+    if (metrics_csv_) metrics_csv_->write(metrics_);
+    if (trajectory_csv_) trajectory_csv_->write(state_);
+    dds::toMsg(metrics_, metrics_out_);
+    if (!metrics_w_->write(metrics_out_)) spdlog::warn("grf/metrics: write of step {} failed", step);
+    last_emitted_ = step;
+    ++emitted_;
+    liveLine(false);
+  }
+
+  void takeStatus() {
+    fdds::SampleInfo info;
+    while (status_r_->take(status_in_, info)) {
+      if (!info.valid_data) {
+        auto it = status_instances_.find(info.instance_handle);
+        if (it != status_instances_.end()) agents_[it->second] = msg::Stopping;
+        continue;
+      }
+      if (!status_guard_.check(dds::checkStatus(status_in_, shape_), [&] { return "agent " + std::to_string(status_in_.id()); })) {
+        continue;
+      }
+      status_instances_[info.instance_handle] = status_in_.id();
+      agents_[status_in_.id()] = status_in_.state();
+      agent_seen_[status_in_.id()] = true;
+      agent_rejected_[status_in_.id()] = status_in_.samples_rejected();
+    }
+  }
+
+  std::uint32_t agentsUp() const {
+    std::uint32_t k = 0;
+    for (auto s : agents_) k += (s == msg::Running || s == msg::Stale) ? 1 : 0;
+    return k;
+  }
+
+  void liveLine(bool final) {
+    if (!live_ || !first_frame_) return;
+    const auto now = Clock::now();
+    if (!final && now - last_line_ < std::chrono::milliseconds(250)) return;
+    last_line_ = now;
+    const double elapsed = std::chrono::duration<double>(now - *first_frame_).count();
+    std::fprintf(stderr, "\rstep %llu/%llu  clusters %d (min %d)  cohesion %.3f  collisions %d  agents %u/%u  %.0f steps/s   ",
+                 static_cast<unsigned long long>(state_.step), static_cast<unsigned long long>(scenario_.steps),
+                 metrics_.clusters, tracker_->minClusters(), metrics_.cohesion, metrics_.collisions, agentsUp(), n_,
+                 elapsed > 0 ? static_cast<double>(emitted_) / elapsed : 0.0);
+    if (final) std::fputc('\n', stderr);
+  }
+
+  int finish() {
+    ready_.store(false);
+    pose_r_.reset();  // no callback runs after this (and mu_ is not held here)
+    liveLine(true);
+    const bool interrupted = dds::stopRequested() || !last_emitted_ || *last_emitted_ < scenario_.steps;
+    RunSummary s;
+    s.scenario = scenario_.name;
+    s.seed = scenario_.seed;
+    s.steps = last_emitted_.value_or(0);
+    s.robots = n_;
+    s.groups = scenario_.groupCount();
+    s.min_clusters = tracker_ ? tracker_->minClusters() : 0;
+    if (tracker_) {
+      s.first_step_at_min = tracker_->firstStepAtMin();
+      s.first_step_at_groups = tracker_->firstStepAtGroups();
+    }
+    s.final_metrics = metrics_;
+    s.wall_s = first_frame_ ? std::chrono::duration<double>(Clock::now() - *first_frame_).count() : 0.0;
+    s.robot_steps_per_s = s.wall_s > 0.0 ? static_cast<double>(s.steps) * s.robots / s.wall_s : 0.0;
+    s.interrupted = interrupted;
+    s.controller = scenario_.controller == Controller::Grf        ? "grf"
+                   : scenario_.controller == Controller::Gradient ? "gradient"
+                                                                  : "global-potential";
+    int code = 0;
+    try {
+      if (metrics_csv_) metrics_csv_->flush();
+      if (trajectory_csv_) trajectory_csv_->flush();
+      if (!o_.out_dir.empty()) {
+        writeSummaryJson((dir_ / "summary.json").string(), s);
+        if (emitted_ > 0) writeSnapshotSvg((dir_ / "snapshot.svg").string(), state_, scenario_);
+      }
+    } catch (const std::exception& e) {
+      spdlog::error("{}", e.what());
+      code = 2;
+    }
+    metrics_csv_.reset();
+    trajectory_csv_.reset();
+    std::uint64_t agent_rejected = 0;
+    for (const auto& [id, v] : agent_rejected_) agent_rejected += v;
+    spdlog::info("summary: steps {} recorded {} skipped {} republished {} min_clusters {} first_step_at_groups {} "
+                 "poses: {}; agents reported {} rejected inputs{}",
+                 s.steps, emitted_, skipped_steps_, republished_, s.min_clusters,
+                 s.first_step_at_groups ? std::to_string(*s.first_step_at_groups) : std::string("null"),
+                 pose_guard_.counters().summary(), agent_rejected, interrupted ? " [interrupted]" : "");
+    if (metrics_w_) metrics_w_->waitForAcknowledgments(0.5);  // the world may wait for the last metrics
+    status_r_.reset();
+    metrics_w_.reset();
+    pose_r_.reset();
+    world_r_.reset();
+    participant_.reset();
+    if (code == 0 && emitted_ == 0 && !dds::stopRequested()) {
+      spdlog::error("no complete step was received");
+      code = 3;
+    }
+    return code;
+  }
+
+  MonitorOptions o_;
+  bool live_;
+  Scenario scenario_;
+  std::uint32_t n_ = 0;
+  dds::SwarmShape shape_;
+  bool run_over_ = false;
+
+  dds::Notifier notifier_;
+  std::mutex mu_;                   // the run's state, between the main loop and the pose callback
+  std::atomic<bool> ready_{false};  // the pose callback may run
+  std::unique_ptr<dds::Participant> participant_;
+  std::unique_ptr<dds::Reader<msg::WorldInfoPubSubType>> world_r_;
+  std::unique_ptr<msg::WorldInfo> world_info_, world_in_;
+  std::unique_ptr<dds::Reader<msg::RobotStatePubSubType>> pose_r_;
+  std::unique_ptr<dds::Writer<msg::SwarmMetricsPubSubType>> metrics_w_;
+  std::unique_ptr<dds::Reader<msg::AgentStatusPubSubType>> status_r_;
+  std::map<eprosima::fastrtps::rtps::InstanceHandle_t, std::uint32_t> status_instances_;
+  std::vector<msg::AgentState> agents_;
+  std::vector<bool> agent_seen_;
+  std::map<std::uint32_t, std::uint64_t> agent_rejected_;
+
+  std::unique_ptr<MetricsComputer> metrics_computer_;
+  std::unique_ptr<RunTracker> tracker_;
+  std::filesystem::path dir_;
+  std::unique_ptr<MetricsCsvWriter> metrics_csv_;
+  std::unique_ptr<TrajectoryCsvWriter> trajectory_csv_;
+
+  std::map<std::uint64_t, std::unique_ptr<Frame>> frames_;
+  std::vector<std::unique_ptr<Frame>> free_;
+  std::vector<std::optional<std::uint64_t>> last_pose_step_;
+  std::optional<std::uint64_t> last_emitted_;
+  std::uint64_t emitted_ = 0, skipped_steps_ = 0;
+  std::optional<Clock::time_point> first_frame_;
+  Clock::time_point last_line_{};
+  Clock::time_point last_republish_{};
+  std::uint64_t republished_ = 0;
+
+  dds::InputGuard world_guard_{std::string(dds::topics::kWorld)};
+  dds::InputGuard pose_guard_{std::string(dds::topics::kPose)};
+  dds::InputGuard status_guard_{std::string(dds::topics::kStatus)};
+
+  SwarmState state_;
+  SwarmMetrics metrics_;
+  msg::RobotState pose_in_, drain_in_;
+  msg::AgentStatus status_in_;
+  msg::SwarmMetrics metrics_out_;
+};
+
+}  // namespace
+
+int runMonitor(const MonitorOptions& options) {
+  MonitorNode node(options);
+  return node.run();
+}
+
+}  // namespace grf::monitor

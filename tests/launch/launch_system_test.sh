@@ -1,0 +1,129 @@
+#!/usr/bin/env bash
+# System tests of grf-launch with the real processes (grf-world, grf-monitor, one grf-agent per
+# robot) on this host over shared memory. Usage: launch_system_test.sh MODE, MODE one of
+#   parity         a whole run exits 0, writes metrics.csv, summary.json, trajectory.csv, and the
+#                  trajectory equals grf-sim's for the same scenario and seed, byte for byte;
+#   sigint         SIGINT mid-run: exit 130 within seconds, no process or shared memory left,
+#                  the outputs written so far valid;
+#   kill-agent     kill -9 of one agent mid-run (real-time mode, 6 s): the run goes on to its
+#                  end, the launcher exits non-zero, no process or shared memory left;
+#   kill-launcher  kill -9 of the launcher: every child dies (PR_SET_PDEATHSIG) and removes its
+#                  shared memory.
+# Environment (set by ctest): GRF_BUILD_DIR, GRF_SOURCE_DIR, GRF_TEST_WORK, GRF_TEST_DOMAIN.
+set -euo pipefail
+mode=${1:?usage: $0 parity|sigint|kill-agent|kill-launcher}
+domain=${GRF_TEST_DOMAIN:-171}
+work=${GRF_TEST_WORK:-/tmp/grf-launch-tests}/$mode
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
+launch_test_init
+out=$work/out
+common=(--out "$out" --trajectory --quiet --bin-dir "$GRF_BUILD_DIR" --set "run.domain=$domain")
+
+case $mode in
+parity)
+  seed=7
+  start=$SECONDS
+  rc=0
+  "$launch" "$scenario" --seed $seed "${common[@]}" --timeout 150 >"$work/launch.out" 2>&1 || rc=$?
+  note "grf-launch exit $rc after $((SECONDS - start)) s"
+  [ $rc -eq 0 ] || fail "grf-launch exited $rc"
+  for f in metrics.csv summary.json trajectory.csv launch.json; do [ -s "$out/$f" ] || fail "$out/$f missing"; done
+  check_csv "$out/metrics.csv"
+  check_csv "$out/trajectory.csv"
+  check_json "$out/summary.json"
+  python3 - "$out/summary.json" "$out/launch.json" <<'EOF' || fail "summary.json or launch.json has wrong values"
+import json, sys
+s, l = (json.load(open(p)) for p in sys.argv[1:3])
+assert s["steps"] == 200 and s["robots"] == 6 and s["groups"] == 2, s
+assert l["exit_code"] == 0 and l["discovery_s"] is not None and not l["failures"], l
+print("-- discovery after %.2f s, run %.2f s" % (l["discovery_s"], l["wall_s"]))
+EOF
+  "$sim" "$scenario" --seed $seed --out "$work/sim" --trajectory --quiet >/dev/null
+  cmp "$work/sim/trajectory.csv" "$out/trajectory.csv" || fail "trajectory.csv differs from grf-sim's"
+  cmp -s "$work/sim/metrics.csv" "$out/metrics.csv" || note "(note: metrics.csv differs from grf-sim's)"
+  pgid=$(launch_json "$out" process_group)
+  check_no_run_processes
+  check_no_shm_left
+  ;;
+
+sigint)
+  start_launcher "$scenario" --steps 10000000 "${common[@]}"
+  wait_until 60 rows_at_least "$out/metrics.csv" 20 || fail "the run did not start stepping"
+  record_shm $(group_pids "$pgid")
+  [ -s "$work/shm-files" ] || fail "the run's processes use no shared memory (transport shm expected)"
+  t0=$(date +%s%N)
+  kill -INT "$launcher_pid"
+  rc=0
+  wait "$launcher_pid" || rc=$?
+  ms=$((($(date +%s%N) - t0) / 1000000))
+  launcher_pid=
+  note "grf-launch exit $rc, $ms ms after SIGINT"
+  [ $rc -eq 130 ] || fail "exit $rc after SIGINT, expected 130"
+  ((ms < 8000)) || fail "took $ms ms to stop"
+  check_no_run_processes
+  check_no_shm_left
+  check_csv "$out/metrics.csv"
+  [ "$(rows "$out/metrics.csv")" -ge 20 ] || fail "metrics.csv lost rows"
+  check_csv "$out/trajectory.csv"
+  check_json "$out/summary.json"
+  check_json "$out/launch.json"
+  # What was written is a consistent prefix of the run: steps 0..S in metrics.csv, every robot
+  # at every one of those steps in trajectory.csv, summary.json saying it was interrupted at S.
+  python3 - "$out" <<'EOF2' || fail "the outputs of the interrupted run do not agree"
+import csv, json, os, sys
+out = sys.argv[1]
+s = json.load(open(os.path.join(out, "summary.json")))
+m = [int(r["step"]) for r in csv.DictReader(open(os.path.join(out, "metrics.csv")))]
+t = [(int(r["step"]), int(r["id"])) for r in csv.DictReader(open(os.path.join(out, "trajectory.csv")))]
+assert s["interrupted"] is True, s
+assert m == list(range(len(m))), "metrics.csv steps are not 0..n"
+assert s["steps"] == m[-1], (s["steps"], m[-1])
+assert t == [(k, i) for k in m for i in range(6)], "trajectory.csv is not every robot at every step"
+print("-- interrupted at step %d: metrics.csv, trajectory.csv and summary.json agree" % s["steps"])
+EOF2
+  ;;
+
+kill-agent)
+  # Real time at 100 Hz for 600 steps: 6 s whatever the machine's speed, so the kill lands
+  # mid-run; the world stops the silent robot after its command deadline and goes on to the end.
+  start_launcher "$scenario" --mode realtime --set run.rate_hz=100 --steps 600 "${common[@]}" --timeout 150
+  wait_until 60 rows_at_least "$out/metrics.csv" 20 || fail "the run did not start stepping"
+  victim=$(child_pid "$out" agent-4)
+  [ -n "$victim" ] || fail "agent 4 not found"
+  record_shm "$victim"
+  [ -s "$work/shm-files" ] || fail "agent 4 uses no shared memory (transport shm expected)"
+  kill -KILL "$victim"
+  note "killed agent 4 (pid $victim) at metrics row $(rows "$out/metrics.csv")"
+  record_shm $(group_pids "$pgid")
+  rc=0
+  wait "$launcher_pid" || rc=$?
+  launcher_pid=
+  note "grf-launch exit $rc"
+  [ $rc -ne 0 ] || fail "grf-launch exited 0 although an agent was killed"
+  [ $rc -ne 130 ] && [ $rc -ne 143 ] || fail "exit $rc: the launcher was not interrupted"
+  grep -q 'agent-4.*killed by SIGKILL' "$work/launch.out" || fail "the launcher did not report agent-4's death"
+  check_no_run_processes
+  check_no_shm_left
+  check_csv "$out/metrics.csv"
+  check_json "$out/launch.json"
+  ;;
+
+kill-launcher)
+  start_launcher "$scenario" --steps 10000000 "${common[@]}"
+  wait_until 60 rows_at_least "$out/metrics.csv" 20 || fail "the run did not start stepping"
+  record_shm $(group_pids "$pgid")
+  kill -KILL "$launcher_pid"
+  wait "$launcher_pid" 2>/dev/null || true
+  launcher_pid=
+  note "killed grf-launch; waiting for its children: $run_pids"
+  wait_until 15 no_run_processes_left || check_no_run_processes
+  # They were told SIGTERM and exit cleanly, taking their shared memory with them.
+  wait_until 5 no_shm_left || check_no_shm_left
+  ;;
+
+*)
+  fail "unknown mode $mode"
+  ;;
+esac
+note "ok"

@@ -1,0 +1,304 @@
+// The pieces of grf-launch that need no DDS: starting children, judging their end, following
+// files, the run's plan, and the shared-memory cleanup (on a scratch directory).
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "child_process.hpp"
+#include "launcher.hpp"
+#include "line_tail.hpp"
+#include "shm_cleanup.hpp"
+
+namespace fs = std::filesystem;
+using namespace grf::launch;
+
+namespace {
+
+class TempDir {
+ public:
+  TempDir() {
+    std::string tmpl = (fs::temp_directory_path() / "grf-launch-test-XXXXXX").string();
+    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp");
+    path_ = tmpl;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+std::string readAll(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void touch(const fs::path& p) { std::ofstream(p) << ""; }
+
+int waitFor(pid_t pid) {
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return status;
+}
+
+ChildSpec shell(const std::string& script, const fs::path& log) {
+  ChildSpec s;
+  s.name = "sh";
+  s.exe = "/bin/sh";
+  s.args = {"-c", script};
+  s.env = {"PATH=/usr/bin:/bin", "FOO=bar"};
+  s.log_path = log.string();
+  return s;
+}
+
+}  // namespace
+
+TEST(ExitIsClean, OnlyZeroOrAnswersToSentSignals) {
+  EXPECT_TRUE(exitIsClean(W_EXITCODE(0, 0), 0));
+  EXPECT_FALSE(exitIsClean(W_EXITCODE(1, 0), 0));
+  EXPECT_FALSE(exitIsClean(W_EXITCODE(130, 0), 0));  // 130 without a SIGINT from us: a failure
+  EXPECT_TRUE(exitIsClean(W_EXITCODE(130, 0), signalBit(SIGINT)));
+  EXPECT_TRUE(exitIsClean(W_EXITCODE(143, 0), signalBit(SIGINT) | signalBit(SIGTERM)));
+  EXPECT_FALSE(exitIsClean(W_EXITCODE(143, 0), signalBit(SIGINT)));
+  EXPECT_FALSE(exitIsClean(W_EXITCODE(2, 0), signalBit(SIGINT)));
+  EXPECT_FALSE(exitIsClean(W_EXITCODE(0, SIGKILL), 0));  // kill -9 by someone else
+  EXPECT_TRUE(exitIsClean(W_EXITCODE(0, SIGKILL), signalBit(SIGKILL)));
+  EXPECT_FALSE(exitIsClean(W_EXITCODE(0, SIGSEGV), signalBit(SIGINT) | signalBit(SIGTERM)));
+  EXPECT_EQ(describeExit(W_EXITCODE(3, 0)), "exit 3");
+  EXPECT_EQ(describeExit(W_EXITCODE(0, SIGKILL)), "killed by SIGKILL");
+}
+
+TEST(SpawnChild, LogEnvironmentStatusAndGroup) {
+  TempDir dir;
+  const fs::path log = dir.path() / "a.log";
+  const pid_t a = spawnChild(shell("echo out; echo err >&2; echo \"$FOO\"; read x || echo eof; exit 3", log), 0);
+  const pid_t b = spawnChild(shell("exit 0", dir.path() / "b.log"), a);
+  EXPECT_EQ(getpgid(b) == a || getpgid(b) < 0, true);  // b may already be gone
+  EXPECT_EQ(getpgid(a) == a || getpgid(a) < 0, true);
+  const int sa = waitFor(a), sb = waitFor(b);
+  ASSERT_TRUE(WIFEXITED(sa));
+  EXPECT_EQ(WEXITSTATUS(sa), 3);
+  EXPECT_TRUE(exitIsClean(sb, 0));
+  EXPECT_EQ(readAll(log), "out\nerr\nbar\neof\n");  // stdin is /dev/null
+}
+
+TEST(SpawnChild, ExecFailureIsReported) {
+  TempDir dir;
+  ChildSpec s = shell("", dir.path() / "x.log");
+  s.exe = (dir.path() / "no-such-program").string();
+  try {
+    spawnChild(s, 0);
+    FAIL() << "no exception";
+  } catch (const std::system_error& e) {
+    EXPECT_EQ(e.code().value(), ENOENT);
+    EXPECT_NE(std::string(e.what()).find("no-such-program"), std::string::npos);
+  }
+}
+
+TEST(SpawnChild, IgnoredSigintIsResetForTheChild) {
+  // A shell starting the launcher with & makes it ignore SIGINT; its children must not inherit that.
+  TempDir dir;
+  auto* old = signal(SIGINT, SIG_IGN);
+  const pid_t pid = spawnChild(shell("exec sleep 30", dir.path() / "s.log"), 0);
+  signal(SIGINT, old);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  kill(pid, SIGINT);
+  const int status = waitFor(pid);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  EXPECT_EQ(WTERMSIG(status), SIGINT);
+}
+
+TEST(SpawnChild, DiesWithTheLauncher) {
+  // A middle process plays the launcher: it starts a child and is SIGKILLed. This test process is a
+  // subreaper, so the orphan comes back to it and its end can be read: SIGTERM from PDEATHSIG.
+  ASSERT_EQ(prctl(PR_SET_CHILD_SUBREAPER, 1), 0);
+  TempDir dir;
+  int fds[2];
+  ASSERT_EQ(pipe(fds), 0);
+  const pid_t middle = fork();
+  ASSERT_GE(middle, 0);
+  if (middle == 0) {
+    close(fds[0]);
+    pid_t child = -1;
+    try {
+      child = spawnChild(shell("exec sleep 30", dir.path() / "c.log"), 0);
+    } catch (...) {
+      _exit(1);
+    }
+    if (write(fds[1], &child, sizeof child) != static_cast<ssize_t>(sizeof child)) _exit(1);
+    pause();
+    _exit(0);
+  }
+  close(fds[1]);
+  pid_t child = -1;
+  ASSERT_EQ(read(fds[0], &child, sizeof child), static_cast<ssize_t>(sizeof child));
+  close(fds[0]);
+  kill(middle, SIGKILL);
+  waitFor(middle);
+  // The orphan is reparented to us; wait for it with a deadline.
+  int status = 0;
+  pid_t got = 0;
+  for (int i = 0; i < 100 && got == 0; ++i) {
+    got = waitpid(child, &status, WNOHANG);
+    if (got == 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  if (got == 0) {
+    kill(child, SIGKILL);
+    waitFor(child);
+  }
+  prctl(PR_SET_CHILD_SUBREAPER, 0);
+  ASSERT_EQ(got, child) << "the child outlived its launcher";
+  ASSERT_TRUE(WIFSIGNALED(status));
+  EXPECT_EQ(WTERMSIG(status), SIGTERM);
+}
+
+TEST(LineTail, CompleteLinesOnlyAndRewrites) {
+  TempDir dir;
+  const fs::path f = dir.path() / "log";
+  LineTail tail(f.string());
+  std::vector<std::string> lines;
+  auto collect = [&](std::string_view l) { lines.emplace_back(l); };
+  EXPECT_FALSE(tail.poll(collect));  // no file yet
+  std::ofstream(f) << "one\ntw";
+  tail.poll(collect);
+  EXPECT_EQ(lines, std::vector<std::string>{"one"});
+  std::ofstream(f, std::ios::app) << "o\nthree\n";
+  tail.poll(collect);
+  EXPECT_EQ(lines, (std::vector<std::string>{"one", "two", "three"}));
+  std::ofstream(f) << "new\n";  // truncated and rewritten: read from the start again
+  tail.poll(collect);
+  EXPECT_EQ(lines.back(), "new");
+}
+
+TEST(ShmCleaner, RemovesOnlyTheRunsUnusedFiles) {
+  TempDir dir;
+  const auto p = [&](const std::string& n) { return dir.path() / n; };
+  touch(p("fastrtps_00000000000000aa"));  // before the run: never touched
+  touch(p("fastrtps_00000000000000aa_el"));
+  touch(p("unrelated"));
+  ShmCleaner cleaner(dir.path().string());
+  cleaner.snapshot();
+
+  // A killed process's segment, a live one's segment (its lock held), a port of the run's
+  // domain 5 (7400 + 250 * 5 = 8650) and a port of domain 6 (another run).
+  for (const char* n : {"fastrtps_0123456789abcdef", "fastrtps_0123456789abcdef_el", "fastrtps_fedcba9876543210",
+                        "fastrtps_fedcba9876543210_el", "fastrtps_port8650", "fastrtps_port8650_sl",
+                        "sem.fastrtps_port8650_mutex", "fastrtps_port8661", "fastrtps_port8661_el",
+                        "sem.fastrtps_port8661_mutex", "fastrtps_port8900", "fastrtps_port8900_el", "fastrtps_other"})
+    touch(p(n));
+  const int held = open(p("fastrtps_fedcba9876543210_el").c_str(), O_RDONLY);
+  ASSERT_GE(held, 0);
+  ASSERT_EQ(flock(held, LOCK_EX | LOCK_NB), 0);
+
+  EXPECT_EQ(cleaner.newFiles().size(), 12u);  // "fastrtps_other" is no Fast DDS name
+  const auto removed = cleaner.cleanNew({5});
+  EXPECT_EQ(removed, (std::vector<std::string>{"fastrtps_0123456789abcdef", "fastrtps_0123456789abcdef_el",
+                                               "fastrtps_port8650", "fastrtps_port8650_sl", "fastrtps_port8661",
+                                               "fastrtps_port8661_el", "sem.fastrtps_port8650_mutex",
+                                               "sem.fastrtps_port8661_mutex"}));
+  for (const char* kept : {"fastrtps_00000000000000aa", "fastrtps_00000000000000aa_el", "unrelated",
+                           "fastrtps_fedcba9876543210", "fastrtps_fedcba9876543210_el", "fastrtps_port8900",
+                           "fastrtps_port8900_el", "fastrtps_other"})
+    EXPECT_TRUE(fs::exists(p(kept))) << kept;
+  close(held);
+  // Once its owner is gone the segment goes too; any domain when none is named.
+  const auto more = cleaner.cleanNew({});
+  EXPECT_EQ(more, (std::vector<std::string>{"fastrtps_fedcba9876543210", "fastrtps_fedcba9876543210_el",
+                                            "fastrtps_port8900", "fastrtps_port8900_el"}));
+}
+
+namespace {
+
+grf::Scenario smallScenario(const std::string& transport = "shm") {
+  return grf::parseScenario("name: t\nsteps: 10\ngroups:\n  count: 2\n  size: 3\nrun:\n  transport: " + transport +
+                                "\n  domain: 7\n",
+                            "<test>");
+}
+
+std::vector<std::string> argsOf(const std::vector<PlannedChild>& plan, const std::string& name) {
+  for (const auto& c : plan)
+    if (c.spec.name == name) return c.spec.args;
+  return {};
+}
+
+bool has(const std::vector<std::string>& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); }
+
+}  // namespace
+
+TEST(BuildPlan, OneMonitorOneWorldOneAgentPerRobot) {
+  LaunchOptions o;
+  o.scenario_path = "/tmp/s.yaml";
+  o.out_dir = "/tmp/out";
+  o.trajectory = true;
+  o.overrides = {"run.domain=7", "seed=4"};
+  const Binaries bins{"/b/grf-world", "/b/grf-agent", "/b/grf-monitor", ""};
+  const auto plan = buildPlan(o, smallScenario(), bins, "run-1", {"PATH=/bin", "GRF_RUN_ID=old"});
+  ASSERT_EQ(plan.size(), 8u);
+  EXPECT_EQ(plan[0].spec.name, "monitor");
+  EXPECT_EQ(plan[1].spec.name, "world");
+  EXPECT_EQ(plan[2].spec.name, "agent-0");
+  EXPECT_EQ(plan[7].spec.name, "agent-5");
+  EXPECT_EQ(plan[7].robot_id, 5u);
+  const auto world = argsOf(plan, "world");
+  EXPECT_EQ(world.front(), "/tmp/s.yaml");
+  EXPECT_TRUE(has(world, "--monitor"));
+  EXPECT_TRUE(has(world, "run-1"));
+  EXPECT_TRUE(has(world, "seed=4"));
+  const auto agent = argsOf(plan, "agent-3");
+  EXPECT_EQ(std::vector<std::string>(agent.begin(), agent.begin() + 4),
+            (std::vector<std::string>{"--id", "3", "--scenario", "/tmp/s.yaml"}));
+  EXPECT_TRUE(has(agent, "run.domain=7"));
+  const auto monitor = argsOf(plan, "monitor");
+  EXPECT_TRUE(has(monitor, "--trajectory"));
+  EXPECT_TRUE(has(monitor, "/tmp/out"));
+  EXPECT_EQ(plan[3].spec.log_path, "/tmp/out/logs/agent-1.log");
+  EXPECT_EQ(plan[3].spec.env, (std::vector<std::string>{"PATH=/bin", "GRF_RUN_ID=run-1"}));
+
+  o.profiles_dir = "/x/fastdds";
+  const auto with_profiles = buildPlan(o, smallScenario(), bins, "run-1", {"GRF_FASTDDS_PROFILES=/old"});
+  EXPECT_EQ(with_profiles[1].spec.env,
+            (std::vector<std::string>{"GRF_RUN_ID=run-1", "GRF_FASTDDS_PROFILES=/x/fastdds"}));
+}
+
+TEST(BuildPlan, SplitOverHostsAndDiscoveryServer) {
+  LaunchOptions o;
+  o.scenario_path = "/tmp/s.yaml";
+  o.start_world = o.start_monitor = false;
+  o.agent_range = std::pair{2u, 3u};
+  const Binaries agents_only{"", "/b/grf-agent", "", ""};
+  auto plan = buildPlan(o, smallScenario(), agents_only, "r", {});
+  ASSERT_EQ(plan.size(), 2u);
+  EXPECT_EQ(plan[0].spec.name, "agent-2");
+  EXPECT_EQ(plan[1].spec.name, "agent-3");
+
+  LaunchOptions all;
+  all.scenario_path = "/tmp/s.yaml";
+  const auto sc = smallScenario("discovery");
+  EXPECT_TRUE(needsDiscoveryServer(all, sc, {"PATH=/bin"}));
+  EXPECT_TRUE(needsDiscoveryServer(all, sc, {"ROS_DISCOVERY_SERVER="}));
+  EXPECT_FALSE(needsDiscoveryServer(all, sc, {"ROS_DISCOVERY_SERVER=10.0.0.5:11811"}));
+  EXPECT_FALSE(needsDiscoveryServer(all, smallScenario("udp"), {}));
+  plan = buildPlan(all, sc, Binaries{"/w", "/a", "/m", "/usr/bin/fast-discovery-server"}, "r", {"ROS_DISCOVERY_SERVER="});
+  ASSERT_EQ(plan.size(), 9u);
+  EXPECT_EQ(plan[0].role, Role::DiscoveryServer);
+  EXPECT_EQ(plan[0].spec.args, (std::vector<std::string>{"-i", "0", "-l", "127.0.0.1", "-p", "11818"}));
+  EXPECT_TRUE(has(plan[5].spec.env, "ROS_DISCOVERY_SERVER=127.0.0.1:11818"));
+  EXPECT_FALSE(has(plan[5].spec.env, "ROS_DISCOVERY_SERVER="));
+}

@@ -1,0 +1,54 @@
+// grf-world: the world process of a distributed run (architecture.md). Command line parsed
+// here; the run itself is grf::world::runWorld (world_node.cpp).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include <spdlog/spdlog.h>
+
+#include "grf/dds/process.hpp"
+#include "grf/scenario.hpp"
+#include "world_node.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"grf-world: integrates the swarm and emulates its sensing over DDS (lock-step or real time)"};
+  std::string scenario_path, mode, log_level;
+  std::vector<std::string> overrides;
+  std::uint64_t seed = 0, steps = 0;
+  double rate = 0.0;
+  grf::world::WorldOptions options;
+  app.add_option("scenario", scenario_path, "Scenario YAML file")->required()->check(CLI::ExistingFile);
+  auto* mode_opt = app.add_option("--mode", mode, "Run mode (overrides run.mode)")->check(CLI::IsMember({"lockstep", "realtime"}));
+  auto* rate_opt = app.add_option("--rate", rate, "Real-time tick rate in Hz (overrides run.rate_hz)")->check(CLI::PositiveNumber);
+  auto* seed_opt = app.add_option("--seed", seed, "Run seed (overrides the scenario's)");
+  auto* steps_opt = app.add_option("--steps", steps, "Number of steps (overrides the scenario's)");
+  app.add_option("--set", overrides, "Override one scenario key: --set run.domain=7");
+  app.add_option("--run-id", options.run_id, "Run id published in grf/world (default <name>-<seed>-<pid>)");
+  app.add_option("--wait-agents-s", options.wait_agents_s,
+                 "Seconds to wait for every agent (and the monitor) before starting anyway")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--monitor", options.monitor, "Lock-step: wait for the monitor's metrics of every step");
+  app.add_option("--status-lease-s", options.status_lease_s, "Liveliness lease of grf/status (as the agents use)")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("-q,--quiet", options.quiet, "No progress log");
+  app.add_option("--log-level", log_level, "trace|debug|info|warn|error|off (default $GRF_LOG_LEVEL or info)");
+  CLI11_PARSE(app, argc, argv);
+
+  grf::dds::setupLogging("grf-world", log_level);
+  grf::dds::installStopSignals();
+  try {
+    if (*mode_opt) overrides.push_back("run.mode=" + mode);
+    if (*rate_opt) overrides.push_back(fmt::format("run.rate_hz={}", rate));
+    if (*seed_opt) overrides.push_back("seed=" + std::to_string(seed));
+    if (*steps_opt) overrides.push_back("steps=" + std::to_string(steps));
+    const grf::Scenario scenario = grf::loadScenario(scenario_path, overrides);
+    const grf::world::WorldReport r = grf::world::runWorld(scenario, options);
+    (void)r;
+    return 0;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+}

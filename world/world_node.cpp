@@ -1,0 +1,634 @@
+#include "world_node.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <spdlog/spdlog.h>
+
+#include "GrfTypesPubSubTypes.h"
+#include "grf/dds/convert.hpp"
+#include "grf/dds/participant.hpp"
+#include "grf/dds/process.hpp"
+#include "grf/dds/pubsub.hpp"
+#include "grf/dds/qos.hpp"
+#include "grf/dds/topics.hpp"
+#include "grf/dds/validate.hpp"
+#include "grf/sensing.hpp"
+#include "grf/world.hpp"
+
+namespace grf::world {
+
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+namespace msg = grf_msgs;
+using Clock = std::chrono::steady_clock;
+using dds::Reject;
+
+// How a robot takes part in a lock-step run.
+enum class Presence {
+  Absent,  // no agent (never seen, exiting, or its liveliness lapsed): stopped, not waited for
+  Active,  // waited for every step, up to run.command_timeout_s
+  Silent,  // its agent is alive but missed the timeout: stopped, not waited for, until it answers
+};
+
+struct Robot {
+  Presence presence = Presence::Absent;
+  bool join_next_step = false;  // becomes Active at the start of the next step
+  // The command of the current step (lock-step) or the latest command (real-time).
+  bool have_cmd = false;
+  Vec2 cmd;
+  std::optional<std::uint64_t> last_cmd_step;
+  Clock::time_point cmd_time{};
+  bool stopped = false;  // real-time: currently stopped for want of a fresh command
+};
+
+// Lock-step: how long the world waits for a step's answers before re-sending that step's inputs.
+constexpr double kResendS = 0.1;
+
+double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::string idList(const std::vector<std::uint32_t>& ids, std::size_t max = 12) {
+  std::string s;
+  for (std::size_t k = 0; k < ids.size() && k < max; ++k) s += (k ? ", " : "") + std::to_string(ids[k]);
+  if (ids.size() > max) s += ", ... (" + std::to_string(ids.size()) + " in all)";
+  return s;
+}
+
+class WorldNode {
+ public:
+  WorldNode(const Scenario& scenario, const WorldOptions& options)
+      : scenario_(scenario),
+        options_(options),
+        shape_(dds::SwarmShape::of(scenario)),
+        n_(scenario.robotCount()),
+        lockstep_(scenario.run.mode == RunMode::LockStep),
+        sensing_source_(scenario.run.source == NeighbourSource::Sensing),
+        monitor_sync_(options.monitor && lockstep_),
+        state_(initialState(scenario)),
+        sensing_model_(scenario.model, scenario.noise, scenario.worldObstacles(), scenario.seed),
+        robots_(n_),
+        commands_(n_),
+        cmd_guard_(std::string(dds::topics::kCmd)),
+        status_guard_(std::string(dds::topics::kStatus)),
+        metrics_guard_(std::string(dds::topics::kMetrics)) {
+    run_id_ = options.run_id.empty()
+                  ? scenario.name + "-" + std::to_string(scenario.seed) + "-" + std::to_string(::getpid())
+                  : options.run_id;
+    dds::QosSettings qs;
+    qs.robots = n_;
+    qs.realtime = !lockstep_;
+    qs.command_deadline_s = scenario.run.command_deadline_s;
+    qs.status_lease_s = options.status_lease_s;
+    participant_ = std::make_unique<dds::Participant>(
+        dds::ParticipantOptions{scenario.run.transport, scenario.run.domain, "grf-world"});
+    auto& p = *participant_;
+    world_w_ = std::make_unique<dds::Writer<msg::WorldInfoPubSubType>>(
+        p, dds::topics::kWorld, dds::writerQos(dds::TopicKind::World, qs), &notifier_);
+    pose_w_ = std::make_unique<dds::Writer<msg::RobotStatePubSubType>>(
+        p, dds::topics::kPose, dds::writerQos(dds::TopicKind::Pose, qs), &notifier_);
+    if (sensing_source_) {
+      sensing_w_ = std::make_unique<dds::Writer<msg::SensingPubSubType>>(
+          p, dds::topics::kSensing, dds::writerQos(dds::TopicKind::Sensing, qs), &notifier_);
+    }
+    cmd_r_ = std::make_unique<dds::Reader<msg::VelocityCommandPubSubType>>(
+        p, dds::topics::kCmd, dds::readerQos(dds::TopicKind::Cmd, qs), &notifier_, [this] { onInput(); });
+    status_r_ = std::make_unique<dds::Reader<msg::AgentStatusPubSubType>>(
+        p, dds::topics::kStatus, dds::readerQos(dds::TopicKind::Status, qs), &notifier_);
+    if (options.monitor) {
+      metrics_r_ = std::make_unique<dds::Reader<msg::SwarmMetricsPubSubType>>(
+          p, dds::topics::kMetrics, dds::readerQos(dds::TopicKind::Metrics, qs), &notifier_, [this] { onInput(); });
+    }
+    if (options.monitor && !lockstep_) spdlog::info("--monitor only synchronises lock-step runs; ignored in real time");
+  }
+
+  ~WorldNode() {
+    ready_.store(false);
+    // The end of the run, as agents and the monitor see it: the grf/world writer goes away
+    // first (their readers unmatch at once), then everything else with the participant.
+    if (pose_w_) pose_w_->waitForAcknowledgments(1.0);
+    world_w_.reset();
+    metrics_r_.reset();
+    status_r_.reset();
+    cmd_r_.reset();
+    sensing_w_.reset();
+    pose_w_.reset();
+    participant_.reset();
+  }
+
+  WorldReport run() {
+    const auto t0 = Clock::now();
+    ready_.store(true);
+    publishWorldInfo();
+    if (!waitForAgents()) {
+      report_.interrupted = true;
+      return finish(t0);
+    }
+    const auto run_start = Clock::now();
+    if (lockstep_) {
+      runLockStep();
+    } else {
+      runRealTime();
+    }
+    report_.wall_s = secondsSince(run_start);
+    return finish(t0);
+  }
+
+ private:
+  WorldReport finish(Clock::time_point) {
+    report_.steps = state_.step;
+    report_.interrupted = report_.interrupted || dds::stopRequested();
+    spdlog::info("run {}: {} steps ({}), {} robots, {:.2f} s, {:.1f} steps/s{}", run_id_, report_.steps,
+                 lockstep_ ? "lock-step" : "real-time", n_, report_.wall_s,
+                 report_.wall_s > 0 ? static_cast<double>(report_.steps) / report_.wall_s : 0.0,
+                 report_.interrupted ? " [interrupted]" : "");
+    spdlog::info("stopped robot-steps {}, timeouts {}, deadline stops {}, rejoins {}, monitor timeouts {}, "
+                 "re-sent samples {}",
+                 report_.stopped_robot_steps, report_.timeouts, report_.deadline_stops, report_.rejoins,
+                 report_.monitor_timeouts, report_.resent_samples);
+    spdlog::info("commands: {}; status: {}{}", cmd_guard_.counters().summary(), status_guard_.counters().summary(),
+                 metrics_r_ ? "; metrics: " + metrics_guard_.counters().summary() : std::string());
+    return report_;
+  }
+
+  void publishWorldInfo() {
+    Scenario published = scenario_;
+    published.source.clear();
+    auto info = dds::makeWorldInfo(published, run_id_);
+    if (!world_w_->write(*info)) throw dds::DdsError("cannot publish grf/world");
+    spdlog::info("run {}: {} robots in {} groups, {} steps, {}, neighbours from {}, transport {}, domain {}", run_id_,
+                 n_, scenario_.groupCount(), scenario_.steps, lockstep_ ? "lock-step" : "real-time",
+                 sensing_source_ ? "sensing" : "peers", scenario_.run.transport, scenario_.run.domain);
+  }
+
+  // ---- inputs ------------------------------------------------------------------------------------
+
+  // Commands and metrics are taken in the DDS thread that receives them; the main thread is
+  // woken only when the step it waits for is complete (one wake-up per step, not per robot).
+  void onInput() {
+    if (!ready_.load()) return;
+    std::lock_guard<std::mutex> lock(mu_);
+    takeCommands();
+    takeMetrics();
+    if (waiting_step_ && stepDone(*waiting_step_)) notifier_.notify();
+  }
+
+  void takeCommands() {
+    fdds::SampleInfo info;
+    while (cmd_r_->take(cmd_in_, info)) {
+      if (!info.valid_data) continue;
+      handleCommand(cmd_in_);
+    }
+  }
+
+  // Called with mu_ held. Never takes from the readers with callbacks (commands, metrics):
+  // Fast DDS runs a callback holding its reader's lock and the callback then takes mu_, so
+  // taking such a reader with mu_ held would deadlock. They are only taken in their callbacks
+  // (which start before any command or metrics sample can exist: nothing answers before the
+  // world publishes).
+  void pollInputs() {
+    fdds::SampleInfo info;
+    while (status_r_->take(status_in_, info)) {
+      if (!info.valid_data) {
+        auto it = status_instances_.find(info.instance_handle);
+        if (it != status_instances_.end()) agentGone(it->second, "its liveliness lapsed or it left");
+        continue;
+      }
+      const Reject r = dds::checkStatus(status_in_, shape_);
+      if (!status_guard_.check(r, [&] { return "agent " + std::to_string(status_in_.id()); })) continue;
+      status_instances_[info.instance_handle] = status_in_.id();
+      handleStatus(status_in_);
+    }
+  }
+
+  void takeMetrics() {
+    fdds::SampleInfo info;
+    if (metrics_r_) {
+      while (metrics_r_->take(metrics_in_, info)) {
+        if (!info.valid_data) continue;
+        if (!metrics_guard_.check(dds::checkMetrics(metrics_in_, shape_), [&] { return "step " + std::to_string(metrics_in_.step()); })) {
+          continue;
+        }
+        last_metrics_step_ = metrics_in_.step();
+        if (!monitor_sync_ && options_.monitor && lockstep_) {
+          spdlog::info("the monitor answers again (metrics of step {}): waiting for it again", metrics_in_.step());
+          monitor_sync_ = true;
+        }
+      }
+    }
+  }
+
+  void handleCommand(const msg::VelocityCommand& c) {
+    const Reject r = dds::checkCommand(c, shape_);
+    if (r != Reject::None) {
+      cmd_guard_.check(r, [&] { return "robot " + std::to_string(c.robot_id()) + " step " + std::to_string(c.step()); });
+      return;
+    }
+    Robot& rb = robots_[c.robot_id()];
+    if (rb.last_cmd_step && c.step() < *rb.last_cmd_step) {
+      cmd_guard_.accept(Reject::StaleStep, "robot " + std::to_string(c.robot_id()) + " step " + std::to_string(c.step()) +
+                                               " after step " + std::to_string(*rb.last_cmd_step));
+      return;
+    }
+    if (lockstep_) {
+      const std::uint64_t t = state_.step;
+      if (c.step() > t) {
+        cmd_guard_.accept(Reject::StaleStep, "robot " + std::to_string(c.robot_id()) + " step " +
+                                                 std::to_string(c.step()) + " ahead of the world's step " +
+                                                 std::to_string(t));
+        return;
+      }
+      cmd_guard_.accept(Reject::None);
+      rb.last_cmd_step = c.step();
+      if (c.step() == t) {
+        if (rb.have_cmd) return;  // a repeat for the same step: the first one counts
+        rb.have_cmd = true;
+        rb.cmd = {c.vx(), c.vy()};
+        if (rb.presence != Presence::Active) {
+          spdlog::info("robot {} answers again at step {}: rejoins", c.robot_id(), t);
+          rb.presence = Presence::Active;
+          rb.join_next_step = false;
+          ++report_.rejoins;
+        }
+      } else if (rb.presence != Presence::Active && !rb.join_next_step) {
+        // A late answer from a stopped robot: its agent is back, wait for it from the next step.
+        spdlog::info("robot {} answered step {} late (world at step {}): waited for again from the next step",
+                     c.robot_id(), c.step(), t);
+        rb.join_next_step = true;
+      }
+    } else {
+      cmd_guard_.accept(Reject::None);
+      rb.last_cmd_step = c.step();
+      rb.have_cmd = true;
+      rb.cmd = {c.vx(), c.vy()};
+      rb.cmd_time = Clock::now();
+    }
+  }
+
+  void handleStatus(const msg::AgentStatus& a) {
+    Robot& rb = robots_[a.id()];
+    if (a.state() == msg::Stopping) {
+      agentGone(a.id(), "it is stopping");
+      return;
+    }
+    if (a.state() == msg::Running && rb.presence == Presence::Absent && !rb.join_next_step) {
+      if (!started_) {
+        rb.presence = Presence::Active;
+      } else {
+        spdlog::info("agent {} is present: its robot is waited for from the next step", a.id());
+        rb.join_next_step = true;
+      }
+    }
+  }
+
+  void agentGone(std::uint32_t id, const char* why) {
+    Robot& rb = robots_[id];
+    if (rb.presence == Presence::Absent && !rb.join_next_step) return;
+    if (started_) spdlog::warn("agent {} is gone ({}): robot {} is stopped until it returns", id, why, id);
+    rb.presence = Presence::Absent;
+    rb.join_next_step = false;
+  }
+
+  // ---- start ------------------------------------------------------------------------------------
+
+  bool everyoneThere(std::vector<std::uint32_t>* missing) const {
+    bool all = true;
+    for (std::uint32_t i = 0; i < n_; ++i) {
+      if (robots_[i].presence != Presence::Active) {
+        all = false;
+        if (missing) missing->push_back(i);
+      }
+    }
+    const int n = static_cast<int>(n_);
+    if (cmd_r_->matched() < n) all = false;
+    if (sensing_source_ && sensing_w_->matched() < n) all = false;
+    if (!sensing_source_ && pose_w_->matched() < n) all = false;
+    if (options_.monitor && (metrics_r_->matched() < 1 || pose_w_->matched() < 1)) all = false;
+    return all;
+  }
+
+  bool waitForAgents() {
+    const auto start = Clock::now();
+    const auto deadline = start + std::chrono::duration_cast<Clock::duration>(
+                                      std::chrono::duration<double>(std::max(0.0, options_.wait_agents_s)));
+    auto next_log = start + std::chrono::seconds(5);
+    for (;;) {
+      const auto seen = notifier_.generation();
+      std::unique_lock<std::mutex> lock(mu_);
+      pollInputs();
+      if (everyoneThere(nullptr)) {
+        report_.discovery_s = secondsSince(start);
+        spdlog::info("all {} agents{} present after {:.3f} s", n_, options_.monitor ? " and the monitor" : "",
+                     report_.discovery_s);
+        break;
+      }
+      if (dds::stopRequested()) return false;
+      const auto now = Clock::now();
+      if (now >= deadline || now >= next_log) {
+        std::vector<std::uint32_t> missing;
+        everyoneThere(&missing);
+        const std::string what =
+            fmt::format("{}/{} agents present{}{}; matched: cmd writers {}, {} readers {}{}", n_ - missing.size(), n_,
+                        missing.empty() ? "" : " (missing ", missing.empty() ? "" : idList(missing) + ")",
+                        cmd_r_->matched(), sensing_source_ ? "sensing" : "pose",
+                        sensing_source_ ? sensing_w_->matched() : pose_w_->matched(),
+                        options_.monitor ? fmt::format(", monitor {}", metrics_r_->matched() > 0 ? "yes" : "no") : "");
+        if (now >= deadline) {
+          spdlog::warn("starting after {:.0f} s without everyone: {} (robots join when their agent appears)",
+                       options_.wait_agents_s, what);
+          report_.discovery_s = secondsSince(start);
+          if (options_.monitor && metrics_r_->matched() < 1) monitor_sync_ = false;
+          break;
+        }
+        spdlog::info("waiting: {}", what);
+        next_log = now + std::chrono::seconds(5);
+      }
+      lock.unlock();
+      notifier_.wait(seen, std::chrono::milliseconds(50));
+    }
+    started_ = true;
+    return true;
+  }
+
+  // ---- outputs ----------------------------------------------------------------------------------
+
+  void publishPoses() {
+    dds::toMsgs(state_, dds::nowNs(), pose_out_);
+    for (const auto& s : pose_out_) {
+      if (!pose_w_->write(s)) spdlog::warn("grf/pose: write of robot {} step {} failed", s.id(), s.step());
+    }
+  }
+
+  void publishSensing() {
+    if (!sensing_source_) return;
+    sensing_model_.update(state_);
+    for (std::uint32_t i = 0; i < n_; ++i) {
+      sensing_model_.sense(i, nb_);
+      dds::toMsg(nb_, sensing_out_);  // throws when a bound of the IDL is exceeded
+      if (!sensing_w_->write(sensing_out_)) spdlog::warn("grf/sensing: write of robot {} step {} failed", i, nb_.step);
+    }
+  }
+
+  void integrateStep() {
+    for (std::uint32_t i = 0; i < n_; ++i) {
+      Robot& rb = robots_[i];
+      if (rb.have_cmd) {
+        commands_[i] = rb.cmd;
+      } else {
+        commands_[i] = Vec2{0.0, 0.0};
+        ++report_.stopped_robot_steps;
+      }
+    }
+    integrate(state_, commands_, scenario_);
+  }
+
+  // ---- lock-step --------------------------------------------------------------------------------
+
+  // Waits for the commands of step t from every Active robot and, with --monitor, for the
+  // metrics of step t. Returns false when interrupted.
+  bool commandsDone() const {
+    for (const Robot& rb : robots_) {
+      if (rb.presence == Presence::Active && !rb.have_cmd) return false;
+    }
+    return true;
+  }
+  bool metricsDone(std::uint64_t t) const {
+    return !monitor_sync_ || (last_metrics_step_ && *last_metrics_step_ >= t);
+  }
+  bool stepDone(std::uint64_t t) const { return commandsDone() && metricsDone(t); }
+
+  // The lock-step repair of lost samples (the per-step topics are best-effort, see qos.cpp):
+  // whoever has not answered step t is sent its input of step t again (agents answer a repeated
+  // step with the command they already computed; the monitor answers repeated poses with the
+  // metrics it already published). First after kResendS, then at doubling intervals.
+  void resend(std::uint64_t t) {
+    for (std::uint32_t i = 0; i < n_; ++i) {
+      const Robot& rb = robots_[i];
+      if (rb.presence != Presence::Active || rb.have_cmd) continue;
+      ++report_.resent_samples;
+      if (sensing_source_) {
+        sensing_model_.sense(i, nb_);
+        dds::toMsg(nb_, sensing_out_);
+        sensing_w_->write(sensing_out_);
+      } else {
+        pose_w_->write(pose_out_[i]);
+      }
+    }
+    if (!metricsDone(t)) {
+      report_.resent_samples += n_;
+      for (const auto& s : pose_out_) pose_w_->write(s);
+    }
+  }
+
+  // Called with mu_ held (in `lock`), which it releases while it waits.
+  bool waitStep(std::uint64_t t, std::unique_lock<std::mutex>& lock) {
+    const auto start = Clock::now();
+    const auto deadline = start + std::chrono::duration_cast<Clock::duration>(
+                                      std::chrono::duration<double>(scenario_.run.command_timeout_s));
+    auto resend_interval = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kResendS));
+    auto next_resend = start + resend_interval;
+    waiting_step_ = t;
+    struct Clear {
+      std::optional<std::uint64_t>& w;
+      ~Clear() { w.reset(); }
+    } clear{waiting_step_};
+    for (;;) {
+      const auto seen = notifier_.generation();
+      pollInputs();
+      const bool commands_done = commandsDone();
+      const bool metrics_done = metricsDone(t);
+      if (commands_done && metrics_done) return true;
+      if (dds::stopRequested()) return false;
+      const auto now = Clock::now();
+      if (now >= deadline) {
+        std::vector<std::uint32_t> silent;
+        for (std::uint32_t i = 0; i < n_; ++i) {
+          Robot& rb = robots_[i];
+          if (rb.presence == Presence::Active && !rb.have_cmd) {
+            rb.presence = Presence::Silent;
+            silent.push_back(i);
+            ++report_.timeouts;
+          }
+        }
+        if (!silent.empty()) {
+          spdlog::warn("step {}: no command within {} s from robot{} {}: stopped until it answers again", t,
+                       scenario_.run.command_timeout_s, silent.size() > 1 ? "s" : "", idList(silent));
+        }
+        if (!metrics_done) {
+          ++report_.monitor_timeouts;
+          monitor_sync_ = false;
+          spdlog::warn("step {}: no metrics from the monitor within {} s: no longer waiting for it", t,
+                       scenario_.run.command_timeout_s);
+        }
+        return true;
+      }
+      if (now >= next_resend) {
+        resend(t);
+        resend_interval = std::min<Clock::duration>(2 * resend_interval, std::chrono::milliseconds(400));
+        next_resend = now + resend_interval;
+      }
+      lock.unlock();
+      notifier_.wait(seen, std::min<Clock::duration>(std::min(deadline, next_resend) - now, std::chrono::milliseconds(100)));
+      lock.lock();
+    }
+  }
+
+  void runLockStep() {
+    std::unique_lock<std::mutex> lock(mu_);
+    publishPoses();  // step 0
+    auto last_log = Clock::now();
+    std::uint64_t last_log_step = 0;
+    while (state_.step < scenario_.steps) {
+      const std::uint64_t t = state_.step;
+      for (Robot& rb : robots_) {
+        rb.have_cmd = false;
+        if (rb.join_next_step) {
+          rb.join_next_step = false;
+          if (rb.presence != Presence::Active) ++report_.rejoins;
+          rb.presence = Presence::Active;
+        }
+      }
+      publishSensing();
+      if (!waitStep(t, lock)) {
+        report_.interrupted = true;
+        return;
+      }
+      integrateStep();
+      publishPoses();
+      if (!options_.quiet && Clock::now() - last_log >= std::chrono::seconds(5)) {
+        const double dt = secondsSince(last_log);
+        spdlog::info("step {}/{}: {:.1f} steps/s", state_.step, scenario_.steps,
+                     static_cast<double>(state_.step - last_log_step) / dt);
+        last_log = Clock::now();
+        last_log_step = state_.step;
+      }
+    }
+    // The monitor's metrics of the final poses.
+    if (monitor_sync_) {
+      for (Robot& rb : robots_) rb.have_cmd = true;  // no commands are awaited for the final step
+      waitStep(state_.step, lock);
+    }
+  }
+
+  // ---- real-time --------------------------------------------------------------------------------
+
+  void runRealTime() {
+    const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / scenario_.run.rate_hz));
+    const double deadline_s = scenario_.run.command_deadline_s;
+    std::unique_lock<std::mutex> lock(mu_);
+    publishPoses();
+    publishSensing();
+    auto next = Clock::now() + period;
+    std::uint64_t overruns = 0;
+    auto last_log = Clock::now();
+    std::uint64_t last_log_step = 0;
+    while (state_.step < scenario_.steps && !dds::stopRequested()) {
+      for (;;) {
+        const auto seen = notifier_.generation();
+        pollInputs();
+        const auto now = Clock::now();
+        if (now >= next || dds::stopRequested()) break;
+        lock.unlock();
+        notifier_.wait(seen, next - now);
+        lock.lock();
+      }
+      if (dds::stopRequested()) break;
+      const auto now = Clock::now();
+      for (std::uint32_t i = 0; i < n_; ++i) {
+        Robot& rb = robots_[i];
+        const bool fresh = rb.have_cmd && std::chrono::duration<double>(now - rb.cmd_time).count() <= deadline_s;
+        if (!fresh && !rb.stopped) {
+          rb.stopped = true;
+          if (rb.have_cmd) {
+            ++report_.deadline_stops;
+            spdlog::warn("step {}: robot {} has no command newer than {} s: stopped until commands return", state_.step,
+                         i, deadline_s);
+          }
+        } else if (fresh && rb.stopped) {
+          rb.stopped = false;
+          if (rb.last_cmd_step && started_moving_once_[i]) {
+            ++report_.rejoins;
+            spdlog::info("step {}: robot {} has fresh commands again: moves", state_.step, i);
+          }
+        }
+        if (fresh) started_moving_once_[i] = true;
+        commands_[i] = fresh ? rb.cmd : Vec2{0.0, 0.0};
+        if (!fresh) ++report_.stopped_robot_steps;
+      }
+      integrate(state_, commands_, scenario_);
+      publishPoses();
+      publishSensing();
+      next += period;
+      if (Clock::now() > next + period) {  // far behind: do not burst to catch up
+        ++overruns;
+        next = Clock::now() + period;
+      }
+      if (!options_.quiet && Clock::now() - last_log >= std::chrono::seconds(5)) {
+        std::uint32_t moving = 0;
+        for (const Robot& rb : robots_) moving += rb.stopped ? 0 : 1;
+        spdlog::info("tick {}/{}: {:.1f} Hz, {}/{} robots moving, {} overruns", state_.step, scenario_.steps,
+                     static_cast<double>(state_.step - last_log_step) / secondsSince(last_log), moving, n_, overruns);
+        last_log = Clock::now();
+        last_log_step = state_.step;
+      }
+    }
+  }
+
+  Scenario scenario_;
+  WorldOptions options_;
+  dds::SwarmShape shape_;
+  std::uint32_t n_;
+  bool lockstep_;
+  bool sensing_source_;
+  bool monitor_sync_;
+  bool started_ = false;
+  std::string run_id_;
+  SwarmState state_;
+  SensingModel sensing_model_;
+  std::vector<Robot> robots_;
+  std::vector<Vec2> commands_;
+  std::vector<bool> started_moving_once_ = std::vector<bool>(n_, false);
+  WorldReport report_;
+  std::optional<std::uint64_t> last_metrics_step_;
+
+  dds::Notifier notifier_;
+  std::mutex mu_;                   // the run's state, between the main thread and input callbacks
+  std::atomic<bool> ready_{false};  // input callbacks may run
+  std::optional<std::uint64_t> waiting_step_;  // lock-step: the step whose inputs are awaited
+  std::unique_ptr<dds::Participant> participant_;
+  std::unique_ptr<dds::Writer<msg::WorldInfoPubSubType>> world_w_;
+  std::unique_ptr<dds::Writer<msg::RobotStatePubSubType>> pose_w_;
+  std::unique_ptr<dds::Writer<msg::SensingPubSubType>> sensing_w_;
+  std::unique_ptr<dds::Reader<msg::VelocityCommandPubSubType>> cmd_r_;
+  std::unique_ptr<dds::Reader<msg::AgentStatusPubSubType>> status_r_;
+  std::unique_ptr<dds::Reader<msg::SwarmMetricsPubSubType>> metrics_r_;
+  std::map<eprosima::fastrtps::rtps::InstanceHandle_t, std::uint32_t> status_instances_;
+
+  dds::InputGuard cmd_guard_, status_guard_, metrics_guard_;
+  // Reused buffers: no allocation per step once grown.
+  Neighbourhood nb_;
+  msg::Sensing sensing_out_;
+  std::vector<msg::RobotState> pose_out_;
+  msg::VelocityCommand cmd_in_;
+  msg::AgentStatus status_in_;
+  msg::SwarmMetrics metrics_in_;
+};
+
+}  // namespace
+
+WorldReport runWorld(const Scenario& scenario, const WorldOptions& options) {
+  WorldNode node(scenario, options);
+  return node.run();
+}
+
+}  // namespace grf::world

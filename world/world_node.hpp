@@ -1,0 +1,40 @@
+// grf-world: the body and the senses of the swarm over DDS (architecture.md, "world").
+// Integrates the kinematics and emulates each robot's sensing with the core's code
+// (initialState, SensingModel, integrate), publishes grf/world, grf/sensing and grf/pose, and
+// takes the agents' commands from grf/cmd, in lock-step or in real time.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "grf/scenario.hpp"
+
+namespace grf::world {
+
+struct WorldOptions {
+  bool monitor = false;         ///< lock-step: wait for the monitor's metrics of every step
+  double wait_agents_s = 30.0;  ///< how long to wait for every agent before starting anyway
+  std::string run_id;           ///< empty: <scenario>-<seed>-<pid>
+  double status_lease_s = 1.5;  ///< liveliness lease requested on grf/status
+  bool quiet = false;           ///< no per-second progress log
+};
+
+/// What the run did, for the closing report and tests.
+struct WorldReport {
+  std::uint64_t steps = 0;            ///< steps integrated
+  std::uint64_t stopped_robot_steps = 0;  ///< robot-steps integrated with zero velocity (no command)
+  std::uint64_t timeouts = 0;         ///< lock-step: robots that missed the command timeout
+  std::uint64_t deadline_stops = 0;   ///< real-time: robots stopped because their command got too old
+  std::uint64_t rejoins = 0;          ///< robots whose agent answered again after being stopped
+  std::uint64_t monitor_timeouts = 0; ///< lock-step --monitor: steps whose metrics did not come in time
+  std::uint64_t resent_samples = 0;   ///< lock-step: inputs sent again to robots (or the monitor) that had not answered
+  double wall_s = 0.0;
+  double discovery_s = 0.0;           ///< from start until every agent (and the monitor) was present
+  bool interrupted = false;
+};
+
+/// Runs the world until the scenario's steps are done or SIGINT/SIGTERM (dds::stopRequested()).
+/// Throws on setup errors (profile, participant, bounds).
+WorldReport runWorld(const Scenario& scenario, const WorldOptions& options);
+
+}  // namespace grf::world
