@@ -155,6 +155,8 @@ std::vector<RunSpec> planRuns(const Experiment& e, const fs::path& out) {
 }
 
 bool runFinished(const fs::path& dir) {
+  // metrics.csv too: the committed results keep only summaries, and curves need the metrics.
+  if (!fs::exists(dir / "metrics.csv")) return false;
   std::ifstream in(dir / "summary.json");
   if (!in) return false;
   try {

@@ -61,7 +61,7 @@ struct RunSpec {
 
 std::vector<RunSpec> planRuns(const Experiment& e, const std::filesystem::path& out);
 
-// Whether a run's outputs are complete (summary.json written and not interrupted).
+// Whether a run's outputs are complete (summary.json written and not interrupted, metrics.csv there).
 bool runFinished(const std::filesystem::path& dir);
 
 struct BatchProgress {
