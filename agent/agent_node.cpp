@@ -215,12 +215,15 @@ class AgentNode {
   // right there (no hand-over to the main thread). Before the endpoints are complete the main
   // loop picks inputs up instead.
   void onInput() {
-    if (!ready_.load()) return;  // taken with the next sample (nothing is sent to us before we are Running)
     // Our own grf/state sample is delivered to our own state reader synchronously, inside our
     // write, in this very thread (intra-process delivery), while mu_ is held: the sample is
     // taken by the caller's loop, so there is nothing to do here (and locking would deadlock).
     if (t_in_inputs) return;
     std::lock_guard<std::mutex> lock(mu_);
+    // Checked under the lock: finish() clears it under the lock before it deletes the readers.
+    // (Before the loop starts, inputs wait for the next sample: nothing is sent to us before
+    // we are Running.)
+    if (!ready_.load()) return;
     t_in_inputs = true;
     processInputs();
     t_in_inputs = false;
@@ -451,7 +454,9 @@ class AgentNode {
     const std::uint64_t t = *last_step_;
     const double waited = secondsBetween(pending_since_, Clock::now());
     const double cap = realtime_ ? std::min(o_.peer_wait_s, 0.25 / scenario_.run.rate_hz) : o_.peer_wait_s;
-    if (waited < cap && first_peer_step_) return;  // nothing known yet: give every peer the whole wait
+    // Nothing is known before the first step: give every peer time (its first samples open
+    // shared-memory ports, which is slow). In lock-step, half a second once.
+    if (first_peer_step_ && waited < (realtime_ ? cap : std::max(cap, 0.5))) return;
     if (waited < cap) {
       // Wait for this step's state of every peer that can be within lambda now: one last seen
       // within lambda plus what both robots can have moved since (sqrt 2 vmax dt a step each).
@@ -525,8 +530,13 @@ class AgentNode {
   }
 
   int finish(int code) {
-    // Inputs first, without the lock (their callbacks take it): nothing runs behind our back after.
-    ready_.store(false);
+    // Inputs first. ready_ is cleared under the lock, so no callback is inside processInputs()
+    // when the readers go (and none enters it after); the readers are deleted without the lock,
+    // which their callbacks take.
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      ready_.store(false);
+    }
     sensing_r_.reset();
     state_r_.reset();
     pose_r_.reset();

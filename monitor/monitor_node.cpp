@@ -138,8 +138,8 @@ class MonitorNode {
     // thread that receives them (no hand-over per pose sample).
     pose_r_ = std::make_unique<dds::Reader<msg::RobotStatePubSubType>>(
         p, dds::topics::kPose, dds::readerQos(dds::TopicKind::Pose, qs), &notifier_, [this] {
-          if (!ready_.load()) return;
           std::lock_guard<std::mutex> lock(mu_);
+          if (!ready_.load()) return;  // checked under the lock: finish() clears it so before deleting the reader
           takePoses();
         });
     metrics_w_ = std::make_unique<dds::Writer<msg::SwarmMetricsPubSubType>>(
@@ -308,8 +308,11 @@ class MonitorNode {
   }
 
   int finish() {
-    ready_.store(false);
-    pose_r_.reset();  // no callback runs after this (and mu_ is not held here)
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      ready_.store(false);
+    }
+    pose_r_.reset();  // no callback touches it now (and mu_ is not held here: the callback takes it)
     liveLine(true);
     const bool interrupted = dds::stopRequested() || !last_emitted_ || *last_emitted_ < scenario_.steps;
     RunSummary s;

@@ -113,7 +113,10 @@ class WorldNode {
   }
 
   ~WorldNode() {
-    ready_.store(false);
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      ready_.store(false);
+    }
     // The end of the run, as agents and the monitor see it: the grf/world writer goes away
     // first (their readers unmatch at once), then everything else with the participant.
     if (pose_w_) pose_w_->waitForAcknowledgments(1.0);
@@ -176,8 +179,8 @@ class WorldNode {
   // Commands and metrics are taken in the DDS thread that receives them; the main thread is
   // woken only when the step it waits for is complete (one wake-up per step, not per robot).
   void onInput() {
-    if (!ready_.load()) return;
     std::lock_guard<std::mutex> lock(mu_);
+    if (!ready_.load()) return;  // checked under the lock: the destructor clears it so before deleting readers
     takeCommands();
     takeMetrics();
     if (waiting_step_ && stepDone(*waiting_step_)) notifier_.notify();
@@ -255,7 +258,7 @@ class WorldNode {
         rb.have_cmd = true;
         rb.cmd = {c.vx(), c.vy()};
         if (rb.presence != Presence::Active) {
-          spdlog::info("robot {} answers again at step {}: rejoins", c.robot_id(), t);
+          spdlog::info("robot {} answers again: robot {} rejoins at step {}", c.robot_id(), c.robot_id(), t);
           rb.presence = Presence::Active;
           rb.join_next_step = false;
           ++report_.rejoins;
@@ -494,7 +497,10 @@ class WorldNode {
         rb.have_cmd = false;
         if (rb.join_next_step) {
           rb.join_next_step = false;
-          if (rb.presence != Presence::Active) ++report_.rejoins;
+          if (rb.presence != Presence::Active) {
+            ++report_.rejoins;
+            spdlog::info("robot {} rejoins at step {}", static_cast<std::size_t>(&rb - robots_.data()), t);
+          }
           rb.presence = Presence::Active;
         }
       }

@@ -1,0 +1,5 @@
+# Unit tests of the DDS layer (common/dds): conversions, validation, content filter, QoS,
+# profiles. Added from tests/system/CMakeLists.txt.
+add_executable(grf_dds_tests ${CMAKE_CURRENT_LIST_DIR}/dds_unit_test.cpp)
+target_link_libraries(grf_dds_tests PRIVATE grf_dds grf_build_flags GTest::gtest_main)
+gtest_discover_tests(grf_dds_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;dds")

@@ -1,0 +1,540 @@
+#!/usr/bin/env python3
+"""System tests of the distributed runtime: real grf-world, grf-monitor and grf-agent processes
+over shared memory (tests/system/CMakeLists.txt runs one test per ctest entry).
+
+    run_system_test.py TEST --domain D --bin-dir BUILD --source-dir SRC --work-dir DIR
+
+Every process started here dies with this driver (PR_SET_PDEATHSIG), is stopped on every way
+out (SIGINT, then SIGKILL after a grace period), and the shared-memory files it used are checked
+(a clean exit must leave none) and removed after a kill -9 (only this test's files: see
+cleanup_shm).
+"""
+
+import argparse
+import contextlib
+import csv
+import ctypes
+import json
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+PR_SET_PDEATHSIG = 1
+_libc = ctypes.CDLL("libc.so.6", use_errno=True)
+
+
+def _die_with_parent():
+    _libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+
+
+class TestFailure(Exception):
+    pass
+
+
+def check(cond, what):
+    if not cond:
+        raise TestFailure(what)
+    print(f"ok: {what}", flush=True)
+
+
+class Proc:
+    def __init__(self, name, argv, log_path):
+        self.name = name
+        self.argv = argv
+        self.log_path = log_path
+        self.log = open(log_path, "w")
+        self.p = subprocess.Popen(argv, stdout=self.log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                  preexec_fn=_die_with_parent)
+        self.killed = False
+        self.start_time = time.time()
+
+    @property
+    def pid(self):
+        return self.p.pid
+
+    def alive(self):
+        return self.p.poll() is None
+
+    def wait(self, timeout):
+        try:
+            return self.p.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            raise TestFailure(f"{self.name} did not exit within {timeout} s (see {self.log_path})")
+
+    def text(self):
+        if not self.log.closed:
+            self.log.flush()
+        return Path(self.log_path).read_text(errors="replace")
+
+
+class Run:
+    """The processes of one test, and their shared-memory files."""
+
+    def __init__(self, args, name):
+        self.args = args
+        self.bin = Path(args.bin_dir)
+        self.src = Path(args.source_dir)
+        self.dir = Path(args.work_dir) / name
+        shutil.rmtree(self.dir, ignore_errors=True)
+        self.dir.mkdir(parents=True)
+        self.domain = args.domain
+        self.procs = []
+        self.shm_seen = set()
+        self.sigkilled = False
+        self.common = ["--set", f"run.domain={self.domain}"]
+
+    # ---- processes ----------------------------------------------------------------------------
+    def start(self, name, argv):
+        p = Proc(name, [str(a) for a in argv], self.dir / f"{name}.log")
+        self.procs.append(p)
+        return p
+
+    def world(self, scenario, *extra):
+        return self.start("world", [self.bin / "world/grf-world", scenario, *self.common, "--wait-agents-s", "60",
+                                    *extra])
+
+    def monitor(self, *extra, out="dist"):
+        return self.start("monitor", [self.bin / "monitor/grf-monitor", "--out", self.dir / out, "--trajectory",
+                                      "--quiet", *self.common, *extra])
+
+    def agent(self, i, *extra, tag=""):
+        return self.start(f"agent{i}{tag}", [self.bin / "agent/grf-agent", "--id", i, *self.common, *extra])
+
+    def sim(self, scenario, *extra, out="sim"):
+        r = subprocess.run([str(self.bin / "world/grf-sim"), str(scenario), "--out", str(self.dir / out),
+                            "--trajectory", "--quiet", *[str(e) for e in extra]],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=300)
+        if r.returncode != 0:
+            raise TestFailure(f"grf-sim failed: {r.stdout}")
+        return self.dir / out
+
+    def kill9(self, p):
+        self.note_shm()
+        p.p.send_signal(signal.SIGKILL)
+        p.p.wait()
+        p.killed = True
+        self.sigkilled = True
+
+    def stop_all(self, grace=10.0):
+        """SIGINT to everything still running, SIGKILL after `grace` seconds."""
+        self.note_shm()
+        live = [p for p in self.procs if p.alive()]
+        for p in live:
+            with contextlib.suppress(ProcessLookupError):
+                p.p.send_signal(signal.SIGINT)
+        deadline = time.time() + grace
+        for p in live:
+            try:
+                p.p.wait(timeout=max(0.1, deadline - time.time()))
+            except subprocess.TimeoutExpired:
+                print(f"{p.name} ignored SIGINT for {grace} s: SIGKILL", flush=True)
+                p.p.kill()
+                p.p.wait()
+                p.killed = True
+                self.sigkilled = True
+        for p in self.procs:
+            p.log.close()
+
+    def wait_for(self, pred, timeout, what, poll=0.1):
+        deadline = time.time() + timeout
+        while time.time() < deadline:
+            self.note_shm()
+            if pred():
+                return
+            for p in self.procs:
+                if not p.alive() and not p.killed and p.p.returncode not in (0, None):
+                    raise TestFailure(f"{p.name} exited with {p.p.returncode} while waiting for {what}:\n"
+                                      + p.text()[-2000:])
+            time.sleep(poll)
+        raise TestFailure(f"timeout ({timeout} s) waiting for {what}")
+
+    def wait_exit(self, p, timeout):
+        deadline = time.time() + timeout
+        while p.alive() and time.time() < deadline:
+            self.note_shm()
+            time.sleep(0.2)
+        return p.wait(max(0.1, deadline - time.time()))
+
+    # ---- shared memory ------------------------------------------------------------------------
+    def _domain_ports(self):
+        first = 7400 + 250 * self.domain
+        return {f"fastrtps_port{p}" for p in range(first, first + 250)}
+
+    def note_shm(self):
+        """Records the /dev/shm files our live processes map or hold open."""
+        for p in self.procs:
+            if not p.alive():
+                continue
+            with contextlib.suppress(OSError):
+                with open(f"/proc/{p.pid}/maps") as f:
+                    for line in f:
+                        i = line.find("/dev/shm/")
+                        if i >= 0:
+                            self.shm_seen.add(line[i + 9:].strip().split(" ")[0])
+            with contextlib.suppress(OSError):
+                for fd in os.listdir(f"/proc/{p.pid}/fd"):
+                    with contextlib.suppress(OSError):
+                        target = os.readlink(f"/proc/{p.pid}/fd/{fd}")
+                        if target.startswith("/dev/shm/"):
+                            self.shm_seen.add(target[9:])
+
+    def ours_left(self):
+        left = set()
+        names = set(os.listdir("/dev/shm"))
+        for n in names:
+            base = n[4:] if n.startswith("sem.") else n
+            stem = re.sub(r"_(el|sl|mutex)$", "", base)
+            stem = re.sub(r"_(el|sl|mutex)$", "", stem)
+            if n in self.shm_seen or base in self.shm_seen or stem in self.shm_seen or stem in self._domain_ports():
+                left.add(n)
+        return left
+
+    def in_use(self, name):
+        path = "/dev/shm/" + name
+        for pid in os.listdir("/proc"):
+            if not pid.isdigit():
+                continue
+            with contextlib.suppress(OSError):
+                with open(f"/proc/{pid}/maps") as f:
+                    if path in f.read():
+                        return True
+        return False
+
+    def cleanup_shm(self):
+        """Returns the files a clean exit left behind, and removes what nobody uses any more."""
+        # Only files this test's processes used (or of this test's domain): never `fastdds shm
+        # clean`, which also removes the zombie ports of other runs still in progress (a live
+        # world then keeps writing into the removed port of a dead agent, and the agent restarted
+        # on that port never hears from it: seen with ctest -j2).
+        time.sleep(0.5)
+        left = {n for n in self.ours_left() if not self.in_use(n)}
+        for n in left:
+            with contextlib.suppress(OSError):
+                os.unlink("/dev/shm/" + n)
+        return left
+
+
+def read_summary(path):
+    return json.loads(Path(path).read_text())
+
+
+def metrics_rows(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def trajectory(path):
+    """{step: {id: (group, x, y, vx, vy)}}"""
+    out = {}
+    with open(path) as f:
+        r = csv.reader(f)
+        next(r)
+        for step, rid, group, x, y, vx, vy in r:
+            out.setdefault(int(step), {})[int(rid)] = (int(group), float(x), float(y), float(vx), float(vy))
+    return out
+
+
+def agent_summary(text):
+    m = re.findall(r"summary: (id .*)", text)
+    if not m:
+        return None
+    fields = m[-1].split()
+    return {fields[i]: fields[i + 1] for i in range(0, len(fields) - 1, 2)}
+
+
+def log_time(line):
+    """Seconds since midnight of a '[HH:MM:SS.mmm]' log line."""
+    m = re.match(r"\[(\d+):(\d+):(\d+)\.(\d+)\]", line)
+    if not m:
+        return None
+    h, mi, s, ms = (int(g) for g in m.groups())
+    return h * 3600 + mi * 60 + s + ms / 1000.0
+
+
+def seconds_since_midnight(t):
+    lt = time.localtime(t)
+    return lt.tm_hour * 3600 + lt.tm_min * 60 + lt.tm_sec + (t % 1.0)
+
+
+# ---- the tests ------------------------------------------------------------------------------------
+
+def lockstep_parity(run, noise):
+    scenario = run.src / "tests/system/scenarios/parity-20.yaml"
+    extra = ["--set", f"noise.level={noise}"]
+    sim = run.sim(scenario, *extra)
+    world = run.world(scenario, "--monitor", *extra)
+    monitor = run.monitor()
+    agents = [run.agent(i) for i in range(20)]
+    t0 = time.time()
+    rc = run.wait_exit(world, 180)
+    wall = time.time() - t0
+    check(rc == 0, f"grf-world exits 0 (it took {wall:.1f} s from launch)")
+    check(run.wait_exit(monitor, 30) == 0, "grf-monitor exits 0")
+    for a in agents:
+        check(run.wait_exit(a, 30) == 0, f"{a.name} exits 0")
+    w = world.text()
+    print("\n".join(l for l in w.splitlines() if "steps/s" in l or "present" in l or "re-sent" in l))
+    dist = run.dir / "dist"
+    same = (dist / "trajectory.csv").read_bytes() == (sim / "trajectory.csv").read_bytes()
+    check(same, f"trajectory.csv of the distributed run is byte-identical to grf-sim's (noise {noise})")
+    check((dist / "metrics.csv").read_bytes() == (sim / "metrics.csv").read_bytes(), "metrics.csv identical too")
+    s = read_summary(dist / "summary.json")
+    check(s["steps"] == 300 and not s["interrupted"], "the monitor recorded all 300 steps")
+
+
+def test_parity_noise0(run):
+    lockstep_parity(run, 0.0)
+
+
+def test_parity_noise6(run):
+    lockstep_parity(run, 0.06)
+
+
+def test_realtime(run):
+    scenario = run.src / "tests/system/scenarios/realtime-2x4.yaml"
+    world = run.world(scenario)
+    monitor = run.monitor()
+    agents = [run.agent(i) for i in range(8)]
+    check(run.wait_exit(world, 90) == 0, "grf-world (real time, 20 Hz) exits 0")
+    check(run.wait_exit(monitor, 30) == 0, "grf-monitor exits 0")
+    for a in agents:
+        check(run.wait_exit(a, 30) == 0, f"{a.name} exits 0")
+    w = world.text()
+    m = re.search(r"run \S+: (\d+) steps \(real-time\), \d+ robots, ([\d.]+) s", w)
+    check(m is not None, "the world reports its run")
+    steps, wall = int(m.group(1)), float(m.group(2))
+    rate = steps / wall
+    print(f"real time: {steps} ticks in {wall:.2f} s = {rate:.2f} Hz")
+    check(steps == 600 and 19.0 <= rate <= 20.5, f"600 ticks at 20 Hz (measured {rate:.2f} Hz)")
+    s = read_summary(run.dir / "dist/summary.json")
+    print(f"first step at groups: {s['first_step_at_groups']}, final clusters {s['final']['clusters']}")
+    check(s["first_step_at_groups"] is not None, "the swarm segregated (clusters == groups) within 600 ticks (30 s)")
+    rows = metrics_rows(run.dir / "dist/metrics.csv")
+    check(int(rows[-1]["clusters"]) == 2, "and is still segregated at the end")
+    check(s["steps"] >= 590, f"the monitor saw (nearly) every tick ({s['steps']})")
+
+
+def test_peer(run):
+    scenario = run.src / "tests/system/scenarios/peer-3x6.yaml"
+    n = 18
+    world = run.world(scenario, "--monitor")
+    monitor = run.monitor()
+    agents = [run.agent(i) for i in range(n)]
+    check(run.wait_exit(world, 200) == 0, "grf-world (peer mode, lock-step) exits 0")
+    check(run.wait_exit(monitor, 30) == 0, "grf-monitor exits 0")
+    for a in agents:
+        check(run.wait_exit(a, 30) == 0, f"{a.name} exits 0")
+    sums = [agent_summary(a.text()) for a in agents]
+    check(all(s is not None for s in sums), "every agent printed its summary")
+    published = {i: int(s["states_published"]) for i, s in enumerate(sums)}
+    total = sum(published.values())
+    worst = 0.0
+    for i, s in enumerate(sums):
+        received = int(s["peer_received"])
+        others = total - published[i]
+        frac = received / others if others else 0.0
+        worst = max(worst, frac)
+        print(f"agent {i}: received {received} of the {others} states the others published ({100 * frac:.1f} %), "
+              f"outside its box {s['peer_outside_box']}, within lambda {s['peer_in_range']}, box moved "
+              f"{s['box_updates']} times")
+    outside = sum(int(s["peer_outside_box"]) for s in sums)
+    received_all = sum(int(s["peer_received"]) for s in sums)
+    check(received_all > 0 and sum(int(s["peer_in_range"]) for s in sums) > 0, "peers' states arrive, some in range")
+    check(outside <= received_all // 1000, f"states outside the receiving agent's box: {outside} of {received_all} "
+                                           "(box updates in flight only)")
+    # What should have arrived: for every step and agent, the peers inside a box of half side
+    # lambda + margin around its pose (the box moves when the pose drifts by half the margin,
+    # so this is what it holds on average).
+    traj = trajectory(run.dir / "dist/trajectory.csv")
+    half = 0.5 + 0.25
+    expected = 0
+    for t, robots in traj.items():
+        for i, (_, xi, yi, _, _) in robots.items():
+            expected += sum(1 for j, (_, xj, yj, _, _) in robots.items()
+                            if j != i and abs(xj - xi) < half and abs(yj - yi) < half)
+    print(f"states delivered through the filters: {received_all}; peers inside the boxes over the run: {expected}; "
+          f"published to the topic: {total} (a full mesh would deliver {total * (n - 1)}); "
+          f"largest share of the others' states one agent received: {100 * worst:.1f} %")
+    check(abs(received_all - expected) <= 0.1 * expected,
+          f"the middleware delivered the states of robots in range (box) and no others: {received_all} delivered "
+          f"vs {expected} in the boxes (within 10 %)")
+    check(received_all < 0.75 * total * (n - 1), "far robots' states are not delivered (fewer than a full mesh)")
+    s = read_summary(run.dir / "dist/summary.json")
+    print(f"first step at groups: {s['first_step_at_groups']}, final clusters {s['final']['clusters']}")
+    check(s["first_step_at_groups"] is not None and s["final"]["clusters"] == 3, "the peer-mode swarm segregates")
+
+
+def robot_speeds(traj, rid, steps):
+    return [abs(traj[t][rid][3]) + abs(traj[t][rid][4]) for t in steps if t in traj and rid in traj[t]]
+
+
+def test_fault_kill(run):
+    """Real time: a killed agent's robot stops within the deadline, the others go on; a restarted
+    agent with the same id rejoins."""
+    scenario = run.src / "tests/system/scenarios/fault-2x4.yaml"
+    victim = 3
+    world = run.world(scenario)
+    monitor = run.monitor()
+    agents = [run.agent(i) for i in range(8)]
+    run.wait_for(lambda: "present after" in world.text(), 60, "every agent present")
+    time.sleep(4.0)
+    run.kill9(agents[victim])
+    t_kill = time.time()
+    print(f"killed agent {victim} (kill -9) at {time.strftime('%H:%M:%S', time.localtime(t_kill))}", flush=True)
+    run.wait_for(lambda: f"robot {victim} has no command newer" in world.text(), 5, "the world stopping the robot")
+    stop_line = next(l for l in world.text().splitlines() if f"robot {victim} has no command newer" in l)
+    delay = log_time(stop_line) - seconds_since_midnight(t_kill)
+    print(f"robot {victim} stopped {delay:.3f} s after the kill (deadline 0.5 s, ticks of 0.05 s)")
+    check(delay <= 0.5 + 0.15, f"stopped within its deadline ({delay:.3f} s <= 0.5 s + 3 ticks)")
+    time.sleep(3.0)
+    restarted = run.agent(victim, tag="-restarted")
+    run.wait_for(lambda: f"robot {victim} has fresh commands again" in world.text(), 20, "the restarted agent rejoining")
+    check(run.wait_exit(world, 60) == 0, "grf-world exits 0")
+    check(run.wait_exit(monitor, 30) == 0, "grf-monitor exits 0")
+    for a in agents + [restarted]:
+        if a is not agents[victim]:
+            check(run.wait_exit(a, 30) == 0, f"{a.name} exits 0")
+    traj = trajectory(run.dir / "dist/trajectory.csv")
+    steps = sorted(traj)
+    # The robot's last moving step before the stop, the stopped span, and after the rejoin.
+    zero = [t for t in steps if robot_speeds(traj, victim, [t]) == [0.0]]
+    check(len(zero) > 40, f"robot {victim} stood still for {len(zero)} ticks while its agent was dead")
+    first_zero, last_zero = zero[0], zero[-1]
+    span = [t for t in steps if first_zero <= t <= last_zero]
+    others_moving = sum(1 for t in span for r in range(8) if r != victim and robot_speeds(traj, r, [t])[0] > 0)
+    check(others_moving > 0.9 * len(span) * 7, f"the other robots went on meanwhile ({others_moving} of "
+                                                f"{len(span) * 7} robot-ticks moving)")
+    after = robot_speeds(traj, victim, [t for t in steps if t > last_zero])
+    check(len(after) > 20 and sum(1 for v in after if v > 0) > 0.9 * len(after),
+          f"robot {victim} moves again after the restart ({len(after)} ticks)")
+
+
+def test_fault_kill_lockstep(run):
+    """Lock-step: a killed agent does not stall the run (liveliness lapses, its robot is stopped),
+    a restarted agent with the same id is waited for again."""
+    scenario = run.src / "tests/system/scenarios/fault-2x4.yaml"
+    victim = 5
+    common = ["--mode", "lockstep", "--steps", "100000"]
+    world = run.world(scenario, *common)
+    monitor = run.monitor()
+    agents = [run.agent(i) for i in range(8)]
+    run.wait_for(lambda: "present after" in world.text(), 60, "every agent present")
+    time.sleep(2.0)
+    run.kill9(agents[victim])
+    run.wait_for(lambda: f"agent {victim} is gone" in world.text() or f"from robot {victim}" in world.text(), 10,
+                 "the world noticing the dead agent")
+    time.sleep(2.0)
+    restarted = run.agent(victim, tag="-restarted")
+    run.wait_for(lambda: f"robot {victim} rejoins at step" in world.text(), 30, "the restarted agent rejoining")
+    time.sleep(2.0)
+    run.stop_all()
+    w = world.text()
+    print("\n".join(l for l in w.splitlines() if "steps/s" in l or "gone" in l or "rejoin" in l or "timeouts" in l))
+    check(world.p.returncode == 0, "grf-world exits 0 on SIGINT")
+    check(monitor.p.returncode == 0, "grf-monitor exits 0 on SIGINT")
+    for a in agents + [restarted]:
+        if a is not agents[victim]:
+            check(a.p.returncode == 0, f"{a.name} exits 0 on SIGINT")
+    m = re.search(r"rejoins (\d+)", w)
+    check(m and int(m.group(1)) >= 1, "the world counted the rejoin")
+    traj = trajectory(run.dir / "dist/trajectory.csv")
+    steps = sorted(traj)
+    zero = [t for t in steps if robot_speeds(traj, victim, [t]) == [0.0]]
+    check(len(zero) > 0, f"robot {victim} was stopped ({len(zero)} steps)")
+    after = robot_speeds(traj, victim, [t for t in steps if t > zero[-1]])
+    check(len(after) > 20 and sum(1 for v in after if v > 0) > 0.9 * len(after),
+          f"robot {victim} moves again after the restart ({len(after)} steps)")
+    check(len(steps) > 1000, f"the run went on meanwhile ({len(steps)} steps)")
+
+
+def test_fault_inject(run):
+    """Malformed samples (NaN, unknown group, oversize sequence, duplicate id, unknown id) from a
+    test publisher are dropped and counted; the run goes on, unchanged."""
+    scenario = run.src / "tests/system/scenarios/parity-20.yaml"
+    extra = ["--steps", "2500"]
+    sim = run.sim(scenario, *extra)
+    victim = 7
+    world = run.world(scenario, "--monitor", *extra)
+    monitor = run.monitor()
+    agents = [run.agent(i) for i in range(20)]
+    run.wait_for(lambda: "present after" in world.text(), 60, "every agent present")
+    probe = run.start("probe", [run.bin / "tests/system/grf-probe", *run.common, "--timeout-s", "40", "inject",
+                                "--id", victim, "--rounds", "3"])
+    rc = run.wait_exit(probe, 90)
+    print(probe.text())
+    check(rc == 0, "the probe saw agent 7 count every injected sample as rejected, by kind")
+    status = json.loads(probe.text().strip().splitlines()[-1])
+    for k in ("rejected_nan", "rejected_unknown_group", "rejected_oversize", "rejected_duplicate",
+              "rejected_unknown_id"):
+        check(status[k] >= 3, f"AgentStatus.{k} = {status[k]} >= 3")
+    check(world.alive(), "the run goes on after the injection")
+    check(run.wait_exit(world, 120) == 0, "grf-world exits 0")
+    check(run.wait_exit(monitor, 30) == 0, "grf-monitor exits 0")
+    for a in agents:
+        check(run.wait_exit(a, 30) == 0, f"{a.name} exits 0")
+    w = world.text()
+    m = re.search(r"commands: received \d+, rejected (\d+) \(([^)]*)\)", w)
+    check(m and int(m.group(1)) >= 6 and "non-finite" in m.group(2) and "unknown-id" in m.group(2),
+          f"the world dropped and counted the bad commands ({m.group(0) if m else 'no report'})")
+    mon = monitor.text()
+    m = re.search(r"poses: received \d+, rejected (\d+) \(([^)]*)\)", mon)
+    check(m and int(m.group(1)) >= 3 and "unknown-group" in m.group(2),
+          f"the monitor dropped and counted the bad poses ({m.group(0) if m else 'no report'})")
+    s = agent_summary(agents[victim].text())
+    check(s and int(s["non_finite"]) >= 3 and int(s["oversize"]) >= 3 and int(s["duplicate"]) >= 3,
+          f"agent {victim}'s own summary counts them too")
+    same = (run.dir / "dist/trajectory.csv").read_bytes() == (sim / "trajectory.csv").read_bytes()
+    check(same, "and the run is unchanged: trajectory byte-identical to grf-sim's")
+
+
+TESTS = {name[5:]: f for name, f in globals().items() if name.startswith("test_")}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("test", choices=sorted(TESTS))
+    ap.add_argument("--domain", type=int, required=True)
+    ap.add_argument("--bin-dir", required=True)
+    ap.add_argument("--source-dir", required=True)
+    ap.add_argument("--work-dir", required=True)
+    args = ap.parse_args()
+    os.environ.setdefault("GRF_FASTDDS_PROFILES", str(Path(args.source_dir) / "deploy/fastdds"))
+
+    run = Run(args, args.test)
+    failed = None
+
+    def on_signal(sig, _frame):
+        raise KeyboardInterrupt(f"signal {sig}")
+
+    signal.signal(signal.SIGTERM, on_signal)
+    t0 = time.time()
+    try:
+        TESTS[args.test](run)
+    except TestFailure as e:
+        failed = str(e)
+    except KeyboardInterrupt as e:
+        failed = f"interrupted ({e})"
+    finally:
+        run.stop_all()
+        left = run.cleanup_shm()
+    if left and not run.sigkilled and failed is None:
+        failed = f"shared-memory files left after a clean exit: {sorted(left)[:10]}"
+    elif left:
+        print(f"removed {len(left)} shared-memory files of killed processes", flush=True)
+    if failed is None:
+        print(f"PASS {args.test} ({time.time() - t0:.1f} s)")
+        return 0
+    print(f"FAIL {args.test}: {failed}")
+    for p in run.procs:
+        print(f"---- {p.name} (exit {p.p.returncode}) {p.log_path}")
+        print(p.text()[-3000:] if p.log_path.exists() else "")
+    return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
