@@ -60,7 +60,8 @@ class MonitorNode {
     const Scenario boot = o_.scenario_file.empty() ? parseScenario("", "--set", o_.overrides)
                                                    : loadScenario(o_.scenario_file, o_.overrides);
     participant_ = std::make_unique<dds::Participant>(
-        dds::ParticipantOptions{boot.run.transport, boot.run.domain, "grf-monitor"});
+        dds::ParticipantOptions{boot.run.transport, boot.run.domain, "grf-monitor",
+                                dds::participantIdFor(dds::Role::Monitor)});
     world_r_ = std::make_unique<dds::Reader<msg::WorldInfoPubSubType>>(
         *participant_, dds::topics::kWorld, dds::readerQos(dds::TopicKind::World, dds::QosSettings{}), &notifier_);
     if (o_.scenario_file.empty()) {

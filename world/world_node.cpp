@@ -11,6 +11,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <spdlog/spdlog.h>
@@ -91,7 +92,8 @@ class WorldNode {
     qs.command_deadline_s = scenario.run.command_deadline_s;
     qs.status_lease_s = options.status_lease_s;
     participant_ = std::make_unique<dds::Participant>(
-        dds::ParticipantOptions{scenario.run.transport, scenario.run.domain, "grf-world"});
+        dds::ParticipantOptions{scenario.run.transport, scenario.run.domain, "grf-world",
+                                dds::participantIdFor(dds::Role::World)});
     auto& p = *participant_;
     world_w_ = std::make_unique<dds::Writer<msg::WorldInfoPubSubType>>(
         p, dds::topics::kWorld, dds::writerQos(dds::TopicKind::World, qs), &notifier_);
@@ -120,6 +122,9 @@ class WorldNode {
     // The end of the run, as agents and the monitor see it: the grf/world writer goes away
     // first (their readers unmatch at once), then everything else with the participant.
     if (pose_w_) pose_w_->waitForAcknowledgments(1.0);
+    // The poses are best-effort (acknowledged at once): give the monitor time to take the last
+    // ones before it sees the world leave (in lock-step with --monitor it already has).
+    if (!monitor_sync_) std::this_thread::sleep_for(std::chrono::milliseconds(200));
     world_w_.reset();
     metrics_r_.reset();
     status_r_.reset();

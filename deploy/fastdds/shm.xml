@@ -12,9 +12,12 @@
       <transport_descriptor>
         <transport_id>grf_shm_transport</transport_id>
         <type>SHM</type>
-        <!-- Each participant owns one segment; senders copy samples into their own segment.
-             1 MiB holds a full-size WorldInfo (~84 KB) plus a step's worth of Sensing samples. -->
-        <segment_size>1048576</segment_size>
+        <!-- Each participant owns one segment; a sender copies a message into its own segment
+             once for all its receivers, who map it. 256 KiB holds a full-size WorldInfo (~84 KB)
+             plus a step's Sensing samples of a 50-robot swarm. Every process maps (and touches)
+             the segments of those it hears from: at 1 MiB a 50-agent swarm cost each agent
+             ~1 MB more RSS (29.6 MB measured, against 28.5 MB at 256 KiB). -->
+        <segment_size>262144</segment_size>
         <!-- Messages queued per receiving port: the world receives one command and one
              acknowledgement per robot per step. -->
         <port_queue_capacity>1024</port_queue_capacity>

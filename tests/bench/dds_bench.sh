@@ -23,11 +23,27 @@ export GRF_FASTDDS_PROFILES=${GRF_FASTDDS_PROFILES:-$root/deploy/fastdds}
 pids=()
 
 cleanup() {
-  local p
+  local p i killed=0
   for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null || true; done
-  sleep 1
-  for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null || true; done
+  for ((i = 0; i < 100; i++)); do  # up to 10 s for a clean exit (participants deleted, segments removed)
+    local alive=0
+    for p in "${pids[@]}"; do kill -0 "$p" 2>/dev/null && alive=1; done
+    ((alive)) || break
+    sleep 0.1
+  done
+  for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null && killed=1; done
   wait 2>/dev/null || true
+  if ((killed)); then
+    # Shared-memory ports of this benchmark's domain left by killed processes (only this domain's:
+    # `fastdds shm clean` would also take zombie ports of other runs still in progress).
+    local first=$((7400 + 250 * domain)) f n
+    for f in /dev/shm/fastrtps_port* /dev/shm/sem.fastrtps_port*; do
+      [ -e "$f" ] || continue
+      n=${f##*port}
+      n=${n%%_*}
+      ((n >= first && n < first + 250)) && ! grep -qF "$f" /proc/[0-9]*/maps 2>/dev/null && rm -f "$f"
+    done
+  fi
 }
 trap cleanup EXIT
 trap 'exit 130' INT TERM

@@ -103,7 +103,11 @@ class Run:
                                       "--quiet", *self.common, *extra])
 
     def agent(self, i, *extra, tag=""):
-        return self.start(f"agent{i}{tag}", [self.bin / "agent/grf-agent", "--id", i, *self.common, *extra])
+        p = self.start(f"agent{i}{tag}", [self.bin / "agent/grf-agent", "--id", i, *self.common, *extra])
+        # Participants created at the very same instant contend for Fast DDS's shared-memory port
+        # lock (2 s timeout, then an uncaught exception): start agents 20 ms apart.
+        time.sleep(0.02)
+        return p
 
     def sim(self, scenario, *extra, out="sim"):
         r = subprocess.run([str(self.bin / "world/grf-sim"), str(scenario), "--out", str(self.dir / out),

@@ -62,6 +62,16 @@ bool applyDiscoveryServerEnv(fdds::DomainParticipantQos& qos, const char* value)
   return true;
 }
 
+std::int32_t participantIdFor(Role role, std::uint32_t robot) {
+  constexpr std::int32_t kMaxId = 119;  // (250 - 10 - 1) / 2: the last id whose ports stay in the domain's range
+  switch (role) {
+    case Role::World: return 0;
+    case Role::Monitor: return 1;
+    case Role::Agent: return robot + 2 <= static_cast<std::uint32_t>(kMaxId) ? static_cast<std::int32_t>(robot + 2) : -1;
+  }
+  return -1;
+}
+
 namespace {
 
 // Loads each profile file once per process (a second load of the same names fails).
@@ -90,6 +100,7 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
     throw DdsError("profile file '" + file.string() + "' defines no participant profile '" + profile + "'");
   }
   qos.name(options.name);
+  if (options.participant_id >= 0) qos.wire_protocol().participant_id = options.participant_id;
   if (options.transport == "discovery") {
     const char* env = std::getenv("ROS_DISCOVERY_SERVER");
     if (applyDiscoveryServerEnv(qos, env)) {
@@ -130,6 +141,12 @@ fdds::Topic* Participant::topic(const char* name, fdds::TypeSupport& type) {
   auto it = topics_.find(name);
   if (it != topics_.end()) return it->second;
   const std::string type_name = type.get_type_name();
+  // The TypeObject and TypeInformation stay local (the content filters use the registered
+  // TypeObjects, nobody needs them on the wire). Sent in discovery, they made every endpoint
+  // announcement several kB larger, and /usr/bin/fast-discovery-server 2.9.1 crashed building a
+  // DynamicType from them (SIGSEGV in TypeObjectFactory::get_sequence_identifier, measured).
+  type->auto_fill_type_object(false);
+  type->auto_fill_type_information(false);
   if (participant_->find_type(type_name).empty() && participant_->register_type(type) != ReturnCode_t::RETCODE_OK) {
     throw DdsError("cannot register DDS type " + type_name);
   }

@@ -55,8 +55,10 @@ void commonLimits(Qos& q, TopicKind t, const QosSettings& s) {
   q.resource_limits().max_instances = instances;
   q.resource_limits().max_samples_per_instance = 1;
   q.resource_limits().max_samples = instances;
-  // Preallocate no more than the swarm needs (the default is 100 samples of maximum size).
-  q.resource_limits().allocated_samples = std::min<std::int32_t>(instances, 100);
+  // Preallocate little (the default is 100 samples of maximum size): the pools grow to what an
+  // endpoint really holds during the first steps and then stay (an agent's filtered Sensing
+  // reader holds one sample, not one per robot). Saves RSS in every agent.
+  q.resource_limits().allocated_samples = std::min<std::int32_t>(instances, 8);
   // No data-sharing: it would bypass writer-side content filtering (every agent would be woken
   // for every robot's sample) and leave extra segments in /dev/shm. The transport of the
   // profile (shared memory on one host) carries everything.

@@ -46,7 +46,18 @@ struct ParticipantOptions {
   std::string transport = "shm";  ///< profile: shm | udp | discovery | secure
   std::uint32_t domain = 0;
   std::string name = "grf";       ///< participant name, as discovery tools show it
+  /// RTPS participant id (selects the ports; unique per host and domain), or -1: the first
+  /// free one. The processes of a run use fixed ids (participantIdFor): with automatic ids,
+  /// participants created at the same moment race for the same ports and one of them can end
+  /// up with the metatraffic port of one id and the user port of another, and never complete
+  /// discovery with some peer (seen with 20 agents started together).
+  std::int32_t participant_id = -1;
 };
+
+/// Fixed participant ids: world 0, monitor 1, agent of robot r 2 + r. Ids past the 120 a domain's
+/// port range holds (7400 + 250 domain + 10 + 2 id) fall back to automatic (-1).
+enum class Role { World, Monitor, Agent };
+std::int32_t participantIdFor(Role role, std::uint32_t robot = 0);
 
 /// The Discovery Server list of $ROS_DISCOVERY_SERVER ("host:port;host:port", position = id),
 /// applied to a CLIENT participant's QoS. Returns false (QoS untouched) when the variable is
