@@ -52,6 +52,10 @@ struct Robot {
   std::optional<std::uint64_t> last_cmd_step;
   Clock::time_point cmd_time{};
   bool stopped = false;  // real-time: currently stopped for want of a fresh command
+  // The command writers last seen for this robot. A restarted agent is a new writer once; two
+  // agents with the same id alternate, which is how they are told apart.
+  fdds::InstanceHandle_t writer, previous_writer;
+  bool duplicate_reported = false;
 };
 
 // Lock-step: how long the world waits for a step's answers before re-sending that step's inputs.
@@ -164,6 +168,9 @@ class WorldNode {
                  "re-sent samples {}",
                  report_.stopped_robot_steps, report_.timeouts, report_.deadline_stops, report_.rejoins,
                  report_.monitor_timeouts, report_.resent_samples);
+    if (report_.duplicate_agents > 0) {
+      spdlog::error("{} robot(s) were commanded by two agents at once", report_.duplicate_agents);
+    }
     spdlog::info("commands: {}; status: {}{}", cmd_guard_.counters().summary(), status_guard_.counters().summary(),
                  metrics_r_ ? "; metrics: " + metrics_guard_.counters().summary() : std::string());
     return report_;
@@ -195,8 +202,21 @@ class WorldNode {
     fdds::SampleInfo info;
     while (cmd_r_->take(cmd_in_, info)) {
       if (!info.valid_data) continue;
-      handleCommand(cmd_in_);
+      handleCommand(cmd_in_, info.publication_handle);
     }
+  }
+
+  void noteWriter(Robot& rb, std::uint32_t id, const fdds::InstanceHandle_t& writer) {
+    if (writer == rb.writer) return;
+    if (rb.previous_writer.isDefined() && writer == rb.previous_writer && !rb.duplicate_reported) {
+      rb.duplicate_reported = true;
+      ++report_.duplicate_agents;
+      spdlog::error("robot {} is commanded by two agents at once (two grf-agent --id {} running?): its motion "
+                    "mixes both until one stops",
+                    id, id);
+    }
+    rb.previous_writer = rb.writer;
+    rb.writer = writer;
   }
 
   // Called with mu_ held. Never takes from the readers with callbacks (commands, metrics):
@@ -236,13 +256,14 @@ class WorldNode {
     }
   }
 
-  void handleCommand(const msg::VelocityCommand& c) {
+  void handleCommand(const msg::VelocityCommand& c, const fdds::InstanceHandle_t& writer) {
     const Reject r = dds::checkCommand(c, shape_);
     if (r != Reject::None) {
       cmd_guard_.check(r, [&] { return "robot " + std::to_string(c.robot_id()) + " step " + std::to_string(c.step()); });
       return;
     }
     Robot& rb = robots_[c.robot_id()];
+    noteWriter(rb, c.robot_id(), writer);
     if (rb.last_cmd_step && c.step() < *rb.last_cmd_step) {
       cmd_guard_.accept(Reject::StaleStep, "robot " + std::to_string(c.robot_id()) + " step " + std::to_string(c.step()) +
                                                " after step " + std::to_string(*rb.last_cmd_step));

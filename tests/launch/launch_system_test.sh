@@ -8,10 +8,13 @@
 #   kill-agent     kill -9 of one agent mid-run (real-time mode, 6 s): the run goes on to its
 #                  end, the launcher exits non-zero, no process or shared memory left;
 #   kill-launcher  kill -9 of the launcher: every child dies (PR_SET_PDEATHSIG) and removes its
-#                  shared memory.
+#                  shared memory;
+#   discovery      run.transport discovery: the launcher starts a fast-discovery-server, every
+#                  process is its client, the run exits 0 with grf-sim's trajectory, and nothing
+#                  (server included) is left.
 # Environment (set by ctest): GRF_BUILD_DIR, GRF_SOURCE_DIR, GRF_TEST_WORK, GRF_TEST_DOMAIN.
 set -euo pipefail
-mode=${1:?usage: $0 parity|sigint|kill-agent|kill-launcher}
+mode=${1:?usage: $0 parity|sigint|kill-agent|kill-launcher|discovery}
 domain=${GRF_TEST_DOMAIN:-171}
 work=${GRF_TEST_WORK:-/tmp/grf-launch-tests}/$mode
 # shellcheck source=lib.sh
@@ -42,6 +45,28 @@ EOF
   "$sim" "$scenario" --seed $seed --out "$work/sim" --trajectory --quiet >/dev/null
   cmp "$work/sim/trajectory.csv" "$out/trajectory.csv" || fail "trajectory.csv differs from grf-sim's"
   cmp -s "$work/sim/metrics.csv" "$out/metrics.csv" || note "(note: metrics.csv differs from grf-sim's)"
+  pgid=$(launch_json "$out" process_group)
+  check_no_run_processes
+  check_no_shm_left
+  ;;
+
+discovery)
+  command -v fast-discovery-server >/dev/null || { note "skipped: fast-discovery-server is not installed"; exit 77; }
+  seed=3
+  rc=0
+  env -u ROS_DISCOVERY_SERVER "$launch" "$scenario" --seed $seed "${common[@]}" --set run.transport=discovery \
+    --timeout 150 >"$work/launch.out" 2>&1 || rc=$?
+  note "grf-launch exit $rc"
+  [ $rc -eq 0 ] || { cat "$work/launch.out" >&2; fail "grf-launch exited $rc"; }
+  ls "$out"/logs/discovery* >/dev/null 2>&1 || fail "no discovery-server log: was the server started?"
+  python3 - "$out/launch.json" <<'EOF' || fail "launch.json has wrong values"
+import json, sys
+l = json.load(open(sys.argv[1]))
+assert l["exit_code"] == 0 and l["discovery_s"] is not None and not l["failures"], l
+print("-- discovery through the server after %.2f s" % l["discovery_s"])
+EOF
+  "$sim" "$scenario" --seed $seed --out "$work/sim" --trajectory --quiet >/dev/null
+  cmp "$work/sim/trajectory.csv" "$out/trajectory.csv" || fail "trajectory.csv differs from grf-sim's"
   pgid=$(launch_json "$out" process_group)
   check_no_run_processes
   check_no_shm_left

@@ -496,6 +496,26 @@ def test_fault_inject(run):
     check(same, "and the run is unchanged: trajectory byte-identical to grf-sim's")
 
 
+def test_duplicate_agent(run):
+    """A second agent started with an id already running is reported by the world (two writers
+    alternating on one robot's commands), and the run goes on to its end."""
+    scenario = run.src / "tests/system/scenarios/parity-20.yaml"
+    extra = ["--steps", "3000"]
+    world = run.world(scenario, *extra)
+    agents = [run.agent(i) for i in range(20)]
+    run.wait_for(lambda: "present after" in world.text(), 60, "every agent present")
+    dup = run.agent(3, tag="dup")
+    run.wait_for(lambda: "commanded by two agents" in world.text(), 60, "the world reports robot 3's two agents")
+    check("robot 3 is commanded by two agents" in world.text(), "the report names robot 3")
+    check(world.alive(), "the run goes on")
+    dup.p.send_signal(signal.SIGINT)
+    run.wait_exit(dup, 30)
+    check(run.wait_exit(world, 120) == 0, "grf-world exits 0")
+    check("1 robot(s) were commanded by two agents at once" in world.text(), "the world's summary counts it")
+    for a in agents:
+        run.wait_exit(a, 30)
+
+
 TESTS = {name[5:]: f for name, f in globals().items() if name.startswith("test_")}
 
 
