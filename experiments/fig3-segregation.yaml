@@ -9,7 +9,14 @@ runs: 100
 first_seed: 1
 stop_at_groups: true
 metrics_every: 100
-methods: [grf, gradient, global-potential]
+# gradient: descent of the pair and obstacle potentials (the classic potential-field method);
+# gradient-energy: descent of the whole GRF energy E(u) in velocity space (drive and consensus
+# included). Both readings of "gradient descent on the same energy" are reported.
+methods:
+  - grf
+  - gradient
+  - {name: gradient-energy, controller: gradient, set: [gradient.energy=full]}
+  - global-potential
 configurations:
   - {name: 5x10, scenario: ../deploy/scenarios/segregation-5x10.yaml}
   - {name: 5x30, scenario: ../deploy/scenarios/segregation-5x30.yaml}

@@ -22,8 +22,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 # The published code's measured cost on this machine (experiments.md): 23 to 50 us per robot-step.
 PUBLISHED_US = (23.0, 50.0)
-METHOD_LABELS = {"grf": "GRF", "gradient": "gradient descent", "global-potential": "global potential"}
-COLOURS = {"grf": "#1f77b4", "gradient": "#d62728", "global-potential": "#2ca02c"}
+METHOD_LABELS = {"grf": "GRF", "gradient": "gradient descent (potential)",
+                 "gradient-energy": "gradient descent (whole energy)", "global-potential": "global potential"}
+COLOURS = {"grf": "#1f77b4", "gradient": "#d62728", "gradient-energy": "#ff7f0e", "global-potential": "#2ca02c"}
+CONTROLLER_LABELS = {"grf": "GRF sampler", "gradient": "gradient descent", "global-potential": "global potential"}
 
 
 def load_aggregate(folder):
@@ -66,13 +68,45 @@ def plot_band(ax, curve, quantity, level, label, colour):
                     color=colour, alpha=0.25, linewidth=0)
 
 
+def batch_time(agg):
+    """The batch's wall time, with its invocations when it was resumed."""
+    inv = agg.get("invocations") or []
+    text = f"**{fmt_duration(agg['batch_wall_s'])}**"
+    if len(inv) > 1:
+        parts = ", ".join(f"{fmt_duration(i['wall_s'])} ({i['runs_executed']} runs, {i['utc'][:10]})" for i in inv)
+        text += f" over {len(inv)} invocations: {parts}"
+    return text
+
+
+def parameters_section(agg, lines):
+    """Every method's controller parameters, as the runs used them."""
+    seen = {}
+    for conf in agg["configurations"]:
+        for m in conf["methods"]:
+            if m.get("parameters") is not None and m["method"] not in seen:
+                seen[m["method"]] = m
+    if not seen:
+        return
+    lines.append("Methods and their parameters (the scenario keys each run used; `controller=`, plus the "
+                 "method's own `--set` where given):\n")
+    lines.append("| method | controller | overrides | parameters |")
+    lines.append("|---|---|---|---|")
+    for name, m in seen.items():
+        params = ", ".join(f"`{kv}`" for kv in m["parameters"])
+        overrides = ", ".join(f"`{o}`" for o in m.get("method_overrides", [])) or "-"
+        lines.append(f"| {METHOD_LABELS.get(name, name)} | {CONTROLLER_LABELS.get(m['controller'], m['controller'])} | "
+                     f"{overrides} | {params} |")
+    lines.append("")
+
+
 def segregation_section(folder, figures, lines):
     agg = load_aggregate(folder)
     seeds = agg["seeds"]
     lines.append(f"## Segregation: {agg['experiment']}\n")
     lines.append(f"Seeds {seeds[0]} to {seeds[1]} for every method and configuration (the same initial state "
                  f"for every method of a seed); `stop_at_groups: {str(agg['stop_at_groups']).lower()}`. "
-                 f"Batch wall time on this machine: **{fmt_duration(agg['batch_wall_s'])}**.\n")
+                 f"Batch wall time on this machine (2 cores, 2 runs at a time): {batch_time(agg)}.\n")
+    parameters_section(agg, lines)
     total_robot_steps = 0.0
     for conf in agg["configurations"]:
         name = conf["name"]
@@ -117,8 +151,9 @@ def noise_section(folder, figures, lines):
     agg = load_aggregate(folder)
     seeds = agg["seeds"]
     lines.append(f"## Flocking under noise: {agg['experiment']}\n")
-    lines.append(f"Seeds {seeds[0]} to {seeds[1]} per noise level; mean and 95 % CI over runs. Batch wall time: "
-                 f"**{fmt_duration(agg['batch_wall_s'])}**.\n")
+    lines.append(f"Seeds {seeds[0]} to {seeds[1]} per noise level; mean and 95 % CI over runs. Batch wall time "
+                 f"(2 cores, 2 runs at a time): {batch_time(agg)}.\n")
+    total_robot_steps = sum(c["methods"][0]["robot_steps"] for c in agg["configurations"])
     quantities = [("clusters", "clusters"), ("cohesion", "cohesion: mean same-group distance (m)"),
                   ("velocity_error", "velocity error (m/s)")]
     fig, axes = plt.subplots(1, 3, figsize=(12, 3.6))
@@ -145,6 +180,10 @@ def noise_section(folder, figures, lines):
     fig.savefig(os.path.join(figures, figure))
     plt.close(fig)
     lines.append(f"\n![clusters, cohesion and velocity error per noise level](figures/{figure})\n")
+    lines.append(f"Robot-steps in this batch: {total_robot_steps:.3g}; at the published code's "
+                 f"{PUBLISHED_US[0]:.0f} to {PUBLISHED_US[1]:.0f} us per robot-step on one core that is "
+                 f"{fmt_duration(total_robot_steps * PUBLISHED_US[0] * 1e-6)} to "
+                 f"{fmt_duration(total_robot_steps * PUBLISHED_US[1] * 1e-6)}.\n")
 
 
 def snapshot_section(folder, figures, lines):

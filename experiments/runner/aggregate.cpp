@@ -1,5 +1,7 @@
 // Aggregation of an experiment's finished runs into aggregate.json and per-method curves.
+#include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -47,13 +49,68 @@ nlohmann::json intervalJson(const Interval& i, const char* centre, bool empty) {
 
 }  // namespace
 
+namespace {
+
+nlohmann::json readInvocations(const fs::path& out) {
+  const fs::path path = out / "batches.json";
+  std::ifstream in(path);
+  if (!in) return nlohmann::json::array();
+  try {
+    return nlohmann::json::parse(in).at("invocations");
+  } catch (const std::exception& ex) {
+    throw std::runtime_error(path.string() + ": not a batch log (" + ex.what() + ")");
+  }
+}
+
+// The scenario section holding a controller's parameters, as "key: value" strings in the
+// scenario file's order.
+nlohmann::json controllerParameters(const Scenario& s, const std::string& controller) {
+  const std::string section = controller == "grf" ? "sampler" : controller == "gradient" ? "gradient" : "global_potential";
+  std::istringstream yaml(scenarioToYaml(s));
+  nlohmann::json out = nlohmann::json::array();
+  bool inside = false;
+  for (std::string line; std::getline(yaml, line);) {
+    if (!line.empty() && line[0] != ' ') {
+      inside = line == section + ":";
+      continue;
+    }
+    const auto colon = line.find(':');
+    if (inside && line.rfind("  ", 0) == 0 && line.size() > 2 && line[2] != ' ' && colon != std::string::npos) {
+      std::string value = line.substr(colon + 1);
+      value.erase(0, value.find_first_not_of(' '));
+      out.push_back(line.substr(2, colon - 2) + ": " + value);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void recordInvocation(const fs::path& out, double wall_s, std::size_t runs_executed, unsigned jobs) {
+  nlohmann::json list = readInvocations(out);
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char utc[32];
+  std::strftime(utc, sizeof utc, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  list.push_back({{"utc", utc}, {"wall_s", wall_s}, {"runs_executed", runs_executed}, {"jobs", jobs}});
+  fs::create_directories(out);
+  const fs::path tmp = out / "batches.json.tmp";
+  std::ofstream(tmp) << nlohmann::json{{"invocations", list}}.dump(1) << "\n";
+  fs::rename(tmp, out / "batches.json");
+}
+
 void aggregate(const Experiment& e, const std::vector<RunSpec>& runs, const fs::path& out, double batch_wall_s) {
+  const nlohmann::json invocations = readInvocations(out);
+  if (!invocations.empty()) {
+    batch_wall_s = 0.0;
+    for (const auto& i : invocations) batch_wall_s += i.at("wall_s").get<double>();
+  }
   nlohmann::json doc;
   doc["experiment"] = e.name;
   doc["runs_per_method"] = e.runs;
   doc["seeds"] = {e.first_seed, e.first_seed + e.runs - 1};
   doc["stop_at_groups"] = e.stop_at_groups;
   doc["batch_wall_s"] = batch_wall_s;
+  doc["invocations"] = invocations;
   nlohmann::json configs = nlohmann::json::array();
   for (const Configuration& c : e.configurations) {
     nlohmann::json cj;
@@ -61,7 +118,8 @@ void aggregate(const Experiment& e, const std::vector<RunSpec>& runs, const fs::
     cj["scenario"] = c.scenario_path;
     cj["overrides"] = c.overrides;
     nlohmann::json methods = nlohmann::json::array();
-    for (const std::string& m : e.methods) {
+    for (const Method& method : e.methods) {
+      const std::string& m = method.name;
       std::vector<double> min_clusters, steps_to_min, steps_to_groups;
       std::vector<RunCurve> curves;
       double wall = 0.0, robot_steps = 0.0;
@@ -85,6 +143,14 @@ void aggregate(const Experiment& e, const std::vector<RunSpec>& runs, const fs::
       }
       nlohmann::json mj;
       mj["method"] = m;
+      mj["controller"] = method.controller;
+      mj["method_overrides"] = method.overrides;
+      for (const RunSpec& r : runs) {
+        if (r.configuration == c.name && r.method == m) {
+          mj["parameters"] = controllerParameters(r.scenario, method.controller);
+          break;
+        }
+      }
       mj["runs"] = finished;
       mj["robots"] = robots;
       mj["groups"] = groups;

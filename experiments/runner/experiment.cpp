@@ -92,10 +92,36 @@ Experiment loadExperiment(const std::string& path) {
     } else if (key == "methods") {
       if (!v.IsSequence() || v.size() == 0) fail(path, v, key, "expected a non-empty list of methods");
       e.methods.clear();
+      std::set<std::string> names;
       for (const auto& m : v) {
-        const auto name = scalar<std::string>(path, m, key, "a method name");
-        if (!kMethods.count(name)) fail(path, m, key, "unknown method '" + name + "' (grf, gradient, global-potential)");
-        e.methods.push_back(name);
+        Method method;
+        if (m.IsMap()) {
+          for (const auto& mkv : m) {
+            const std::string mk = mkv.first.as<std::string>();
+            const std::string full = key + "." + mk;
+            if (mk == "name") {
+              method.name = scalar<std::string>(path, mkv.second, full, "a string");
+            } else if (mk == "controller") {
+              method.controller = scalar<std::string>(path, mkv.second, full, "a controller name");
+              if (!kMethods.count(method.controller))
+                fail(path, mkv.second, full, "unknown controller '" + method.controller + "' (grf, gradient, global-potential)");
+            } else if (mk == "set") {
+              if (!mkv.second.IsSequence()) fail(path, mkv.second, full, "expected a list of key=value");
+              for (const auto& o : mkv.second) method.overrides.push_back(scalar<std::string>(path, o, full, "key=value"));
+            } else {
+              fail(path, mkv.first, full, "unknown key (known: name, controller, set)");
+            }
+          }
+          if (method.name.empty()) fail(path, m, key + ".name", "missing");
+          if (method.controller.empty()) fail(path, m, key + ".controller", "missing");
+          if (method.name.find_first_of("/\\ ") != std::string::npos) fail(path, m, key + ".name", "no '/', '\\' or spaces");
+        } else {
+          method.name = method.controller = scalar<std::string>(path, m, key, "a method name");
+          if (!kMethods.count(method.name))
+            fail(path, m, key, "unknown method '" + method.name + "' (grf, gradient, global-potential, or a map with name, controller, set)");
+        }
+        if (!names.insert(method.name).second) fail(path, m, key, "duplicate method '" + method.name + "'");
+        e.methods.push_back(method);
       }
     } else if (key == "configurations") {
       if (!v.IsSequence() || v.size() == 0) fail(path, v, key, "expected a non-empty list of configurations");
@@ -121,7 +147,6 @@ Experiment loadExperiment(const std::string& path) {
         if (conf.scenario_path.empty()) fail(path, c, key + ".scenario", "missing");
         if (conf.name.find_first_of("/\\ ") != std::string::npos) fail(path, c, key + ".name", "no '/', '\\' or spaces");
         if (!names.insert(conf.name).second) fail(path, c, key + ".name", "duplicate configuration '" + conf.name + "'");
-        loadScenario(conf.scenario_path, conf.overrides);  // fails early, with the scenario's own message
         e.configurations.push_back(conf);
       }
     } else {
@@ -132,20 +157,29 @@ Experiment loadExperiment(const std::string& path) {
   }
   if (e.name.empty()) throw ScenarioError(path + ": name: missing");
   if (e.configurations.empty()) throw ScenarioError(path + ": configurations: missing");
+  // Every configuration with every method's overrides: fails early, with the scenario's own message.
+  for (const Configuration& conf : e.configurations) {
+    for (const Method& m : e.methods) {
+      std::vector<std::string> overrides = conf.overrides;
+      overrides.insert(overrides.end(), m.overrides.begin(), m.overrides.end());
+      loadScenario(conf.scenario_path, overrides);
+    }
+  }
   return e;
 }
 
 std::vector<RunSpec> planRuns(const Experiment& e, const fs::path& out) {
   std::vector<RunSpec> runs;
   for (const Configuration& c : e.configurations) {
-    for (const std::string& m : e.methods) {
+    for (const Method& m : e.methods) {
       for (std::uint32_t r = 0; r < e.runs; ++r) {
         const std::uint64_t seed = e.first_seed + r;
         std::vector<std::string> overrides = c.overrides;
-        overrides.push_back("controller=" + m);
+        overrides.push_back("controller=" + m.controller);
+        overrides.insert(overrides.end(), m.overrides.begin(), m.overrides.end());
         overrides.push_back("seed=" + std::to_string(seed));
-        RunSpec spec{c.name, m, seed, loadScenario(c.scenario_path, overrides),
-                     out / c.name / m / ("seed-" + std::to_string(seed)), e.stop_at_groups, e.metrics_every,
+        RunSpec spec{c.name, m.name, seed, loadScenario(c.scenario_path, overrides),
+                     out / c.name / m.name / ("seed-" + std::to_string(seed)), e.stop_at_groups, e.metrics_every,
                      e.snapshot_steps};
         runs.push_back(std::move(spec));
       }

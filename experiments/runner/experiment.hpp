@@ -7,7 +7,8 @@
 //   stop_at_groups: true       # end a run when it reaches the number of groups
 //   metrics_every: 50          # keep every Nth step of each run's metrics.csv
 //   snapshot_steps: []         # steps at which each run also writes snapshot-<step>.svg
-//   methods: [grf, gradient, global-potential]
+//   methods: [grf, gradient, global-potential]   # controllers, or variants of one:
+//     # - {name: gradient-energy, controller: gradient, set: [gradient.energy=full]}
 //   configurations:
 //     - name: 5x10
 //       scenario: ../deploy/scenarios/segregation-5x10.yaml   # relative to this file
@@ -31,6 +32,13 @@ struct Configuration {
   std::vector<std::string> overrides;
 };
 
+// A method: a controller, with optional --set overrides applied after the configuration's.
+struct Method {
+  std::string name;        // results go to OUT/<configuration>/<name>/
+  std::string controller;  // grf | gradient | global-potential
+  std::vector<std::string> overrides;
+};
+
 struct Experiment {
   std::string name;
   std::string source;
@@ -39,7 +47,7 @@ struct Experiment {
   bool stop_at_groups = false;
   std::uint64_t metrics_every = 1;
   std::vector<std::uint64_t> snapshot_steps;
-  std::vector<std::string> methods{"grf"};
+  std::vector<Method> methods{{"grf", "grf", {}}};
   std::vector<Configuration> configurations;
 };
 
@@ -75,11 +83,16 @@ struct BatchProgress {
 std::size_t runBatch(const std::vector<RunSpec>& runs, unsigned jobs, const std::atomic<bool>* stop,
                      const std::function<void(const BatchProgress&)>& progress);
 
+// Appends one invocation of the batch to OUT/batches.json ({"invocations": [{utc, wall_s,
+// runs_executed, jobs}]}): a batch resumed over several sessions adds up its wall time there.
+void recordInvocation(const std::filesystem::path& out, double wall_s, std::size_t runs_executed, unsigned jobs);
+
 // Reads every finished run and writes OUT/aggregate.json (per configuration and method: runs,
 // runs reaching the number of groups, min clusters mean and 99 % CI, steps to minimum median
 // and 99 % CI, wall time, robot-steps) and OUT/<configuration>/<method>/curve.csv (per step:
 // mean, 95 % and 99 % CI of clusters, cohesion and velocity error over runs; a run that
-// stopped early keeps its last values).
+// stopped early keeps its last values). batch_wall_s in it is the sum of the invocations in
+// OUT/batches.json, or the given value when there is none.
 void aggregate(const Experiment& e, const std::vector<RunSpec>& runs, const std::filesystem::path& out,
                double batch_wall_s);
 

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
       if (!quiet && isatty(STDERR_FILENO)) std::fputc('\n', stderr);
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (executed > 0) grf::experiments::recordInvocation(out, wall, executed, jobs);
     grf::experiments::aggregate(e, runs, out, wall);
     std::printf("%s: %zu runs planned, %zu run now in %.1f s%s; results in %s/aggregate.json\n", e.name.c_str(),
                 runs.size(), executed, wall, g_stop.load() ? " (interrupted: run again to resume)" : "", out.c_str());

@@ -53,6 +53,35 @@ TEST_F(ExperimentTest, ErrorsNameFileKeyAndLine) {
   }
 }
 
+TEST_F(ExperimentTest, MethodVariantsOfOneController) {
+  const auto e = loadExperiment(write("v.yaml", "name: v\nruns: 1\nmethods:\n  - gradient\n"
+                                                "  - {name: gradient-energy, controller: gradient, set: [gradient.energy=full]}\n"
+                                                "configurations:\n  - {name: small, scenario: small.yaml}\n"));
+  ASSERT_EQ(e.methods.size(), 2u);
+  const auto runs = planRuns(e, dir / "out");
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(runs[0].method, "gradient");
+  EXPECT_EQ(runs[0].scenario.gradient.energy, GradientEnergy::Potential);
+  EXPECT_EQ(runs[1].method, "gradient-energy");
+  EXPECT_EQ(runs[1].scenario.controller, Controller::Gradient);
+  EXPECT_EQ(runs[1].scenario.gradient.energy, GradientEnergy::Full);
+  EXPECT_EQ(runs[1].dir, dir / "out" / "small" / "gradient-energy" / "seed-1");
+  for (const auto& [text, where] : std::vector<std::pair<std::string, std::string>>{
+           {"  - {name: a, controller: magic}\n", ":5: methods.controller: unknown controller 'magic'"},
+           {"  - {controller: grf}\n", ":5: methods.name: missing"},
+           {"  - {name: a, controller: grf, colour: red}\n", ":5: methods.colour: unknown key"},
+           {"  - grf\n  - {name: grf, controller: gradient}\n", ":6: methods: duplicate method 'grf'"},
+           {"  - {name: a, controller: grf, set: [gradient.energy=sideways]}\n", "gradient.energy"}}) {
+    const auto p = write("bad-method.yaml", "name: x\nconfigurations:\n  - {name: a, scenario: small.yaml}\nmethods:\n" + text);
+    try {
+      loadExperiment(p.string());
+      ADD_FAILURE() << "no error for " << text;
+    } catch (const ScenarioError& err) {
+      EXPECT_NE(std::string(err.what()).find(where), std::string::npos) << err.what();
+    }
+  }
+}
+
 TEST_F(ExperimentTest, EveryMethodStartsFromTheSameStatePerSeed) {
   const auto runs = planRuns(tiny(), dir / "out");
   ASSERT_EQ(runs.size(), 4u);
@@ -133,6 +162,21 @@ TEST_F(ExperimentTest, AggregatesKnownInputs) {
   EXPECT_EQ(row0.substr(0, 8), "0,2,6,6,");
   EXPECT_EQ(row50.substr(0, 7), "50,2,3,");
   EXPECT_EQ(row100.substr(0, 10), "100,2,2.5,");
+}
+
+TEST_F(ExperimentTest, WallTimeAddsUpOverResumedInvocations) {
+  const Experiment e = tiny(1);
+  const auto runs = planRuns(e, dir / "out");
+  recordInvocation(dir / "out", 100.0, 1, 2);  // a first session, interrupted
+  recordInvocation(dir / "out", 25.5, 1, 2);   // the rest, resumed
+  aggregate(e, runs, dir / "out", 3.0);        // 3.0: this call's own time, superseded by the log
+  std::ifstream in(dir / "out" / "aggregate.json");
+  const auto a = nlohmann::json::parse(in);
+  EXPECT_DOUBLE_EQ(a["batch_wall_s"].get<double>(), 125.5);
+  ASSERT_EQ(a["invocations"].size(), 2u);
+  EXPECT_EQ(a["invocations"][1]["runs_executed"], 1);
+  std::ofstream(dir / "out" / "batches.json") << "[1, 2]";
+  EXPECT_THROW(aggregate(e, runs, dir / "out", 3.0), std::runtime_error);
 }
 
 }  // namespace

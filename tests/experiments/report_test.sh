@@ -17,7 +17,10 @@ name: tiny-seg
 runs: 3
 metrics_every: 20
 snapshot_steps: [0, 60]
-methods: [grf, global-potential]
+methods:
+  - grf
+  - global-potential
+  - {name: gradient-energy, controller: gradient, set: [gradient.energy=full]}
 configurations:
   - {name: small, scenario: scenario.yaml}
 YAML
@@ -27,7 +30,12 @@ YAML
 report=$work/report/README.md
 grep -q "^| GRF | 3 |" "$report" || { echo "no GRF row with 3 runs"; cat "$report"; exit 1; }
 grep -q "^| global potential | 3 |" "$report" || { echo "no global potential row"; exit 1; }
+grep -q "^| gradient descent (whole energy) | 3 |" "$report" || { echo "no row for the method variant"; exit 1; }
 grep -q "Batch wall time" "$report" || { echo "no wall time"; exit 1; }
+grep -q '^| gradient descent (whole energy) | gradient descent | `gradient.energy=full` | `energy: full`' "$report" \
+  || { echo "no parameters of the variant"; grep -n "parameters" -A6 "$report"; exit 1; }
+grep -q '^| global potential | global potential | - | `same_distance: 0.3`' "$report" || { echo "no global potential parameters"; exit 1; }
+grep -q "at the published code's" "$report" || { echo "no published-code extrapolation"; exit 1; }
 grep -q "Seeds 1 to 3" "$report" || { echo "no seeds"; exit 1; }
 test -s "$work/report/figures/tiny-seg-small-clusters.svg" || { echo "no clusters figure"; exit 1; }
 test -s "$work/report/figures/tiny-seg-noise.svg" || { echo "no noise figure"; exit 1; }

@@ -12,10 +12,15 @@
 namespace grf {
 namespace {
 
-TEST(GradientController, MovesDownhillAndIsDeterministic) {
-  const ModelParams mp;
+GradientParams fullEnergy() {
   GradientParams gp;
-  GradientController gc(mp, gp);
+  gp.energy = GradientEnergy::Full;
+  return gp;
+}
+
+TEST(GradientController, FullEnergyMovesDownhillAndIsDeterministic) {
+  const ModelParams mp;
+  GradientController gc(mp, fullEnergy());
   Neighbourhood nb;
   nb.own_velocity = {0.2, -0.1};
   nb.neighbours.push_back({1, 0, {0.28, 0.05}, {0.0, 0.0}});
@@ -29,16 +34,86 @@ TEST(GradientController, MovesDownhillAndIsDeterministic) {
   EXPECT_EQ(v1.y, v2.y);
 }
 
-TEST(GradientController, StaysPutAtALocalMinimum) {
+TEST(GradientController, FullEnergyStaysPutAtALocalMinimum) {
   // Alone and already at full speed along a diagonal corner of the box: the gradient of the
   // drive term points outside the box, so the speed limit keeps the velocity where it is.
   const ModelParams mp;
-  GradientController gc(mp, GradientParams{});
+  GradientController gc(mp, fullEnergy());
   Neighbourhood nb;
   nb.own_velocity = {1.0, 1.0};
   const Vec2 v = gc.nextVelocity(nb);
   EXPECT_DOUBLE_EQ(v.x, 1.0);
   EXPECT_DOUBLE_EQ(v.y, 1.0);
+}
+
+// The potential U of the pair as its robots move: two robots, one step of each, by hand.
+TEST(GradientController, PotentialMovesDownhillTowardsAGroupMate) {
+  const ModelParams mp;
+  GradientController gc(mp, GradientParams{});
+  Neighbourhood nb;
+  nb.own_velocity = {0.3, 0.0};  // ignored: the potential depends on positions only
+  nb.neighbours.push_back({1, 0, {0.45, 0.0}, {0.0, 0.0}});
+  const Vec2 v = gc.nextVelocity(nb);
+  EXPECT_GT(v.x, 0.0) << "a group mate in range attracts";
+  EXPECT_NEAR(v.y, 0.0, 1e-9);
+  EnergyModel em(mp);
+  em.prepare(nb);
+  double ux[2] = {0.0, v.x}, uy[2] = {0.0, v.y}, u[2];
+  em.potentials(ux, uy, 2, u);
+  EXPECT_LT(u[1], u[0]) << "the step lowers U";
+  const Vec2 again = gc.nextVelocity(nb);
+  EXPECT_EQ(v.x, again.x);
+  EXPECT_EQ(v.y, again.y);
+}
+
+TEST(GradientController, PotentialPushesAwayFromAnotherGroupAndAWall) {
+  const ModelParams mp;
+  GradientController gc(mp, GradientParams{});
+  Neighbourhood other;
+  other.neighbours.push_back({1, 1, {0.0, 0.2}, {0.0, 0.0}});
+  EXPECT_LT(gc.nextVelocity(other).y, 0.0);
+  Neighbourhood wall;
+  wall.obstacles.segments.push_back({{-1.0, 0.2}, {1.0, 0.2}, true});  // a wall 0.2 m above
+  EXPECT_LT(gc.nextVelocity(wall).y, 0.0);
+}
+
+TEST(GradientController, PotentialLeavesALonelyRobotWhereItIs) {
+  // Nobody and nothing in range: the gradient is zero, the robot stays (the local minimum).
+  GradientController gc(ModelParams{}, GradientParams{});
+  Neighbourhood nb;
+  nb.own_velocity = {0.5, 0.5};
+  const Vec2 v = gc.nextVelocity(nb);
+  EXPECT_EQ(v.x, 0.0);
+  EXPECT_EQ(v.y, 0.0);
+}
+
+TEST(GradientController, PotentialSettlesAPairAtTheMinimumOfPhi) {
+  // Two group mates 0.4 m apart with nothing else around, each descending on what it senses of
+  // the other: they come to the distance where the pair potential Phi(k_pair d) is lowest and
+  // stay there.
+  const ModelParams mp;
+  GradientController a(mp, GradientParams{}), b(mp, GradientParams{});
+  Vec2 pa{-0.2, 0.0}, pb{0.2, 0.0}, va{0.0, 0.0}, vb{0.0, 0.0};
+  for (int t = 0; t < 3000; ++t) {
+    Neighbourhood na, nbh;
+    na.own_velocity = va;
+    na.neighbours.push_back({1, 0, pb - pa, vb - va});
+    nbh.own_velocity = vb;
+    nbh.neighbours.push_back({0, 0, pa - pb, va - vb});
+    va = a.nextVelocity(na);
+    vb = b.nextVelocity(nbh);
+    pa = pa + va * mp.dt;
+    pb = pb + vb * mp.dt;
+  }
+  const double d = std::hypot(pa.x - pb.x, pa.y - pb.y);
+  const Potential phi(mp.potential);
+  double best = 0.0, best_e = 1e300;
+  for (double x = 0.01; x < 0.5; x += 1e-5) {
+    const double e = phi(mp.pair_scale * x, mp.charge_same);
+    if (e < best_e) best_e = e, best = x;
+  }
+  EXPECT_NEAR(d, best, 0.005) << "settled at " << d << " m, Phi is lowest at " << best << " m";
+  EXPECT_LT(std::hypot(va.x, va.y), 1e-3) << "and at rest there";
 }
 
 double finalDistance(const std::string& groups, const std::string& extra = "") {

@@ -108,6 +108,8 @@ void expectSameScenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.run.domain, b.run.domain);
   EXPECT_EQ(a.gradient.step_gain, b.gradient.step_gain);
   EXPECT_EQ(a.gradient.difference, b.gradient.difference);
+  EXPECT_EQ(a.gradient.energy, b.gradient.energy);
+  EXPECT_EQ(a.gradient.potential_gain, b.gradient.potential_gain);
   EXPECT_EQ(a.global_potential.same_distance, b.global_potential.same_distance);
   EXPECT_EQ(a.global_potential.other_distance, b.global_potential.other_distance);
   EXPECT_EQ(a.global_potential.gain, b.global_potential.gain);
@@ -214,7 +216,7 @@ TEST(ScenarioParse, EveryKey) {
       "metrics: {cluster_range: 0.4, robot_radius: 0.05}\n"
       "run: {mode: realtime, rate_hz: 10, command_timeout_s: 3, command_deadline_s: 0.25,\n"
       "      source: peer, transport: udp, domain: 7}\n"
-      "gradient: {step_gain: 0.1, difference: 1e-5}\n"
+      "gradient: {energy: full, potential_gain: 0.002, step_gain: 0.1, difference: 1e-5}\n"
       "global_potential: {same_distance: 0.2, other_distance: 1.5, gain: 2, damping: 0}\n",
       "<string>");
   EXPECT_EQ(s.name, "test-run");
@@ -267,6 +269,8 @@ TEST(ScenarioParse, EveryKey) {
   EXPECT_EQ(s.run.domain, 7u);
   EXPECT_EQ(s.gradient.step_gain, 0.1);
   EXPECT_EQ(s.gradient.difference, 1e-5);
+  EXPECT_EQ(s.gradient.energy, GradientEnergy::Full);
+  EXPECT_EQ(s.gradient.potential_gain, 0.002);
   EXPECT_EQ(s.global_potential.same_distance, 0.2);
   EXPECT_EQ(s.global_potential.other_distance, 1.5);
   EXPECT_EQ(s.global_potential.gain, 2.0);
@@ -648,7 +652,7 @@ TEST(ScenarioRoundTrip, EveryFieldChanged) {
   s.run.source = NeighbourSource::Peer;
   s.run.transport = "secure";
   s.run.domain = 42;
-  s.gradient = {0.06, 2e-4};
+  s.gradient = {GradientEnergy::Full, 0.004, 0.06, 2e-4};
   s.global_potential = {0.35, 1.25, 1.5, 0.25};
   s.source = "somewhere.yaml";
 

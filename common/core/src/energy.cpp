@@ -187,6 +187,18 @@ void EnergyModel::energies(const double* ux, const double* uy, std::size_t n, do
   }
 }
 
+void EnergyModel::potentials(const double* ux, const double* uy, std::size_t n, double* out) {
+  if (n == 0) return;
+  const std::size_t padded = load(ux, uy, n);
+  obstacleTerms(n, out);
+  if (params_.profile == Profile::Reference) {
+    pairTermsReference(padded);
+  } else {
+    pairTermsPaper(padded);
+  }
+  for (std::size_t k = 0; k < n; ++k) out[k] += pair_[k];
+}
+
 double EnergyModel::energy(Vec2 u) {
   double e = 0.0;
   energies(&u.x, &u.y, 1, &e);
@@ -195,6 +207,13 @@ double EnergyModel::energy(Vec2 u) {
 
 // Reference profile. Inner loops run over candidates and are branch-free, so they vectorise.
 void EnergyModel::pairAndKineticReference(std::size_t n, std::size_t padded, double* out) {
+  pairTermsReference(padded);
+  kineticTerms(n, pair_.data(), gx_.data(), gy_.data(), mass_.data(), broken_.data(), cux_.data(), cuy_.data(),
+               params_.consensus_limit, params_.speed_limit, params_.max_speed, params_.kinetic_floor,
+               params_.break_energy, out);
+}
+
+void EnergyModel::pairTermsReference(std::size_t padded) {
   const double lambda = params_.sensing_range, r_safe = params_.safe_range;
   const double k_pair = params_.pair_scale, m = params_.mass;
   double* __restrict pair = pair_.data();
@@ -224,18 +243,28 @@ void EnergyModel::pairAndKineticReference(std::size_t n, std::size_t padded, dou
       otherGroupTerms(phi, padded, ox, oy, qx, qy, r_safe, k_pair, c, pair);
     }
   }
-  kineticTerms(n, pair, gx, gy, mass, broken, ux, uy, params_.consensus_limit, params_.speed_limit, params_.max_speed,
-               params_.kinetic_floor, params_.break_energy, out);
 }
 
 // Paper profile: every neighbour at every distance, constant consensus term, E_k(vmax - |u|).
-GRF_CANDIDATE_LOOP void EnergyModel::pairAndKineticPaper(std::size_t n, std::size_t padded, double* out) {
+void EnergyModel::pairAndKineticPaper(std::size_t n, std::size_t padded, double* out) {
+  pairTermsPaper(padded);
+  const double* __restrict pair = pair_.data();
+  const double* __restrict ux = cux_.data();
+  const double* __restrict uy = cuy_.data();
+  const double vmax = params_.max_speed, m = params_.mass;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double speed_gap = vmax - std::sqrt(ux[k] * ux[k] + uy[k] * uy[k]);
+    out[k] += pair[k];
+    out[k] += paper_consensus_;
+    out[k] += 0.5 * m * speed_gap * speed_gap;
+  }
+}
+
+GRF_CANDIDATE_LOOP void EnergyModel::pairTermsPaper(std::size_t padded) {
   const double k_pair = params_.pair_scale;
   double* __restrict pair = pair_.data();
   const double* __restrict ox = ox_.data();
   const double* __restrict oy = oy_.data();
-  const double* __restrict ux = cux_.data();
-  const double* __restrict uy = cuy_.data();
   for (std::size_t k = 0; k < padded; ++k) pair[k] = 0.0;
   const Potential phi = phi_;
   for (std::size_t j = 0; j < px_.size(); ++j) {
@@ -245,13 +274,6 @@ GRF_CANDIDATE_LOOP void EnergyModel::pairAndKineticPaper(std::size_t n, std::siz
       const double dx = ox[k] - qx, dy = oy[k] - qy;
       pair[k] += phi(k_pair * std::sqrt(dx * dx + dy * dy), c);
     }
-  }
-  const double vmax = params_.max_speed, m = params_.mass;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double speed_gap = vmax - std::sqrt(ux[k] * ux[k] + uy[k] * uy[k]);
-    out[k] += pair[k];
-    out[k] += paper_consensus_;
-    out[k] += 0.5 * m * speed_gap * speed_gap;
   }
 }
 

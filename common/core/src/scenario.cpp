@@ -209,6 +209,8 @@ constexpr EnumTable<TemperatureSchedule, 2> kSchedules{
     {{"constant", TemperatureSchedule::Constant}, {"geometric", TemperatureSchedule::Geometric}}};
 constexpr EnumTable<SamplerOutput, 2> kOutputs{{{"mean", SamplerOutput::Mean},
                                                 {"sample", SamplerOutput::Sample}}};
+constexpr EnumTable<GradientEnergy, 2> kGradientEnergies{{{"potential", GradientEnergy::Potential},
+                                                         {"full", GradientEnergy::Full}}};
 constexpr EnumTable<NoiseMode, 2> kNoiseModes{{{"per_observation", NoiseMode::PerObservation},
                                                {"per_robot", NoiseMode::PerRobot}}};
 constexpr EnumTable<RunMode, 2> kRunModes{{{"lockstep", RunMode::LockStep},
@@ -488,7 +490,9 @@ class Reader {
       sec.unsignedInt("domain", r.domain, 0, kMaxDomain);
     }
     {
-      Section sec = top.section("gradient", {"step_gain", "difference"});
+      Section sec = top.section("gradient", {"energy", "potential_gain", "step_gain", "difference"});
+      sec.enumeration("energy", s.gradient.energy, kGradientEnergies);
+      sec.number("potential_gain", s.gradient.potential_gain, kPositive);
       sec.number("step_gain", s.gradient.step_gain, kPositive);
       sec.number("difference", s.gradient.difference, kPositive);
     }
@@ -952,6 +956,8 @@ std::string scenarioToYaml(const Scenario& s) {
   o << "  domain: " << r.domain << "\n";
 
   o << "gradient:\n";
+  o << "  energy: " << enumName(kGradientEnergies, s.gradient.energy) << "\n";
+  o << "  potential_gain: " << d(s.gradient.potential_gain) << "\n";
   o << "  step_gain: " << d(s.gradient.step_gain) << "\n";
   o << "  difference: " << d(s.gradient.difference) << "\n";
   const auto& gp = s.global_potential;

@@ -26,6 +26,11 @@ class EnergyModel {
 
   double energy(Vec2 u);
 
+  // out[k] = U(u_k): the obstacle and pair potentials only (no kinetic terms, no E_break) at
+  // the position the candidate leads to, with the profile's ranges. The gradient baseline
+  // descends this field.
+  void potentials(const double* ux, const double* uy, std::size_t n, double* out);
+
   const ModelParams& params() const { return params_; }
   const Potential& potential() const { return phi_; }
 
@@ -36,6 +41,8 @@ class EnergyModel {
   std::size_t load(const double* ux, const double* uy, std::size_t n);
   void obstacleTerms(std::size_t n, double* out);
   void pairAndKineticReference(std::size_t n, std::size_t padded, double* out);
+  void pairTermsReference(std::size_t padded);  // fills pair_, gx_, gy_, mass_, broken_
+  void pairTermsPaper(std::size_t padded);      // fills pair_
   void pairAndKineticPaper(std::size_t n, std::size_t padded, double* out);
 
   ModelParams params_;

@@ -14,6 +14,9 @@ enum class SamplerOutput { Mean, Sample };
 enum class TemperatureSchedule { Constant, Geometric };
 enum class NoiseMode { PerObservation, PerRobot };
 enum class Controller { Grf, Gradient, GlobalPotential };
+// What the gradient baseline descends: the potential field of positions (pair and obstacle
+// potentials, the classic potential-field method) or the whole energy E(u) of the velocity.
+enum class GradientEnergy { Potential, Full };
 
 // Coulomb-Buckingham pair potential Phi(r, c).
 struct PotentialParams {
@@ -63,7 +66,14 @@ struct NoiseParams {
 
 // Parameters of the baseline controllers (experiments.md).
 struct GradientParams {
-  double step_gain = 0.05;         // velocity = -gain * grad E, then speed-limited
+  GradientEnergy energy = GradientEnergy::Potential;
+  // potential: u = -potential_gain * grad_p U(p), U the pair and obstacle potentials where the
+  // robot is (m/s per J/m), then speed-limited. Two group mates both descending converge to the
+  // minimum of Phi (U'' = 1.1e4 J/m^2 there) for gains up to about 0.002 and oscillate at full
+  // speed at 0.005: 0.001 keeps a factor 2 of margin.
+  double potential_gain = 0.001;
+  // full: u = v - step_gain * grad_u E(u) at the current velocity v, then speed-limited.
+  double step_gain = 0.05;
   double difference = 1e-4;        // central-difference step for the gradient (m/s)
 };
 struct GlobalPotentialParams {
