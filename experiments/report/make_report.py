@@ -124,6 +124,11 @@ def segregation_section(folder, figures, lines):
                          f"({100.0 * m['reached_groups'] / max(1, m['runs']):.0f} %) | "
                          f"{fmt_interval(m['min_clusters'], 'mean', 2)} | {fmt_interval(m['steps_to_min'], 'median', 0)} | "
                          f"{fmt_interval(m['steps_to_groups'], 'median', 0)} | {m['us_per_robot_step']:.2f} |")
+        cpu = sum(m["run_wall_s_sum"] for m in methods)
+        lines.append(f"\nSeeds {seeds[0]} to {seeds[1]} for each method. The runs of this table took "
+                     f"{fmt_duration(cpu)} of run time in all (one thread each, two at a time: about "
+                     f"{fmt_duration(cpu / 2)} of the batch's wall time); `us per robot-step` is run time over "
+                     f"robot-steps, measured beside other work, so it is an upper bound.")
         fig, ax = plt.subplots(figsize=(6.4, 3.6))
         for m in methods:
             if m["runs"] == 0:
