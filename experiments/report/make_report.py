@@ -19,6 +19,7 @@ import matplotlib
 
 matplotlib.use("svg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 
 # The published code's measured cost on this machine (experiments.md): 23 to 50 us per robot-step.
 PUBLISHED_US = (23.0, 50.0)
@@ -138,7 +139,11 @@ def segregation_section(folder, figures, lines):
                       COLOURS.get(m["method"], "black"))
         ax.axhline(groups, color="grey", linestyle=":", linewidth=1, label="number of groups")
         ax.set_xlabel("step")
-        ax.set_ylabel("clusters (mean, 99 % CI)")
+        ax.set_yscale("log")  # from N robots down to the number of groups: both ends stay readable
+        ax.yaxis.set_major_formatter(matplotlib.ticker.ScalarFormatter())
+        ax.yaxis.set_minor_formatter(matplotlib.ticker.FuncFormatter(
+            lambda v, _: f"{v:.0f}" if str(int(round(v)))[0] in "25" else ""))
+        ax.set_ylabel("clusters (mean, 99 % CI, log scale)")
         ax.set_title(f"{name}: {robots} robots, {groups} groups")
         ax.legend(fontsize=8)
         fig.tight_layout()

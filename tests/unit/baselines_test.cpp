@@ -77,6 +77,24 @@ TEST(GradientController, PotentialPushesAwayFromAnotherGroupAndAWall) {
   EXPECT_LT(gc.nextVelocity(wall).y, 0.0);
 }
 
+TEST(GradientController, PotentialBetweenAGroupMateAndAnotherGroup) {
+  // Three robots on a line: a group mate 0.4 m to the right, a robot of another group 0.2 m to
+  // the left. Both forces push right; with the other robot moved out of r_safe only the mate
+  // pulls, less strongly.
+  const ModelParams mp;
+  GradientController gc(mp, GradientParams{});
+  Neighbourhood both;
+  both.neighbours.push_back({1, 0, {0.4, 0.0}, {0.0, 0.0}});
+  both.neighbours.push_back({2, 1, {-0.2, 0.0}, {0.0, 0.0}});
+  Neighbourhood mate_only;
+  mate_only.neighbours.push_back({1, 0, {0.4, 0.0}, {0.0, 0.0}});
+  mate_only.neighbours.push_back({2, 1, {-0.45, 0.0}, {0.0, 0.0}});  // beyond r_safe = 0.3 m: ignored
+  const Vec2 vb = gc.nextVelocity(both), vm = gc.nextVelocity(mate_only);
+  EXPECT_GT(vm.x, 0.0);
+  EXPECT_GT(vb.x, vm.x) << "the other group's repulsion adds to the mate's attraction";
+  EXPECT_NEAR(vb.y, 0.0, 1e-9);
+}
+
 TEST(GradientController, PotentialLeavesALonelyRobotWhereItIs) {
   // Nobody and nothing in range: the gradient is zero, the robot stays (the local minimum).
   GradientController gc(ModelParams{}, GradientParams{});
