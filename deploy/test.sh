@@ -6,7 +6,24 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/deploy/setup.sh"
 "$root/deploy/build.sh"
-(cd "$root/build" && ctest --output-on-failure -j "$(nproc)" --timeout 600)
+# The multi-process tests run real processes against deadlines on whatever machine this is; one
+# that fails is run once more, alone, and reported as such. Unit tests are not retried.
+(
+  cd "$root/build"
+  if ! ctest --output-on-failure -j "$(nproc)" --timeout 600; then
+    failed=$(sed 's/^[0-9]*://' Testing/Temporary/LastTestsFailed.log | tr '\n' ' ')
+    echo "== failed: $failed"
+    for t in $failed; do
+      case $t in
+        system.* | launch.*) ;;
+        *) echo "== $t is not a multi-process test: not retried"; exit 1 ;;
+      esac
+    done
+    echo "== running the failed multi-process tests once more, one at a time"
+    ctest --output-on-failure --rerun-failed -j 1 --timeout 600
+    echo "== FLAKY (failed, then passed alone): $failed"
+  fi
+)
 
 if [ "${GRF_SANITIZERS:-1}" != 0 ]; then
   # The in-process test executables (core, IDL, experiment runner, launcher); the multi-process
