@@ -18,6 +18,8 @@ import sys
 import matplotlib
 
 matplotlib.use("svg")
+# Same results, same bytes: no date in the files and fixed element ids.
+matplotlib.rcParams["svg.hashsalt"] = "grf-swarm"
 import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.ticker  # noqa: E402
 
@@ -148,7 +150,7 @@ def segregation_section(folder, figures, lines):
         ax.legend(fontsize=8)
         fig.tight_layout()
         figure = f"{agg['experiment']}-{name}-clusters.svg"
-        fig.savefig(os.path.join(figures, figure))
+        fig.savefig(os.path.join(figures, figure), metadata={"Date": None})
         plt.close(fig)
         lines.append(f"\n![mean clusters over steps, {name}](figures/{figure})\n")
     lines.append(f"Robot-steps in this batch: {total_robot_steps:.3g}; at the published code's "
@@ -187,7 +189,7 @@ def noise_section(folder, figures, lines):
     axes[0].legend(fontsize=8)
     fig.tight_layout()
     figure = f"{agg['experiment']}-noise.svg"
-    fig.savefig(os.path.join(figures, figure))
+    fig.savefig(os.path.join(figures, figure), metadata={"Date": None})
     plt.close(fig)
     lines.append(f"\n![clusters, cohesion and velocity error per noise level](figures/{figure})\n")
     lines.append(f"Robot-steps in this batch: {total_robot_steps:.3g}; at the published code's "
