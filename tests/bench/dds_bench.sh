@@ -3,7 +3,8 @@
 #   1. lock-step steps/s with 10, 25 and 50 agent processes (with the monitor, --monitor) against
 #      grf-sim on the same scenario (segregation-5x10 with groups.size 2, 5, 10), as a ratio;
 #   2. whether 50 agents sustain >= 100 steps/s with the monitor running;
-#   3. CPU and RSS per agent process in real time at 10 Hz with 50 agents;
+#   3. CPU and RSS per agent process in real time at 10 Hz with 50 agents, over shared memory and
+#      (3b) through grf-launch with a Discovery Server over UDP on loopback;
 #   4. the time from launch until the world sees every agent (and the monitor).
 # Usage: tests/bench/dds_bench.sh [BUILD_DIR]   (default: build). Env: STEPS (lock-step steps per
 # run, default 2000), RT_SECONDS (real-time measurement window, default 20), DOMAIN (default 228).
@@ -154,6 +155,41 @@ kill -INT "$world_pid"
 finish_run "$dir"
 say "   $(grep -o 'tick [0-9]*/[0-9]*: [0-9.]* Hz[^,]*, [0-9/]* robots moving' "$dir/world.log" | tail -1)"
 present=$(awk -v a="$t_launch" -v b="$t_present" 'BEGIN {printf "%.2f", b - a}')
+
+# 3b. The same through grf-launch with run.transport=discovery: a Discovery Server and UDP on
+# loopback, the setup for a LAN or for swarms past ~100 participants (discovery traffic stops
+# growing with the square of the participants).
+say "3b. the same with a Discovery Server (grf-launch, run.transport=discovery, UDP on loopback)"
+ds_out=$work/rt50-discovery
+"$build/deploy/launcher/grf-launch" "$scenario" --mode realtime --set run.rate_hz=10 \
+  --set "run.domain=$domain" --set run.transport=discovery --steps 100000 --out "$ds_out" -q \
+  --bin-dir "$build" >"$work/rt50-discovery.log" 2>&1 &
+launch_pid=$!
+pids=("$launch_pid")
+deadline=$((SECONDS + 120))
+until grep -q "present after" "$ds_out/logs/world.log" 2>/dev/null; do
+  ((SECONDS < deadline)) || { echo "discovery-server run: agents not all present after 120 s" >&2; exit 1; }
+  sleep 0.1
+done
+sleep 3
+mapfile -t ds_agents < <(pgrep -P "$launch_pid" -f grf-agent)
+declare -A d0
+for p in "${ds_agents[@]}"; do d0[$p]=$(cpu_ticks "$p"); done
+t0=$(date +%s.%N)
+sleep "$rt_seconds"
+t1=$(date +%s.%N)
+ds_stats=$(for p in "${ds_agents[@]}"; do
+  echo "$(($(cpu_ticks "$p") - ${d0[$p]})) $(rss_kb "$p")"
+done | awk -v dt="$(awk -v a="$t0" -v b="$t1" 'BEGIN {print b - a}')" -v hz="$hz" '
+  { cpu = 100 * $1 / hz / dt; sc += cpu; if (cpu > mc) mc = cpu; sr += $2; if ($2 > mr) mr = $2; n++ }
+  END { printf "%d agents: mean %.2f %% max %.2f %% of a core; RSS mean %.1f MB max %.1f MB", n, sc / n, mc, sr / n / 1024, mr / 1024 }')
+kill -INT "$launch_pid"
+launch_rc=0
+wait "$launch_pid" || launch_rc=$?
+pids=()
+((launch_rc == 130)) || { echo "grf-launch (discovery server) exited with $launch_rc" >&2; tail "$work/rt50-discovery.log" >&2; exit 1; }
+say "   per agent: $ds_stats"
+say "   $(grep -o 'tick [0-9]*/[0-9]*: [0-9.]* Hz[^,]*, [0-9/]* robots moving' "$ds_out/logs/world.log" | tail -1)"
 say ""
 say "4. discovery: all 50 agents and the monitor present $present s after launch (world's own count: $(grep -o 'present after [0-9.]* s' "$dir/world.log"))"
 say "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
