@@ -144,10 +144,16 @@ def segregation_section(folder, figures, lines):
                      f"{fmt_duration(cpu / 2)} of the batch's wall time); `us per robot-step` is run time over "
                      f"robot-steps, measured beside other work, so it is an upper bound.")
         fig, ax = plt.subplots(figsize=(6.4, 3.6))
+        curves = {m["method"]: read_curve(folder, name, m["method"]) for m in methods if m["runs"] > 0}
+        last_step = max((c["step"][-1] for c in curves.values()), default=0)
         for m in methods:
-            if m["runs"] == 0:
+            if m["method"] not in curves:
                 continue
-            curve = read_curve(folder, name, m["method"])
+            curve = curves[m["method"]]
+            # With stop_at_groups every run of a fast method may have ended long before the others:
+            # its runs keep their last values (as in curve.csv), so its line goes on flat to the end.
+            if curve["step"][-1] < last_step:
+                curve = {k: v + [last_step if k == "step" else v[-1]] for k, v in curve.items()}
             plot_band(ax, curve, "clusters", 99, METHOD_LABELS.get(m["method"], m["method"]),
                       COLOURS.get(m["method"], "black"))
         ax.axhline(groups, color="grey", linestyle=":", linewidth=1, label="number of groups")
