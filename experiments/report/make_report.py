@@ -104,9 +104,10 @@ def parameters_section(agg, lines):
 
 def rerun_line(folder, agg):
     """How to redo this batch: the experiment file beside the results, if it is there."""
-    experiment = os.path.join("experiments", agg["experiment"] + ".yaml")
-    if not os.path.exists(experiment):
+    experiments = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    if not os.path.exists(os.path.join(experiments, agg["experiment"] + ".yaml")):
         return ""
+    experiment = f"experiments/{agg['experiment']}.yaml"
     return (f"To run this batch again: `build/experiments/grf-experiment {experiment} --out {folder} --jobs 2` "
             "(the per-run metrics.csv are not committed, so from a fresh clone every run is redone; "
             "an interrupted batch resumes where it stopped).\n")

@@ -81,10 +81,11 @@ start_run() {
   done
 }
 
+# Waits until the world's log (the argument) says every agent is present; sets t_present.
 wait_present() {
-  local dir=$1 deadline=$((SECONDS + 120))
-  until grep -q "present after" "$dir/world.log"; do
-    ((SECONDS < deadline)) || { echo "agents not all present after 120 s" >&2; tail "$dir/world.log" >&2; exit 1; }
+  local log=$1 deadline=$((SECONDS + 120))
+  until grep -q "present after" "$log" 2>/dev/null; do
+    ((SECONDS < deadline)) || { echo "agents not all present after 120 s" >&2; tail "$log" >&2; exit 1; }
     sleep 0.05
   done
   t_present=$(date +%s.%N)
@@ -99,6 +100,28 @@ finish_run() {
 
 cpu_ticks() { awk '{print $14 + $15}' "/proc/$1/stat" 2>/dev/null || echo 0; }
 rss_kb() { awk '/^VmRSS/ {print $2}' "/proc/$1/status" 2>/dev/null || echo 0; }
+hz=$(getconf CLK_TCK)
+
+# Samples the CPU time of PIDS over RT_SECONDS: sets ticks0[pid] and window_s.
+declare -A ticks0
+measure_window() {
+  local p t0 t1
+  for p in "$@"; do ticks0[$p]=$(cpu_ticks "$p"); done
+  t0=$(date +%s.%N)
+  sleep "$rt_seconds"
+  t1=$(date +%s.%N)
+  window_s=$(awk -v a="$t0" -v b="$t1" 'BEGIN {print b - a}')
+}
+# Percent of a core PID used over the last window.
+cpu_percent() { awk -v a="$(($(cpu_ticks "$1") - ${ticks0[$1]}))" -v hz="$hz" -v dt="$window_s" 'BEGIN {printf "%.1f", 100 * a / hz / dt}'; }
+# Mean and max CPU and RSS of PIDS over the last window.
+agent_stats() {
+  local p
+  for p in "$@"; do echo "$(($(cpu_ticks "$p") - ${ticks0[$p]})) $(rss_kb "$p")"; done |
+    awk -v dt="$window_s" -v hz="$hz" '
+      { cpu = 100 * $1 / hz / dt; sc += cpu; if (cpu > mc) mc = cpu; sr += $2; if ($2 > mr) mr = $2; n++ }
+      END { printf "%d agents: mean %.2f %% max %.2f %% of a core; RSS mean %.1f MB max %.1f MB", n, sc / n, mc, sr / n / 1024, mr / 1024 }'
+}
 
 say "grf-swarm DDS benchmark, $(date -u +%Y-%m-%dT%H:%MZ), $(nproc) cores, $(uname -r)"
 say "scenario: $(basename "$scenario") (5 groups, size varied), lock-step $steps steps, transport shm"
@@ -114,7 +137,7 @@ for n in 10 25 50; do
     grep -o '[0-9.e+]* robot-steps/s' | awk '{print $1}')
   dir=$work/lock$n
   start_run "$n" lockstep "$dir" --steps "$steps"
-  wait_present "$dir"
+  wait_present "$dir/world.log"
   finish_run "$dir"
   rate=$(grep -o '[0-9.]* steps/s' "$dir/world.log" | tail -1 | awk '{print $1}')
   present=$(awk -v a="$t_launch" -v b="$t_present" 'BEGIN {printf "%.2f", b - a}')
@@ -133,21 +156,12 @@ say ""
 say "3. real time at 10 Hz, 50 agents (+ world + monitor), CPU over a ${rt_seconds} s window after discovery"
 dir=$work/rt50
 start_run 50 realtime "$dir" --rate 10 --steps 100000
-wait_present "$dir"
+wait_present "$dir/world.log"
 sleep 3
-declare -A c0
-for p in "${agent_pids[@]}" "$world_pid" "$monitor_pid"; do c0[$p]=$(cpu_ticks "$p"); done
-t0=$(date +%s.%N)
-sleep "$rt_seconds"
-t1=$(date +%s.%N)
-hz=$(getconf CLK_TCK)
-stats=$(for p in "${agent_pids[@]}"; do
-  echo "$(($(cpu_ticks "$p") - ${c0[$p]})) $(rss_kb "$p")"
-done | awk -v dt="$(awk -v a="$t0" -v b="$t1" 'BEGIN {print b - a}')" -v hz="$hz" '
-  { cpu = 100 * $1 / hz / dt; sc += cpu; if (cpu > mc) mc = cpu; sr += $2; if ($2 > mr) mr = $2; n++ }
-  END { printf "mean %.2f %% max %.2f %% of a core; RSS mean %.1f MB max %.1f MB", sc / n, mc, sr / n / 1024, mr / 1024 }')
-wcpu=$(awk -v a="$(($(cpu_ticks "$world_pid") - ${c0[$world_pid]}))" -v hz="$hz" -v dt="$rt_seconds" 'BEGIN {printf "%.1f", 100 * a / hz / dt}')
-mcpu=$(awk -v a="$(($(cpu_ticks "$monitor_pid") - ${c0[$monitor_pid]}))" -v hz="$hz" -v dt="$rt_seconds" 'BEGIN {printf "%.1f", 100 * a / hz / dt}')
+measure_window "${agent_pids[@]}" "$world_pid" "$monitor_pid"
+stats=$(agent_stats "${agent_pids[@]}")
+wcpu=$(cpu_percent "$world_pid")
+mcpu=$(cpu_percent "$monitor_pid")
 threads=$(ls "/proc/${agent_pids[0]}/task" | wc -l)
 say "   per agent: $stats; $threads threads per agent"
 say "   world $wcpu % of a core ($(($(rss_kb "$world_pid") / 1024)) MB), monitor $mcpu % ($(($(rss_kb "$monitor_pid") / 1024)) MB)"
@@ -166,23 +180,11 @@ ds_out=$work/rt50-discovery
   --bin-dir "$build" >"$work/rt50-discovery.log" 2>&1 &
 launch_pid=$!
 pids=("$launch_pid")
-deadline=$((SECONDS + 120))
-until grep -q "present after" "$ds_out/logs/world.log" 2>/dev/null; do
-  ((SECONDS < deadline)) || { echo "discovery-server run: agents not all present after 120 s" >&2; exit 1; }
-  sleep 0.1
-done
+wait_present "$ds_out/logs/world.log"
 sleep 3
 mapfile -t ds_agents < <(pgrep -P "$launch_pid" -f grf-agent)
-declare -A d0
-for p in "${ds_agents[@]}"; do d0[$p]=$(cpu_ticks "$p"); done
-t0=$(date +%s.%N)
-sleep "$rt_seconds"
-t1=$(date +%s.%N)
-ds_stats=$(for p in "${ds_agents[@]}"; do
-  echo "$(($(cpu_ticks "$p") - ${d0[$p]})) $(rss_kb "$p")"
-done | awk -v dt="$(awk -v a="$t0" -v b="$t1" 'BEGIN {print b - a}')" -v hz="$hz" '
-  { cpu = 100 * $1 / hz / dt; sc += cpu; if (cpu > mc) mc = cpu; sr += $2; if ($2 > mr) mr = $2; n++ }
-  END { printf "%d agents: mean %.2f %% max %.2f %% of a core; RSS mean %.1f MB max %.1f MB", n, sc / n, mc, sr / n / 1024, mr / 1024 }')
+measure_window "${ds_agents[@]}"
+ds_stats=$(agent_stats "${ds_agents[@]}")
 kill -INT "$launch_pid"
 launch_rc=0
 wait "$launch_pid" || launch_rc=$?

@@ -149,11 +149,7 @@ Vec2 nextVelocity(const SwarmState& s, std::size_t i, std::uint64_t seed, double
   Vec2 x = me.velocity;
   double e_x = energy(s, i, nbrs, x, W, n);
   Vec2 sum{0.0, 0.0};
-  int count = 0;
-  if (b == 0) {
-    sum = x;
-    count = 1;
-  }
+  int count = 0;  // b = 60 > 0: x_0 is never part of the mean
   for (int k = 1; k <= kSpec.K; ++k) {
     const double nx = proposals.normal();
     const double ny = proposals.normal();
@@ -251,6 +247,17 @@ Branches compareRuns(const Scenario& sc, int steps) {
   return n;
 }
 
+// Each branch of the energy ran at least once, so a match cannot come from an untested path.
+void expectBranchesExercised(const Branches& n, bool corners) {
+  EXPECT_GT(n.wall_chords, 0);
+  if (corners) {
+    EXPECT_GT(n.corners, 0);
+  }
+  EXPECT_GT(n.breaks, 0);
+  EXPECT_GT(n.other_close, 0);
+  EXPECT_GT(n.consensus, 0);
+}
+
 TEST(ReferenceModel, PhiMatchesTheSpecTable) {
   // grf-model.md, "Check values": the reference reads the formula right.
   const double d[] = {0.15, 0.20, 0.26, 0.30, 0.50};
@@ -269,11 +276,7 @@ TEST(ReferenceModel, Segregation15x10MatchesBitForBit) {
   ASSERT_EQ(sc.robotCount(), 150u);
   ASSERT_EQ(sc.groupCount(), 15u);
   ASSERT_NO_FATAL_FAILURE(expectSpecParameters(sc));
-  const Branches n = compareRuns(sc, 600);
-  EXPECT_GT(n.wall_chords, 0);
-  EXPECT_GT(n.breaks, 0);
-  EXPECT_GT(n.consensus, 0);
-  EXPECT_GT(n.other_close, 0);
+  expectBranchesExercised(compareRuns(sc, 600), /*corners=*/false);
 }
 
 TEST(ReferenceModel, CrowdedCornersMatchBitForBit) {
@@ -283,12 +286,7 @@ TEST(ReferenceModel, CrowdedCornersMatchBitForBit) {
                                     "groups: {count: 4, size: 5}\ninit: {spread: 1.0}\n",
                                     "<reference_model_test>");
   ASSERT_NO_FATAL_FAILURE(expectSpecParameters(sc));
-  const Branches n = compareRuns(sc, 600);
-  EXPECT_GT(n.wall_chords, 0);
-  EXPECT_GT(n.corners, 0);
-  EXPECT_GT(n.breaks, 0);
-  EXPECT_GT(n.other_close, 0);
-  EXPECT_GT(n.consensus, 0);
+  expectBranchesExercised(compareRuns(sc, 600), /*corners=*/true);
 }
 
 }  // namespace
