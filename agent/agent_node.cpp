@@ -68,7 +68,7 @@ class AgentNode {
                                                    : loadScenario(o_.scenario_file, o_.overrides);
     participant_ = std::make_unique<dds::Participant>(
         dds::ParticipantOptions{boot.run.transport, boot.run.domain, "grf-agent-" + std::to_string(id_),
-                                dds::participantIdFor(dds::Role::Agent, id_)});
+                                dds::participantIdFor(dds::Role::Agent, id_, boot.run.domain)});
     dds::QosSettings boot_qs;
     world_r_ = std::make_unique<dds::Reader<msg::WorldInfoPubSubType>>(
         *participant_, dds::topics::kWorld, dds::readerQos(dds::TopicKind::World, boot_qs), &notifier_);

@@ -61,7 +61,7 @@ class MonitorNode {
                                                    : loadScenario(o_.scenario_file, o_.overrides);
     participant_ = std::make_unique<dds::Participant>(
         dds::ParticipantOptions{boot.run.transport, boot.run.domain, "grf-monitor",
-                                dds::participantIdFor(dds::Role::Monitor)});
+                                dds::participantIdFor(dds::Role::Monitor, 0, boot.run.domain)});
     world_r_ = std::make_unique<dds::Reader<msg::WorldInfoPubSubType>>(
         *participant_, dds::topics::kWorld, dds::readerQos(dds::TopicKind::World, dds::QosSettings{}), &notifier_);
     if (o_.scenario_file.empty()) {

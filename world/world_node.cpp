@@ -97,7 +97,7 @@ class WorldNode {
     qs.status_lease_s = options.status_lease_s;
     participant_ = std::make_unique<dds::Participant>(
         dds::ParticipantOptions{scenario.run.transport, scenario.run.domain, "grf-world",
-                                dds::participantIdFor(dds::Role::World)});
+                                dds::participantIdFor(dds::Role::World, 0, scenario.run.domain)});
     auto& p = *participant_;
     world_w_ = std::make_unique<dds::Writer<msg::WorldInfoPubSubType>>(
         p, dds::topics::kWorld, dds::writerQos(dds::TopicKind::World, qs), &notifier_);

@@ -70,7 +70,7 @@ struct Session {
   bool join(const Common& c) {
     const grf::Scenario boot = grf::parseScenario("", "--set", c.overrides);
     participant = std::make_unique<dds::Participant>(
-        dds::ParticipantOptions{boot.run.transport, boot.run.domain, "grf-probe", 119});  // clear of the run's ids
+        dds::ParticipantOptions{boot.run.transport, boot.run.domain, "grf-probe", dds::participantIdFor(dds::Role::Tool, 0, boot.run.domain)});
     world_r = std::make_unique<dds::Reader<msg::WorldInfoPubSubType>>(
         *participant, dds::topics::kWorld, dds::readerQos(dds::TopicKind::World, {}), &notifier);
     auto info = std::make_unique<msg::WorldInfo>();

@@ -62,14 +62,23 @@ bool applyDiscoveryServerEnv(fdds::DomainParticipantQos& qos, const char* value)
   return true;
 }
 
-std::int32_t participantIdFor(Role role, std::uint32_t robot) {
-  constexpr std::int32_t kMaxId = 119;  // (250 - 10 - 1) / 2: the last id whose ports stay in the domain's range
-  switch (role) {
-    case Role::World: return 0;
-    case Role::Monitor: return 1;
-    case Role::Agent: return robot + 2 <= static_cast<std::uint32_t>(kMaxId) ? static_cast<std::int32_t>(robot + 2) : -1;
+std::int32_t participantIdFor(Role role, std::uint32_t robot, std::uint32_t domain) {
+  // RTPS well-known ports (the default PortParameters): user unicast of participant id p in
+  // domain d is 7400 + 250 d + 11 + 2 p, which must be a port number. Ids past 119 use ports of
+  // the next domains' ranges: see participant.hpp.
+  const std::uint64_t base = 7400ull + 250ull * domain + 11ull;
+  const std::uint64_t id = role == Role::World ? 0 : role == Role::Monitor ? 1 : role == Role::Tool ? 2 : 3ull + robot;
+  if (base + 2 * id > 65535) {
+    throw DdsError("no RTPS participant id for " + std::string(role == Role::Agent ? "robot " + std::to_string(robot) : "this process") +
+                   " in domain " + std::to_string(domain) + ": its ports would pass 65535 (use a smaller run.domain)");
   }
-  return -1;
+  return static_cast<std::int32_t>(id);
+}
+
+std::uint32_t domainSpan(std::uint32_t robots) {
+  // The highest id is 3 + (robots - 1); its user port offset is 11 + 2 id, within 250 per domain.
+  const std::uint64_t last_offset = 11ull + 2ull * (2ull + robots);
+  return static_cast<std::uint32_t>(last_offset / 250 + 1);
 }
 
 namespace {

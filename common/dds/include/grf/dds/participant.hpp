@@ -54,10 +54,18 @@ struct ParticipantOptions {
   std::int32_t participant_id = -1;
 };
 
-/// Fixed participant ids: world 0, monitor 1, agent of robot r 2 + r. Ids past the 120 a domain's
-/// port range holds (7400 + 250 domain + 10 + 2 id) fall back to automatic (-1).
-enum class Role { World, Monitor, Agent };
-std::int32_t participantIdFor(Role role, std::uint32_t robot = 0);
+/// Fixed participant ids, so that participants started in the same instant never race for
+/// ports: world 0, monitor 1, a tool (grf-probe) 2, the agent of robot r 3 + r, for any swarm
+/// size. Fast DDS derives the ports from the id (7400 + 250 domain + 10 + 2 id, +1 for user
+/// data), so a swarm of more than 117 robots also uses port numbers of the next domains' ranges:
+/// two runs on one host must have domains at least domainSpan(robots) apart. Throws DdsError
+/// when a port would pass 65535.
+enum class Role { World, Monitor, Tool, Agent };
+std::int32_t participantIdFor(Role role, std::uint32_t robot, std::uint32_t domain);
+
+/// How many consecutive domains' port ranges a run of `robots` agents occupies on one host
+/// (1 up to 117 robots, 2 up to 242, ...).
+std::uint32_t domainSpan(std::uint32_t robots);
 
 /// The Discovery Server list of $ROS_DISCOVERY_SERVER ("host:port;host:port", position = id),
 /// applied to a CLIENT participant's QoS. Returns false (QoS untouched) when the variable is
