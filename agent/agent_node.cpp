@@ -68,7 +68,7 @@ class AgentNode {
                                                    : loadScenario(o_.scenario_file, o_.overrides);
     participant_ = std::make_unique<dds::Participant>(
         dds::ParticipantOptions{boot.run.transport, boot.run.domain, "grf-agent-" + std::to_string(id_),
-                                dds::participantIdFor(dds::Role::Agent, id_, boot.run.domain)});
+                                dds::participantIdFor(dds::Role::Agent, id_, boot.run.domain), dds::Role::Agent});
     dds::QosSettings boot_qs;
     world_r_ = std::make_unique<dds::Reader<msg::WorldInfoPubSubType>>(
         *participant_, dds::topics::kWorld, dds::readerQos(dds::TopicKind::World, boot_qs), &notifier_);
@@ -347,10 +347,14 @@ class AgentNode {
   }
 
   // A repeated input of a step already answered: the world lost the command (or the input
-  // was duplicated); send the same command again, without recomputing it.
+  // was duplicated); send the same command again, without recomputing it, twice: the link is
+  // lossy (the world re-sends its inputs twice for the same reason, world_node.cpp).
   void repeat(std::uint64_t step) {
     ++repeats_;
-    if (commands_published_ > 0 && cmd_out_.step() == step) cmd_w_->write(cmd_out_);
+    if (commands_published_ > 0 && cmd_out_.step() == step) {
+      cmd_w_->write(cmd_out_);
+      cmd_w_->write(cmd_out_);
+    }
   }
 
   void publishCommand(std::uint64_t step, Vec2 v) {

@@ -8,13 +8,14 @@
 #include <spdlog/spdlog.h>
 
 #include "agent_node.hpp"
+#include "grf/cli_counts.hpp"
 #include "grf/dds/process.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"grf-agent: the GRF controller of one robot over DDS"};
   grf::agent::AgentOptions o;
   std::string source, log_level;
-  app.add_option("--id", o.id, "Robot id (0 .. robots-1)")->required();
+  grf::cli::addCount(app, "--id", o.id, "Robot id (0 .. robots-1)")->required();
   app.add_option("--scenario", o.scenario_file, "Scenario YAML file (default: the one the world publishes on grf/world)")
       ->check(CLI::ExistingFile);
   app.add_option("--source", source, "Where neighbours come from (default: the scenario's run.source)")
@@ -27,7 +28,7 @@ int main(int argc, char** argv) {
   app.add_option("--peer-wait-s", o.peer_wait_s, "Peer mode: longest wait for the step's peer states")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--log-level", log_level, "trace|debug|info|warn|error|off (default $GRF_LOG_LEVEL or info)");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = grf::cli::parse(app, argc, argv, "grf-agent")) return *rc;
 
   grf::dds::setupLogging("grf-agent " + std::to_string(o.id), log_level);
   grf::dds::installStopSignals();

@@ -37,21 +37,6 @@ namespace msg = grf_msgs;
 using Clock = std::chrono::steady_clock;
 using dds::Reject;
 
-// The poses of one step as they arrive (one sample per robot).
-struct Frame {
-  std::vector<RobotState> robots;
-  std::vector<bool> have;
-  std::uint32_t count = 0;
-  void reset(std::uint32_t n) {
-    robots.resize(n);
-    have.assign(n, false);
-    count = 0;
-  }
-};
-
-// At most this many steps are assembled at once; older incomplete ones are given up.
-constexpr std::size_t kMaxFrames = 64;
-
 class MonitorNode {
  public:
   explicit MonitorNode(const MonitorOptions& o) : o_(o), live_(!o.quiet && isatty(STDERR_FILENO)) {}
@@ -61,7 +46,7 @@ class MonitorNode {
                                                    : loadScenario(o_.scenario_file, o_.overrides);
     participant_ = std::make_unique<dds::Participant>(
         dds::ParticipantOptions{boot.run.transport, boot.run.domain, "grf-monitor",
-                                dds::participantIdFor(dds::Role::Monitor, 0, boot.run.domain)});
+                                dds::participantIdFor(dds::Role::Monitor, 0, boot.run.domain), dds::Role::Monitor});
     world_r_ = std::make_unique<dds::Reader<msg::WorldInfoPubSubType>>(
         *participant_, dds::topics::kWorld, dds::readerQos(dds::TopicKind::World, dds::QosSettings{}), &notifier_);
     if (o_.scenario_file.empty()) {
@@ -127,7 +112,7 @@ class MonitorNode {
     shape_ = dds::SwarmShape::of(scenario_);
     metrics_computer_ = std::make_unique<MetricsComputer>(scenario_.metrics, scenario_.groupCount());
     tracker_ = std::make_unique<RunTracker>(scenario_.groupCount());
-    last_pose_step_.assign(n_, std::nullopt);
+    realtime_ = scenario_.run.mode == RunMode::RealTime;
     agents_.assign(n_, msg::AgentState::Stopping);
     agent_seen_.assign(n_, false);
 
@@ -135,13 +120,13 @@ class MonitorNode {
     qs.robots = n_;
     qs.status_lease_s = o_.status_lease_s;
     auto& p = *participant_;
-    // Poses are assembled, and a complete step's metrics computed and published, in the DDS
-    // thread that receives them (no hand-over per pose sample).
-    pose_r_ = std::make_unique<dds::Reader<msg::RobotStatePubSubType>>(
-        p, dds::topics::kPose, dds::readerQos(dds::TopicKind::Pose, qs), &notifier_, [this] {
+    // A step's metrics are computed and published in the DDS thread that receives its
+    // grf/swarm sample (no hand-over).
+    swarm_r_ = std::make_unique<dds::Reader<msg::SwarmStatePubSubType>>(
+        p, dds::topics::kSwarm, dds::readerQos(dds::TopicKind::Swarm, qs), &notifier_, [this] {
           std::lock_guard<std::mutex> lock(mu_);
           if (!ready_.load()) return;  // checked under the lock: finish() clears it so before deleting the reader
-          takePoses();
+          takeSwarm();
         });
     metrics_w_ = std::make_unique<dds::Writer<msg::SwarmMetricsPubSubType>>(
         p, dds::topics::kMetrics, dds::writerQos(dds::TopicKind::Metrics, qs), &notifier_);
@@ -153,7 +138,10 @@ class MonitorNode {
       std::filesystem::create_directories(dir_);
       std::ofstream(dir_ / "scenario.yaml") << scenarioToYaml(scenario_);
       metrics_csv_ = std::make_unique<MetricsCsvWriter>((dir_ / "metrics.csv").string(), scenario_.groupCount());
-      if (o_.trajectory) trajectory_csv_ = std::make_unique<TrajectoryCsvWriter>((dir_ / "trajectory.csv").string());
+      // Real time: a lost step is recorded from the last poses, marked stale (see record()).
+      if (o_.trajectory) {
+        trajectory_csv_ = std::make_unique<TrajectoryCsvWriter>((dir_ / "trajectory.csv").string(), realtime_);
+      }
     }
     spdlog::info("monitoring '{}': {} robots in {} groups, {} steps; outputs in {}", scenario_.name, n_,
                  scenario_.groupCount(), scenario_.steps, o_.out_dir.empty() ? "(none)" : o_.out_dir);
@@ -165,7 +153,7 @@ class MonitorNode {
       const auto seen = notifier_.generation();
       std::unique_lock<std::mutex> lock(mu_);
       takeWorldInfo();
-      // (poses are taken in their callback only: see drainPoses)
+      // (grf/swarm is taken in its callback only: see drainSwarm)
       takeStatus();
       if (world_r_->everMatched() > 0 && world_r_->matched() == 0) {
         spdlog::info("the world left (grf/world unmatched): the run is over");
@@ -175,98 +163,75 @@ class MonitorNode {
       lock.unlock();
       notifier_.wait(seen, std::chrono::milliseconds(100));
     }
-    drainPoses();  // what the world sent before it left (its last poses precede its leaving)
+    drainSwarm();  // what the world sent before it left (its last poses precede its leaving)
   }
 
-  // In the pose callback (Fast DDS holds the reader's lock, then we take mu_).
-  void takePoses() {
+  // In the grf/swarm callback (Fast DDS holds the reader's lock, then we take mu_).
+  void takeSwarm() {
     fdds::SampleInfo info;
-    while (pose_r_->take(pose_in_, info)) {
-      if (info.valid_data) handlePose(pose_in_);
+    while (swarm_r_->take(swarm_in_, info)) {
+      if (info.valid_data) handleSwarm(swarm_in_);
     }
   }
 
   // From the main thread, which must not hold mu_ while it takes from the reader (lock order:
   // reader, then mu_, as in the callback).
-  void drainPoses() {
+  void drainSwarm() {
     fdds::SampleInfo info;
-    while (pose_r_->take(drain_in_, info)) {
+    while (swarm_r_->take(drain_in_, info)) {
       if (!info.valid_data) continue;
       std::lock_guard<std::mutex> lock(mu_);
-      handlePose(drain_in_);
+      handleSwarm(drain_in_);
     }
   }
 
-  void handlePose(const msg::RobotState& pose) {
-    const std::uint32_t id = pose.id();
-    Reject r = dds::checkRobotState(pose, shape_);
-    if (r == Reject::None && last_pose_step_[id] && pose.step() == *last_pose_step_[id]) {
-      // Sent again: the world is missing our metrics of that step (lock-step repair), or the
-      // pose itself was repeated for an agent. Publish the step's metrics again if we have them.
-      if (last_emitted_ && pose.step() == *last_emitted_ && Clock::now() - last_republish_ > std::chrono::milliseconds(20)) {
+  void handleSwarm(const msg::SwarmState& in) {
+    const Reject r = dds::checkSwarm(in, shape_);
+    if (!swarm_guard_.check(r, [&] { return "step " + std::to_string(in.step()); })) return;
+    const std::uint64_t step = in.step();
+    if (last_emitted_ && step <= *last_emitted_) {
+      // Sent again: the world is missing our metrics of that step (lock-step repair), or a
+      // restarted world goes over steps already recorded. Our latest metrics answer both.
+      if (emitted_ > 0) {
         metrics_w_->write(metrics_out_);
-        last_republish_ = Clock::now();
         ++republished_;
       }
       return;
     }
-    if (r == Reject::None && last_pose_step_[id] && pose.step() < *last_pose_step_[id]) r = Reject::StaleStep;
-    if (!pose_guard_.check(r, [&] { return "robot " + std::to_string(id) + " step " + std::to_string(pose.step()); })) {
-      return;
+    dds::fromMsg(in, incoming_, &incoming_stale_);
+    if (last_emitted_ && step > *last_emitted_ + 1) {
+      // Steps the world published but we never got (real time, loss): each is recorded with
+      // every robot's last pose, marked stale. A lossy run is still a run, with metrics.
+      for (std::uint64_t k = *last_emitted_ + 1; k < step; ++k) {
+        state_.step = k;
+        stale_.assign(n_, true);
+        record();
+      }
     }
-    last_pose_step_[id] = pose.step();
-    const std::uint64_t step = pose.step();
-    if (last_emitted_ && step <= *last_emitted_) return;
-    Frame& f = frame(step);
-    if (!f.have[id]) {
-      f.have[id] = true;
-      f.robots[id] = dds::fromMsg(pose);
-      ++f.count;
-    }
-    if (f.count == n_) emit(step);
-  }
-
-  Frame& frame(std::uint64_t step) {
-    auto it = frames_.find(step);
-    if (it != frames_.end()) return *it->second;
-    if (frames_.size() >= kMaxFrames) {
-      recycle(frames_.begin());
-      ++skipped_steps_;
-    }
-    std::unique_ptr<Frame> f;
-    if (!free_.empty()) {
-      f = std::move(free_.back());
-      free_.pop_back();
-    } else {
-      f = std::make_unique<Frame>();
-    }
-    f->reset(n_);
-    return *frames_.emplace(step, std::move(f)).first->second;
-  }
-
-  void recycle(std::map<std::uint64_t, std::unique_ptr<Frame>>::iterator it) {
-    free_.push_back(std::move(it->second));
-    frames_.erase(it);
-  }
-
-  void emit(std::uint64_t step) {
-    if (!first_frame_) first_frame_ = Clock::now();
-    // Incomplete older steps will not complete any more (keep-last 1): give them up.
-    while (!frames_.empty() && frames_.begin()->first < step) {
-      recycle(frames_.begin());
-      ++skipped_steps_;
-    }
-    auto it = frames_.find(step);
     state_.step = step;
-    state_.robots.swap(it->second->robots);
-    recycle(it);
+    state_.robots.swap(incoming_.robots);
+    stale_.swap(incoming_stale_);
+    record();
+  }
+
+  // Computes, writes and publishes the metrics of state_ (stale_: poses not updated).
+  void record() {
+    if (!first_frame_) {
+      first_frame_ = Clock::now();
+      recording_.first_step = state_.step;
+      if (state_.step > 0) spdlog::info("recording from step {} (joined a run in progress)", state_.step);
+    }
+    std::uint64_t stale = 0;
+    for (bool b : stale_) stale += b ? 1 : 0;
+    recording_.missing_poses += stale;
+    recording_.stale_steps += stale > 0 ? 1 : 0;
     metrics_computer_->compute(state_, metrics_);
     tracker_->add(metrics_);
     if (metrics_csv_) metrics_csv_->write(metrics_);
-    if (trajectory_csv_) trajectory_csv_->write(state_);
+    if (trajectory_csv_) trajectory_csv_->write(state_, &stale_);
     dds::toMsg(metrics_, metrics_out_);
-    if (!metrics_w_->write(metrics_out_)) spdlog::warn("grf/metrics: write of step {} failed", step);
-    last_emitted_ = step;
+    if (!metrics_w_->write(metrics_out_)) spdlog::warn("grf/metrics: write of step {} failed", state_.step);
+    last_emitted_ = state_.step;
     ++emitted_;
     liveLine(false);
   }
@@ -313,7 +278,7 @@ class MonitorNode {
       std::lock_guard<std::mutex> lock(mu_);
       ready_.store(false);
     }
-    pose_r_.reset();  // no callback touches it now (and mu_ is not held here: the callback takes it)
+    swarm_r_.reset();  // no callback touches it now (and mu_ is not held here: the callback takes it)
     liveLine(true);
     const bool interrupted = dds::stopRequested() || !last_emitted_ || *last_emitted_ < scenario_.steps;
     RunSummary s;
@@ -331,6 +296,8 @@ class MonitorNode {
     s.wall_s = first_frame_ ? std::chrono::duration<double>(Clock::now() - *first_frame_).count() : 0.0;
     s.robot_steps_per_s = s.wall_s > 0.0 ? static_cast<double>(s.steps) * s.robots / s.wall_s : 0.0;
     s.interrupted = interrupted;
+    recording_.rejected_samples = swarm_guard_.counters().rejected;
+    s.recording = recording_;
     s.controller = scenario_.controller == Controller::Grf        ? "grf"
                    : scenario_.controller == Controller::Gradient ? "gradient"
                                                                   : "global-potential";
@@ -350,15 +317,16 @@ class MonitorNode {
     trajectory_csv_.reset();
     std::uint64_t agent_rejected = 0;
     for (const auto& [id, v] : agent_rejected_) agent_rejected += v;
-    spdlog::info("summary: steps {} recorded {} skipped {} republished {} min_clusters {} first_step_at_groups {} "
-                 "poses: {}; agents reported {} rejected inputs{}",
-                 s.steps, emitted_, skipped_steps_, republished_, s.min_clusters,
+    spdlog::info("summary: steps {} recorded {} first_step {} missing_poses {} stale_steps {} republished {} "
+                 "min_clusters {} first_step_at_groups {} swarm samples: {}; agents reported {} rejected inputs{}",
+                 s.steps, emitted_, recording_.first_step, recording_.missing_poses, recording_.stale_steps,
+                 republished_, s.min_clusters,
                  s.first_step_at_groups ? std::to_string(*s.first_step_at_groups) : std::string("null"),
-                 pose_guard_.counters().summary(), agent_rejected, interrupted ? " [interrupted]" : "");
+                 swarm_guard_.counters().summary(), agent_rejected, interrupted ? " [interrupted]" : "");
     if (metrics_w_) metrics_w_->waitForAcknowledgments(0.5);  // the world may wait for the last metrics
     status_r_.reset();
     metrics_w_.reset();
-    pose_r_.reset();
+    swarm_r_.reset();
     world_r_.reset();
     participant_.reset();
     if (code == 0 && emitted_ == 0 && !dds::stopRequested()) {
@@ -376,12 +344,12 @@ class MonitorNode {
   bool run_over_ = false;
 
   dds::Notifier notifier_;
-  std::mutex mu_;                   // the run's state, between the main loop and the pose callback
-  std::atomic<bool> ready_{false};  // the pose callback may run
+  std::mutex mu_;                   // the run's state, between the main loop and the grf/swarm callback
+  std::atomic<bool> ready_{false};  // the grf/swarm callback may run
   std::unique_ptr<dds::Participant> participant_;
   std::unique_ptr<dds::Reader<msg::WorldInfoPubSubType>> world_r_;
   std::unique_ptr<msg::WorldInfo> world_info_, world_in_;
-  std::unique_ptr<dds::Reader<msg::RobotStatePubSubType>> pose_r_;
+  std::unique_ptr<dds::Reader<msg::SwarmStatePubSubType>> swarm_r_;
   std::unique_ptr<dds::Writer<msg::SwarmMetricsPubSubType>> metrics_w_;
   std::unique_ptr<dds::Reader<msg::AgentStatusPubSubType>> status_r_;
   std::map<eprosima::fastrtps::rtps::InstanceHandle_t, std::uint32_t> status_instances_;
@@ -395,23 +363,23 @@ class MonitorNode {
   std::unique_ptr<MetricsCsvWriter> metrics_csv_;
   std::unique_ptr<TrajectoryCsvWriter> trajectory_csv_;
 
-  std::map<std::uint64_t, std::unique_ptr<Frame>> frames_;
-  std::vector<std::unique_ptr<Frame>> free_;
-  std::vector<std::optional<std::uint64_t>> last_pose_step_;
   std::optional<std::uint64_t> last_emitted_;
-  std::uint64_t emitted_ = 0, skipped_steps_ = 0;
+  std::uint64_t emitted_ = 0;
+  bool realtime_ = false;
+  RunSummary::Recording recording_;
   std::optional<Clock::time_point> first_frame_;
   Clock::time_point last_line_{};
-  Clock::time_point last_republish_{};
   std::uint64_t republished_ = 0;
 
   dds::InputGuard world_guard_{std::string(dds::topics::kWorld)};
-  dds::InputGuard pose_guard_{std::string(dds::topics::kPose)};
+  dds::InputGuard swarm_guard_{std::string(dds::topics::kSwarm)};
   dds::InputGuard status_guard_{std::string(dds::topics::kStatus)};
 
   SwarmState state_;
   SwarmMetrics metrics_;
-  msg::RobotState pose_in_, drain_in_;
+  msg::SwarmState swarm_in_, drain_in_;
+  SwarmState incoming_;
+  std::vector<bool> stale_, incoming_stale_;
   msg::AgentStatus status_in_;
   msg::SwarmMetrics metrics_out_;
 };

@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "grf/cli_counts.hpp"
 #include "grf/scenario.hpp"
 #include "grf/sim_run.hpp"
 
@@ -58,16 +59,16 @@ int main(int argc, char** argv) {
   grf::SimRunOptions options;
   options.out_dir = "out";
   app.add_option("scenario", scenario_path, "Scenario YAML file")->required()->check(CLI::ExistingFile);
-  auto* seed_opt = app.add_option("--seed", seed, "Run seed (overrides the scenario's)");
-  auto* steps_opt = app.add_option("--steps", steps, "Number of steps (overrides the scenario's)");
-  app.add_option("--threads", threads, "Worker threads (the result does not depend on it)")->check(CLI::Range(1u, 1024u));
+  auto* seed_opt = grf::cli::addCount(app, "--seed", seed, "Run seed (overrides the scenario's)");
+  auto* steps_opt = grf::cli::addCount(app, "--steps", steps, "Number of steps (overrides the scenario's)");
+  grf::cli::addCount(app, "--threads", threads, "Worker threads (the result does not depend on it)", 1, 1024);
   app.add_option("--out", options.out_dir, "Output directory");
   app.add_flag("--trajectory", options.trajectory, "Also write trajectory.csv");
   app.add_flag("--stop-at-groups", options.stop_at_groups, "Stop when the clusters equal the number of groups");
   app.add_option("--set", overrides, "Override one scenario key: --set model.sensing_range=0.3");
   bool quiet = false;
   app.add_flag("-q,--quiet", quiet, "No progress line");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = grf::cli::parse(app, argc, argv, "grf-sim")) return *rc;
 
   try {
     if (*seed_opt) overrides.push_back("seed=" + std::to_string(seed));

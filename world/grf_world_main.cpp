@@ -8,6 +8,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "grf/cli_counts.hpp"
 #include "grf/dds/process.hpp"
 #include "grf/scenario.hpp"
 #include "world_node.hpp"
@@ -22,8 +23,8 @@ int main(int argc, char** argv) {
   app.add_option("scenario", scenario_path, "Scenario YAML file")->required()->check(CLI::ExistingFile);
   auto* mode_opt = app.add_option("--mode", mode, "Run mode (overrides run.mode)")->check(CLI::IsMember({"lockstep", "realtime"}));
   auto* rate_opt = app.add_option("--rate", rate, "Real-time tick rate in Hz (overrides run.rate_hz)")->check(CLI::PositiveNumber);
-  auto* seed_opt = app.add_option("--seed", seed, "Run seed (overrides the scenario's)");
-  auto* steps_opt = app.add_option("--steps", steps, "Number of steps (overrides the scenario's)");
+  auto* seed_opt = grf::cli::addCount(app, "--seed", seed, "Run seed (overrides the scenario's)");
+  auto* steps_opt = grf::cli::addCount(app, "--steps", steps, "Number of steps (overrides the scenario's)");
   app.add_option("--set", overrides, "Override one scenario key: --set run.domain=7");
   app.add_option("--run-id", options.run_id, "Run id published in grf/world (default <name>-<seed>-<pid>)");
   app.add_option("--wait-agents-s", options.wait_agents_s,
@@ -34,7 +35,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_flag("-q,--quiet", options.quiet, "No progress log");
   app.add_option("--log-level", log_level, "trace|debug|info|warn|error|off (default $GRF_LOG_LEVEL or info)");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = grf::cli::parse(app, argc, argv, "grf-world")) return *rc;
 
   grf::dds::setupLogging("grf-world", log_level);
   grf::dds::installStopSignals();

@@ -24,6 +24,7 @@
 #include "grf/dds/qos.hpp"
 #include "grf/dds/topics.hpp"
 #include "grf/dds/validate.hpp"
+#include "grf/resend_timer.hpp"
 #include "grf/sensing.hpp"
 #include "grf/world.hpp"
 
@@ -56,12 +57,17 @@ struct Robot {
   // agents with the same id alternate, which is how they are told apart.
   fdds::InstanceHandle_t writer, previous_writer;
   bool duplicate_reported = false;
+  // Lock-step: the last sign of life of its agent (a command of any step, or a status sample).
+  // The command timeout stops a robot whose agent has been silent that long; a live agent whose
+  // samples were lost is waited for (and sent its input again), so loss never changes the run.
+  Clock::time_point last_heard{};
 };
 
-// Lock-step: how long the world waits for a step's answers before re-sending that step's inputs.
-constexpr double kResendS = 0.1;
-
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+Clock::duration toDuration(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
 
 std::string idList(const std::vector<std::uint32_t>& ids, std::size_t max = 12) {
   std::string s;
@@ -97,12 +103,17 @@ class WorldNode {
     qs.status_lease_s = options.status_lease_s;
     participant_ = std::make_unique<dds::Participant>(
         dds::ParticipantOptions{scenario.run.transport, scenario.run.domain, "grf-world",
-                                dds::participantIdFor(dds::Role::World, 0, scenario.run.domain)});
+                                dds::participantIdFor(dds::Role::World, 0, scenario.run.domain), dds::Role::World});
     auto& p = *participant_;
     world_w_ = std::make_unique<dds::Writer<msg::WorldInfoPubSubType>>(
         p, dds::topics::kWorld, dds::writerQos(dds::TopicKind::World, qs), &notifier_);
-    pose_w_ = std::make_unique<dds::Writer<msg::RobotStatePubSubType>>(
-        p, dds::topics::kPose, dds::writerQos(dds::TopicKind::Pose, qs), &notifier_);
+    // The monitor reads the whole swarm in one sample; agents in peer mode read their own pose.
+    swarm_w_ = std::make_unique<dds::Writer<msg::SwarmStatePubSubType>>(
+        p, dds::topics::kSwarm, dds::writerQos(dds::TopicKind::Swarm, qs), &notifier_);
+    if (!sensing_source_) {
+      pose_w_ = std::make_unique<dds::Writer<msg::RobotStatePubSubType>>(
+          p, dds::topics::kPose, dds::writerQos(dds::TopicKind::Pose, qs), &notifier_);
+    }
     if (sensing_source_) {
       sensing_w_ = std::make_unique<dds::Writer<msg::SensingPubSubType>>(
           p, dds::topics::kSensing, dds::writerQos(dds::TopicKind::Sensing, qs), &notifier_);
@@ -125,7 +136,6 @@ class WorldNode {
     }
     // The end of the run, as agents and the monitor see it: the grf/world writer goes away
     // first (their readers unmatch at once), then everything else with the participant.
-    if (pose_w_) pose_w_->waitForAcknowledgments(1.0);
     // The poses are best-effort (acknowledged at once): give the monitor time to take the last
     // ones before it sees the world leave (in lock-step with --monitor it already has).
     if (!monitor_sync_) std::this_thread::sleep_for(std::chrono::milliseconds(200));
@@ -135,6 +145,7 @@ class WorldNode {
     cmd_r_.reset();
     sensing_w_.reset();
     pose_w_.reset();
+    swarm_w_.reset();
     participant_.reset();
   }
 
@@ -165,9 +176,11 @@ class WorldNode {
                  report_.wall_s > 0 ? static_cast<double>(report_.steps) / report_.wall_s : 0.0,
                  report_.interrupted ? " [interrupted]" : "");
     spdlog::info("stopped robot-steps {}, timeouts {}, deadline stops {}, rejoins {}, monitor timeouts {}, "
-                 "re-sent samples {}",
+                 "re-sent samples {} in {} rounds; resend after {:.2f} ms of silence or {:.2f} ms (smoothed step round trip {:.2f} ms)",
                  report_.stopped_robot_steps, report_.timeouts, report_.deadline_stops, report_.rejoins,
-                 report_.monitor_timeouts, report_.resent_samples);
+                 report_.monitor_timeouts, report_.resent_samples, report_.resend_rounds,
+                 1e3 * resend_timer_.silenceTimeout(), 1e3 * resend_timer_.roundTripTimeout(),
+                 1e3 * resend_timer_.smoothedRoundTrip());
     if (report_.duplicate_agents > 0) {
       spdlog::error("{} robot(s) were commanded by two agents at once", report_.duplicate_agents);
     }
@@ -247,7 +260,9 @@ class WorldNode {
         if (!metrics_guard_.check(dds::checkMetrics(metrics_in_, shape_), [&] { return "step " + std::to_string(metrics_in_.step()); })) {
           continue;
         }
+        if (waiting_step_ && metrics_in_.step() >= *waiting_step_ && !metricsDone(*waiting_step_)) noteAnswer();
         last_metrics_step_ = metrics_in_.step();
+        monitor_heard_ = Clock::now();
         if (!monitor_sync_ && options_.monitor && lockstep_) {
           spdlog::info("the monitor answers again (metrics of step {}): waiting for it again", metrics_in_.step());
           monitor_sync_ = true;
@@ -264,6 +279,7 @@ class WorldNode {
     }
     Robot& rb = robots_[c.robot_id()];
     noteWriter(rb, c.robot_id(), writer);
+    rb.last_heard = Clock::now();
     if (rb.last_cmd_step && c.step() < *rb.last_cmd_step) {
       cmd_guard_.accept(Reject::StaleStep, "robot " + std::to_string(c.robot_id()) + " step " + std::to_string(c.step()) +
                                                " after step " + std::to_string(*rb.last_cmd_step));
@@ -282,6 +298,7 @@ class WorldNode {
       if (c.step() == t) {
         if (rb.have_cmd) return;  // a repeat for the same step: the first one counts
         rb.have_cmd = true;
+        noteAnswer();
         rb.cmd = {c.vx(), c.vy()};
         if (rb.presence != Presence::Active) {
           spdlog::info("robot {} answers again: robot {} rejoins at step {}", c.robot_id(), c.robot_id(), t);
@@ -306,6 +323,7 @@ class WorldNode {
 
   void handleStatus(const msg::AgentStatus& a) {
     Robot& rb = robots_[a.id()];
+    rb.last_heard = Clock::now();
     if (a.state() == msg::Stopping) {
       agentGone(a.id(), "it is stopping");
       return;
@@ -342,7 +360,7 @@ class WorldNode {
     if (cmd_r_->matched() < n) all = false;
     if (sensing_source_ && sensing_w_->matched() < n) all = false;
     if (!sensing_source_ && pose_w_->matched() < n) all = false;
-    if (options_.monitor && (metrics_r_->matched() < 1 || pose_w_->matched() < 1)) all = false;
+    if (options_.monitor && (metrics_r_->matched() < 1 || swarm_w_->matched() < 1)) all = false;
     return all;
   }
 
@@ -386,13 +404,20 @@ class WorldNode {
       notifier_.wait(seen, std::chrono::milliseconds(50));
     }
     started_ = true;
+    const auto now = Clock::now();
+    for (Robot& rb : robots_) rb.last_heard = std::max(rb.last_heard, now - toDuration(0.5 * scenario_.run.command_timeout_s));
+    monitor_heard_ = now;
     return true;
   }
 
   // ---- outputs ----------------------------------------------------------------------------------
 
   void publishPoses() {
-    dds::toMsgs(state_, dds::nowNs(), pose_out_);
+    const std::int64_t stamp = dds::nowNs();
+    dds::toMsg(state_, stamp, nullptr, swarm_out_);
+    if (!swarm_w_->write(swarm_out_)) spdlog::warn("grf/swarm: write of step {} failed", state_.step);
+    if (!pose_w_) return;
+    dds::toMsgs(state_, stamp, pose_out_);
     for (const auto& s : pose_out_) {
       if (!pose_w_->write(s)) spdlog::warn("grf/pose: write of robot {} step {} failed", s.id(), s.step());
     }
@@ -438,76 +463,127 @@ class WorldNode {
 
   // The lock-step repair of lost samples (the per-step topics are best-effort, see qos.cpp):
   // whoever has not answered step t is sent its input of step t again (agents answer a repeated
-  // step with the command they already computed; the monitor answers repeated poses with the
-  // metrics it already published). First after kResendS, then at doubling intervals.
+  // step with the command they already computed; the monitor answers a repeated grf/swarm
+  // sample with the metrics it already published), on the schedule of resend_timer_.
+  // Every resend goes out kResendCopies times (and agents repeat a command as often): a round
+  // trip then fails only when every copy is lost one way, 17 % instead of 51 % of the time at
+  // 30 % loss, at the cost of one more small datagram per lost sample.
+  static constexpr int kResendCopies = 2;
+
   void resend(std::uint64_t t) {
+    ++report_.resend_rounds;
     for (std::uint32_t i = 0; i < n_; ++i) {
       const Robot& rb = robots_[i];
       if (rb.presence != Presence::Active || rb.have_cmd) continue;
-      ++report_.resent_samples;
+      report_.resent_samples += kResendCopies;
       if (sensing_source_) {
         sensing_model_.sense(i, nb_);
         dds::toMsg(nb_, sensing_out_);
-        sensing_w_->write(sensing_out_);
+        for (int c = 0; c < kResendCopies; ++c) sensing_w_->write(sensing_out_);
       } else {
-        pose_w_->write(pose_out_[i]);
+        for (int c = 0; c < kResendCopies; ++c) pose_w_->write(pose_out_[i]);
       }
     }
     if (!metricsDone(t)) {
-      report_.resent_samples += n_;
-      for (const auto& s : pose_out_) pose_w_->write(s);
+      report_.resent_samples += kResendCopies;
+      for (int c = 0; c < kResendCopies; ++c) swarm_w_->write(swarm_out_);
     }
   }
 
-  // Called with mu_ held (in `lock`), which it releases while it waits.
-  bool waitStep(std::uint64_t t, std::unique_lock<std::mutex>& lock) {
-    const auto start = Clock::now();
-    const auto deadline = start + std::chrono::duration_cast<Clock::duration>(
-                                      std::chrono::duration<double>(scenario_.run.command_timeout_s));
-    auto resend_interval = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kResendS));
-    auto next_resend = start + resend_interval;
+  // An awaited answer of the current step arrived (with mu_ held): what the resend timer learns.
+  void noteAnswer() {
+    const auto now = Clock::now();
+    if (step_resends_ == 0) step_longest_silence_ = std::max(step_longest_silence_, now - std::max(step_sent_, step_last_answer_));
+    step_last_answer_ = now;
+  }
+
+  // Lock-step, at the command timeout: a robot still unanswered is stopped only when its agent
+  // gave no sign of life for run.command_timeout_s (dead, hung or gone: a liveness fault); one
+  // whose agent is alive is waited for. Returns when the next such check is due.
+  Clock::time_point checkLiveness(std::uint64_t t, Clock::time_point now, Clock::time_point& next_warn) {
+    const Clock::duration timeout = toDuration(scenario_.run.command_timeout_s);
+    Clock::time_point next = now + timeout;
+    std::vector<std::uint32_t> silent, alive;
+    for (std::uint32_t i = 0; i < n_; ++i) {
+      Robot& rb = robots_[i];
+      if (rb.presence != Presence::Active || rb.have_cmd) continue;
+      if (now - rb.last_heard >= timeout) {
+        rb.presence = Presence::Silent;
+        silent.push_back(i);
+        ++report_.timeouts;
+      } else {
+        alive.push_back(i);
+        next = std::min(next, rb.last_heard + timeout);
+      }
+    }
+    if (!silent.empty()) {
+      spdlog::warn("step {}: robot{} {} gave no sign of life within {} s: stopped until it answers again", t,
+                   silent.size() > 1 ? "s" : "", idList(silent), scenario_.run.command_timeout_s);
+    }
+    if (!metricsDone(t)) {
+      if (now - monitor_heard_ >= timeout) {
+        ++report_.monitor_timeouts;
+        monitor_sync_ = false;
+        spdlog::warn("step {}: no metrics from the monitor within {} s: no longer waiting for it", t,
+                     scenario_.run.command_timeout_s);
+      } else {
+        next = std::min(next, monitor_heard_ + timeout);
+      }
+    }
+    if (!alive.empty() && now >= next_warn) {
+      spdlog::warn("step {}: robot{} {} not answered for {:.1f} s, but the agent{} alive: waiting (inputs re-sent)", t,
+                   alive.size() > 1 ? "s have" : " has", idList(alive), scenario_.run.command_timeout_s,
+                   alive.size() > 1 ? "s are" : " is");
+      next_warn = now + std::chrono::seconds(5);
+    }
+    return next;
+  }
+
+  // Waits for the commands of step t from every Active robot and, with --monitor, for the
+  // metrics of step t; `sent` is when the step's inputs went out. Called with mu_ held (in
+  // `lock`), which it releases while it waits. Returns false when interrupted.
+  bool waitStep(std::uint64_t t, std::unique_lock<std::mutex>& lock, Clock::time_point sent, bool learn = true) {
+    Clock::time_point check = sent + toDuration(scenario_.run.command_timeout_s);
+    Clock::time_point next_warn = sent;
+    Clock::time_point previous_send = sent;
+    step_sent_ = sent;
+    step_last_answer_ = sent;
+    step_longest_silence_ = Clock::duration::zero();
+    step_resends_ = 0;
+    Clock::duration clean_round_trip = Clock::duration::zero();  // to the last answer before any resend
     waiting_step_ = t;
     struct Clear {
       std::optional<std::uint64_t>& w;
       ~Clear() { w.reset(); }
     } clear{waiting_step_};
+    const auto seconds = [](Clock::duration d) { return std::chrono::duration<double>(d).count(); };
     for (;;) {
       const auto seen = notifier_.generation();
       pollInputs();
-      const bool commands_done = commandsDone();
-      const bool metrics_done = metricsDone(t);
-      if (commands_done && metrics_done) return true;
-      if (dds::stopRequested()) return false;
-      const auto now = Clock::now();
-      if (now >= deadline) {
-        std::vector<std::uint32_t> silent;
-        for (std::uint32_t i = 0; i < n_; ++i) {
-          Robot& rb = robots_[i];
-          if (rb.presence == Presence::Active && !rb.have_cmd) {
-            rb.presence = Presence::Silent;
-            silent.push_back(i);
-            ++report_.timeouts;
-          }
-        }
-        if (!silent.empty()) {
-          spdlog::warn("step {}: no command within {} s from robot{} {}: stopped until it answers again", t,
-                       scenario_.run.command_timeout_s, silent.size() > 1 ? "s" : "", idList(silent));
-        }
-        if (!metrics_done) {
-          ++report_.monitor_timeouts;
-          monitor_sync_ = false;
-          spdlog::warn("step {}: no metrics from the monitor within {} s: no longer waiting for it", t,
-                       scenario_.run.command_timeout_s);
-        }
+      if (step_resends_ == 0) clean_round_trip = step_last_answer_ - sent;
+      if (stepDone(t)) {
+        // Only steps without a resend teach the timer (Karn). Sampling the answers that came
+        // before a first resend as well made a feedback loop: an early resend shortened the
+        // sample, which made the next resend earlier, down to the floor (measured).
+        if (learn && step_resends_ == 0) resend_timer_.addStep(seconds(clean_round_trip), seconds(step_longest_silence_));
         return true;
       }
-      if (now >= next_resend) {
+      if (dds::stopRequested()) return false;
+      const auto now = Clock::now();
+      if (now >= check) {
+        check = checkLiveness(t, now, next_warn);
+        if (stepDone(t)) return true;
+      }
+      const Clock::time_point reference = std::max(previous_send, step_last_answer_);
+      Clock::time_point due = reference + toDuration(resend_timer_.dueAfter(step_resends_, seconds(reference - previous_send)));
+      if (now >= due) {
         resend(t);
-        resend_interval = std::min<Clock::duration>(2 * resend_interval, std::chrono::milliseconds(400));
-        next_resend = now + resend_interval;
+        ++step_resends_;
+        previous_send = Clock::now();
+        due = previous_send + toDuration(resend_timer_.dueAfter(step_resends_, 0.0));
       }
       lock.unlock();
-      notifier_.wait(seen, std::min<Clock::duration>(std::min(deadline, next_resend) - now, std::chrono::milliseconds(100)));
+      notifier_.wait(seen, std::max(Clock::duration::zero(), std::min(check, due) - Clock::now()));
       lock.lock();
     }
   }
@@ -530,8 +606,9 @@ class WorldNode {
           rb.presence = Presence::Active;
         }
       }
+      const auto sent = Clock::now();
       publishSensing();
-      if (!waitStep(t, lock)) {
+      if (!waitStep(t, lock, sent)) {
         report_.interrupted = true;
         return;
       }
@@ -548,7 +625,7 @@ class WorldNode {
     // The monitor's metrics of the final poses.
     if (monitor_sync_) {
       for (Robot& rb : robots_) rb.have_cmd = true;  // no commands are awaited for the final step
-      waitStep(state_.step, lock);
+      waitStep(state_.step, lock, Clock::now(), false);  // the monitor alone: no step round trip
     }
   }
 
@@ -632,6 +709,13 @@ class WorldNode {
   std::vector<bool> started_moving_once_ = std::vector<bool>(n_, false);
   WorldReport report_;
   std::optional<std::uint64_t> last_metrics_step_;
+  Clock::time_point monitor_heard_{};  // the monitor's last metrics sample
+  ResendTimer resend_timer_;
+  // The step being waited for (lock-step): when its inputs went out, its last awaited answer,
+  // the longest silence before its first resend, and how many resends it took.
+  Clock::time_point step_sent_{}, step_last_answer_{};
+  Clock::duration step_longest_silence_{};
+  int step_resends_ = 0;
 
   dds::Notifier notifier_;
   std::mutex mu_;                   // the run's state, between the main thread and input callbacks
@@ -640,6 +724,7 @@ class WorldNode {
   std::unique_ptr<dds::Participant> participant_;
   std::unique_ptr<dds::Writer<msg::WorldInfoPubSubType>> world_w_;
   std::unique_ptr<dds::Writer<msg::RobotStatePubSubType>> pose_w_;
+  std::unique_ptr<dds::Writer<msg::SwarmStatePubSubType>> swarm_w_;
   std::unique_ptr<dds::Writer<msg::SensingPubSubType>> sensing_w_;
   std::unique_ptr<dds::Reader<msg::VelocityCommandPubSubType>> cmd_r_;
   std::unique_ptr<dds::Reader<msg::AgentStatusPubSubType>> status_r_;
@@ -651,6 +736,7 @@ class WorldNode {
   Neighbourhood nb_;
   msg::Sensing sensing_out_;
   std::vector<msg::RobotState> pose_out_;
+  msg::SwarmState swarm_out_;
   msg::VelocityCommand cmd_in_;
   msg::AgentStatus status_in_;
   msg::SwarmMetrics metrics_in_;

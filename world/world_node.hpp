@@ -28,6 +28,7 @@ struct WorldReport {
   std::uint64_t rejoins = 0;          ///< robots whose agent answered again after being stopped
   std::uint64_t monitor_timeouts = 0; ///< lock-step --monitor: steps whose metrics did not come in time
   std::uint64_t resent_samples = 0;   ///< lock-step: inputs sent again to robots (or the monitor) that had not answered
+  std::uint64_t resend_rounds = 0;    ///< lock-step: times the world re-sent a step's missing inputs
   std::uint64_t duplicate_agents = 0; ///< robots commanded by two live agents at once (two processes with one --id)
   double wall_s = 0.0;
   double discovery_s = 0.0;           ///< from start until every agent (and the monitor) was present

@@ -43,7 +43,7 @@
               </RemoteServer>
             </discoveryServersList>
             <!-- How often a client retries the server until it answers. -->
-            <clientAnnouncementPeriod><nanosec>250000000</nanosec></clientAnnouncementPeriod>
+            <clientAnnouncementPeriod><sec>1</sec></clientAnnouncementPeriod>
             <leaseDuration><sec>10</sec></leaseDuration>
             <leaseAnnouncement><sec>3</sec></leaseAnnouncement>
           </discovery_config>

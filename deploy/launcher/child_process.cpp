@@ -66,6 +66,10 @@ pid_t spawnChild(const ChildSpec& spec, pid_t pgid) {
     if (setpgid(0, pgid) != 0) childFail(report[1], errno);
     // Told to stop when the launcher dies; if it already died before this line, stop now.
     if (prctl(PR_SET_PDEATHSIG, SIGTERM) != 0) childFail(report[1], errno);
+    if (spec.nice != 0) {
+      errno = 0;
+      if (nice(spec.nice) == -1 && errno != 0) childFail(report[1], errno);
+    }
     if (getppid() != parent) _exit(128 + SIGTERM);
     if (dup2(null_fd, STDIN_FILENO) < 0) childFail(report[1], errno);
     if (log_fd >= 0 && (dup2(log_fd, STDOUT_FILENO) < 0 || dup2(log_fd, STDERR_FILENO) < 0))

@@ -15,6 +15,7 @@ struct ChildSpec {
   std::vector<std::string> args;  // argv[1..]
   std::vector<std::string> env;   // the whole environment, "KEY=VALUE"
   std::string log_path;           // stdout and stderr go here (truncated); empty: inherited
+  int nice = 0;                   // added to the launcher's niceness in the child (0: unchanged)
 };
 
 // Starts `spec` with fork/exec. In the child, before exec: process group `pgid` (0: a new group

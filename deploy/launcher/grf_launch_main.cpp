@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "grf/cli_counts.hpp"
 #include "launcher.hpp"
 
 namespace {
@@ -17,25 +18,6 @@ std::string selfExe(const char* argv0) {
   const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
   if (n > 0) return std::string(buf, static_cast<std::size_t>(n));
   return argv0;
-}
-
-// "7" or "3-9" -> [first, last].
-std::optional<std::pair<std::uint32_t, std::uint32_t>> parseRange(const std::string& s) {
-  const auto dash = s.find('-');
-  try {
-    std::size_t used = 0;
-    const unsigned long a = std::stoul(s.substr(0, dash), &used);
-    if (used != (dash == std::string::npos ? s.size() : dash)) return std::nullopt;
-    unsigned long b = a;
-    if (dash != std::string::npos) {
-      b = std::stoul(s.substr(dash + 1), &used);
-      if (used != s.size() - dash - 1) return std::nullopt;
-    }
-    if (a > UINT32_MAX || b > UINT32_MAX || a > b) return std::nullopt;
-    return std::pair{static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b)};
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
 }
 
 }  // namespace
@@ -51,8 +33,8 @@ int main(int argc, char** argv) {
   std::string mode, agents;
   std::vector<std::string> only;
   app.add_option("scenario", o.scenario_path, "Scenario YAML file")->required()->check(CLI::ExistingFile);
-  auto* seed_opt = app.add_option("--seed", seed, "Run seed (overrides the scenario's)");
-  auto* steps_opt = app.add_option("--steps", steps, "Number of steps (overrides the scenario's)");
+  auto* seed_opt = grf::cli::addCount(app, "--seed", seed, "Run seed (overrides the scenario's)");
+  auto* steps_opt = grf::cli::addCount(app, "--steps", steps, "Number of steps (overrides the scenario's)");
   app.add_option("--out", o.out_dir, "Output directory (default: out)");
   app.add_flag("--trajectory", o.trajectory, "Also write trajectory.csv");
   app.add_option("--set", o.overrides, "Override one scenario key, for every process: --set model.sensing_range=0.3");
@@ -69,7 +51,8 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->check(CLI::IsMember({"world", "monitor", "agents"}))
       ->group(adv);
-  app.add_option("--agents", agents, "Start only the agents of these robot ids: N or FIRST-LAST")->group(adv);
+  grf::cli::addCountRange(app, "--agents", agents, "Start only the agents of these robot ids: N or FIRST-LAST", UINT32_MAX)
+      ->group(adv);
   app.add_option("--profiles", o.profiles_dir,
                  "Folder of the Fast DDS XML profiles, for every child (GRF_FASTDDS_PROFILES; default: inherited, "
                  "else the one compiled into each program)")
@@ -92,7 +75,7 @@ int main(int argc, char** argv) {
       ->group(adv);
   app.add_option("--ready-regex", o.ready_regex, "POSIX extended regex of the world's log line saying all agents are present")
       ->group(adv);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = grf::cli::parse(app, argc, argv, "grf-launch")) return *rc;
 
   // Same order as grf-sim: --set first, then --seed/--steps (and --mode) on top.
   if (*seed_opt) o.overrides.push_back("seed=" + std::to_string(seed));
@@ -107,12 +90,9 @@ int main(int argc, char** argv) {
       if (r == "agents") o.start_agents = true;
     }
   }
-  if (!agents.empty()) {
-    o.agent_range = parseRange(agents);
-    if (!o.agent_range) {
-      std::fprintf(stderr, "grf-launch: --agents %s: expected N or FIRST-LAST\n", agents.c_str());
-      return 2;
-    }
+  if (!agents.empty()) {  // checked by parse()
+    const auto [first, last] = grf::cli::parseCountRange(agents, UINT32_MAX).value;
+    o.agent_range = std::pair{static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(last)};
   }
   return grf::launch::runLaunch(o, selfExe(argv[0]));
 }

@@ -31,6 +31,9 @@ extern char** environ;
 namespace grf::launch {
 
 namespace fs = std::filesystem;
+
+// Niceness of agent processes relative to the launcher (see buildPlan).
+constexpr int kAgentNice = 5;
 using Clock = std::chrono::steady_clock;
 
 // grf-world logs "all N agents and the monitor present after S s" (world_node.cpp).
@@ -724,6 +727,18 @@ std::vector<PlannedChild> buildPlan(const LaunchOptions& o, const Scenario& sc, 
     c.spec.name = "discovery-server";
     c.spec.exe = bins.discovery_server;
     c.spec.args = {"-i", "0", "-l", "127.0.0.1", "-p", ds_port};
+    // Large socket buffers for the server (deploy/fastdds/discovery-server.xml): the default
+    // ones overflowed when 300 clients started together.
+    std::string profiles = o.profiles_dir;
+    for (const auto& e : env)
+      if (profiles.empty() && e.rfind("GRF_FASTDDS_PROFILES=", 0) == 0) profiles = e.substr(std::strlen("GRF_FASTDDS_PROFILES="));
+    if (profiles.empty()) profiles = GRF_FASTDDS_PROFILES_DIR;
+    const fs::path server_xml = fs::path(profiles) / "discovery-server.xml";
+    std::error_code ec;
+    if (fs::is_regular_file(server_xml, ec)) {
+      c.spec.args.push_back("-x");
+      c.spec.args.push_back(server_xml.string());
+    }
     plan.push_back(std::move(c));
   }
   if (o.start_monitor) {
@@ -753,6 +768,10 @@ std::vector<PlannedChild> buildPlan(const LaunchOptions& o, const Scenario& sc, 
     for (std::uint32_t id = first; sc.robotCount() > 0 && id <= last; ++id) {
       PlannedChild c{Role::Agent, id, {}};
       c.spec.name = "agent-" + std::to_string(id);
+      // The world, the monitor and the Discovery Server are the hubs every agent waits on: with
+      // hundreds of agents on a few cores they must not queue behind them (at 300 agents on 2
+      // cores the server's socket overflowed and discovery stalled, measured).
+      c.spec.nice = kAgentNice;
       c.spec.exe = bins.agent;
       c.spec.args = {"--id", std::to_string(id), "--scenario", scenario};
       if (!o.source.empty()) {

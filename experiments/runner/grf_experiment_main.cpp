@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "experiment.hpp"
+#include "grf/cli_counts.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -23,10 +24,10 @@ int main(int argc, char** argv) {
   bool aggregate_only = false, quiet = false;
   app.add_option("experiment", path, "Experiment YAML file")->required()->check(CLI::ExistingFile);
   app.add_option("--out", out, "Output directory (default: runs/<experiment name>)");
-  app.add_option("--jobs", jobs, "Runs in parallel (one thread each)")->check(CLI::Range(1u, 256u));
+  grf::cli::addCount(app, "--jobs", jobs, "Runs in parallel (one thread each)", 1, 256);
   app.add_flag("--aggregate-only", aggregate_only, "Only aggregate the runs already finished");
   app.add_flag("-q,--quiet", quiet, "No progress line");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = grf::cli::parse(app, argc, argv, "grf-experiment")) return *rc;
   try {
     const auto e = grf::experiments::loadExperiment(path);
     if (out.empty()) out = "runs/" + e.name;

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "child_process.hpp"
+#include "grf/cli_counts.hpp"
 #include "launcher.hpp"
 #include "line_tail.hpp"
 #include "shm_cleanup.hpp"
@@ -301,4 +302,103 @@ TEST(BuildPlan, SplitOverHostsAndDiscoveryServer) {
   EXPECT_EQ(plan[0].spec.args, (std::vector<std::string>{"-i", "0", "-l", "127.0.0.1", "-p", "11818"}));
   EXPECT_TRUE(has(plan[5].spec.env, "ROS_DISCOVERY_SERVER=127.0.0.1:11818"));
   EXPECT_FALSE(has(plan[5].spec.env, "ROS_DISCOVERY_SERVER="));
+}
+
+// --agents N or FIRST-LAST (grf/cli_counts.hpp): plain decimal robot ids only; a sign, a
+// negative id, a reversed or open range, hex, spaces and ids past 2^32 - 1 are errors.
+TEST(AgentRange, ParsesNOrFirstLastOfNonNegativeIds) {
+  using grf::cli::parseCountRange;
+  const auto ok = [](std::string_view text) {
+    const auto r = parseCountRange(text, UINT32_MAX);
+    EXPECT_EQ(r.problem, "") << text;
+    return r.value;
+  };
+  EXPECT_EQ(ok("7"), (std::pair<std::uint64_t, std::uint64_t>{7, 7}));
+  EXPECT_EQ(ok("3-9"), (std::pair<std::uint64_t, std::uint64_t>{3, 9}));
+  EXPECT_EQ(ok("0-0"), (std::pair<std::uint64_t, std::uint64_t>{0, 0}));
+  EXPECT_EQ(ok("010-011"), (std::pair<std::uint64_t, std::uint64_t>{10, 11}));  // decimal, not octal
+  EXPECT_EQ(ok("4294967295"), (std::pair<std::uint64_t, std::uint64_t>{UINT32_MAX, UINT32_MAX}));
+  const std::string syntax = "must be N or FIRST-LAST of non-negative integers";
+  for (const char* bad : {"-5", "-1-3", "3--5", "3-", "-", "", "+3", " 3", "3- 5", "3-+5", "0x3", "1.5", "a", "1-2-3"}) {
+    EXPECT_EQ(parseCountRange(bad, UINT32_MAX).problem, syntax) << bad;
+  }
+  EXPECT_EQ(parseCountRange("5-3", UINT32_MAX).problem, "FIRST must be <= LAST");
+  EXPECT_EQ(parseCountRange("4294967296", UINT32_MAX).problem, "must be at most 4294967295");
+  EXPECT_EQ(parseCountRange("0-18446744073709551616", UINT32_MAX).problem, "must be at most 4294967295");
+}
+
+// The count options of every command line (grf::cli::addCount): "-5" must not wrap around to
+// 2^64 - 5 as CLI11's own conversion does, and the error names the option and the value.
+TEST(CountOptions, NegativeFractionalAndOutOfRangeValuesAreErrors) {
+  const auto run = [](std::vector<std::string> args, std::uint64_t* steps_out = nullptr, unsigned* threads_out = nullptr,
+                      std::string* agents_out = nullptr) -> std::string {
+    CLI::App app{"t"};
+    std::uint64_t steps = 0;
+    unsigned threads = 1;
+    std::string agents;
+    grf::cli::addCount(app, "-n,--steps", steps, "");
+    grf::cli::addCount(app, "--threads", threads, "", 1, 1024);
+    grf::cli::addCountRange(app, "--agents", agents, "", UINT32_MAX);
+    args.insert(args.begin(), "t");
+    std::vector<const char*> argv;
+    for (const auto& a : args) argv.push_back(a.c_str());
+    try {
+      app.parse(static_cast<int>(argv.size()), argv.data());
+    } catch (const grf::cli::CountError& e) {
+      return e.what();
+    }
+    if (steps_out) *steps_out = steps;
+    if (threads_out) *threads_out = threads;
+    if (agents_out) *agents_out = agents;
+    return "";
+  };
+  std::uint64_t steps = 0;
+  unsigned threads = 0;
+  std::string agents;
+  EXPECT_EQ(run({"--steps", "18446744073709551615", "--threads", "1024", "--agents", "2-5"}, &steps, &threads, &agents), "");
+  EXPECT_EQ(steps, 18446744073709551615u);
+  EXPECT_EQ(threads, 1024u);
+  EXPECT_EQ(agents, "2-5");
+  EXPECT_EQ(run({"--steps=010"}, &steps), "");
+  EXPECT_EQ(steps, 10u);  // decimal: CLI11 alone reads 010 as octal 8
+  EXPECT_EQ(run({"-n", "0"}, &steps), "");
+  EXPECT_EQ(steps, 0u);
+
+  EXPECT_EQ(run({"--steps", "-5"}), "--steps: must be a non-negative integer, got '-5'");
+  EXPECT_EQ(run({"--steps=-5"}), "--steps: must be a non-negative integer, got '-5'");
+  EXPECT_EQ(run({"-n", "-5"}), "--steps: must be a non-negative integer, got '-5'");
+  EXPECT_EQ(run({"--steps", "1.5"}), "--steps: must be a non-negative integer, got '1.5'");
+  EXPECT_EQ(run({"--steps", "0x10"}), "--steps: must be a non-negative integer, got '0x10'");
+  EXPECT_EQ(run({"--steps", "+5"}), "--steps: must be a non-negative integer, got '+5'");
+  EXPECT_EQ(run({"--steps", "18446744073709551616"}),
+            "--steps: must be at most 18446744073709551615, got '18446744073709551616'");
+  EXPECT_EQ(run({"--threads", "-1"}), "--threads: must be a non-negative integer, got '-1'");
+  EXPECT_EQ(run({"--threads", "0"}), "--threads: must be from 1 to 1024, got '0'");
+  EXPECT_EQ(run({"--threads", "1025"}), "--threads: must be from 1 to 1024, got '1025'");
+  EXPECT_EQ(run({"--agents", "-5"}), "--agents: must be N or FIRST-LAST of non-negative integers, got '-5'");
+  EXPECT_EQ(run({"--agents", "5-3"}), "--agents: FIRST must be <= LAST, got '5-3'");
+}
+
+// An option of a narrower type gets its type's largest value as the limit.
+TEST(CountOptions, LimitOfTheOptionsType) {
+  CLI::App app{"t"};
+  std::uint32_t id = 0;
+  int rounds = 0;
+  grf::cli::addCount(app, "--id", id, "");
+  grf::cli::addCount(app, "--rounds", rounds, "", 1);
+  const auto parse = [&](std::vector<const char*> argv) -> std::string {
+    argv.insert(argv.begin(), "t");
+    try {
+      app.parse(static_cast<int>(argv.size()), argv.data());
+    } catch (const grf::cli::CountError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(parse({"--id", "4294967295", "--rounds", "2147483647"}), "");
+  EXPECT_EQ(id, UINT32_MAX);
+  EXPECT_EQ(rounds, INT32_MAX);
+  EXPECT_EQ(parse({"--id", "4294967296"}), "--id: must be at most 4294967295, got '4294967296'");
+  EXPECT_EQ(parse({"--rounds", "0"}), "--rounds: must be from 1 to 2147483647, got '0'");
+  EXPECT_EQ(parse({"--rounds", "-1"}), "--rounds: must be a non-negative integer, got '-1'");
 }

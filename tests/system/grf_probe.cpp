@@ -25,6 +25,7 @@
 #include <spdlog/spdlog.h>
 
 #include "GrfTypesPubSubTypes.h"
+#include "grf/cli_counts.hpp"
 #include "grf/dds/convert.hpp"
 #include "grf/dds/participant.hpp"
 #include "grf/dds/process.hpp"
@@ -70,7 +71,7 @@ struct Session {
   bool join(const Common& c) {
     const grf::Scenario boot = grf::parseScenario("", "--set", c.overrides);
     participant = std::make_unique<dds::Participant>(
-        dds::ParticipantOptions{boot.run.transport, boot.run.domain, "grf-probe", dds::participantIdFor(dds::Role::Tool, 0, boot.run.domain)});
+        dds::ParticipantOptions{boot.run.transport, boot.run.domain, "grf-probe", dds::participantIdFor(dds::Role::Tool, 0, boot.run.domain), dds::Role::Tool});
     world_r = std::make_unique<dds::Reader<msg::WorldInfoPubSubType>>(
         *participant, dds::topics::kWorld, dds::readerQos(dds::TopicKind::World, {}), &notifier);
     auto info = std::make_unique<msg::WorldInfo>();
@@ -127,7 +128,7 @@ int inject(const Common& c, std::uint32_t id, const std::vector<std::string>& ki
   dds::Notifier n;
   dds::Writer<msg::SensingPubSubType> sensing_w(p, dds::topics::kSensing, dds::writerQos(dds::TopicKind::Sensing, qs), &n);
   dds::Writer<msg::VelocityCommandPubSubType> cmd_w(p, dds::topics::kCmd, dds::writerQos(dds::TopicKind::Cmd, qs), &n);
-  dds::Writer<msg::RobotStatePubSubType> pose_w(p, dds::topics::kPose, dds::writerQos(dds::TopicKind::Pose, qs), &n);
+  dds::Writer<msg::SwarmStatePubSubType> swarm_w(p, dds::topics::kSwarm, dds::writerQos(dds::TopicKind::Swarm, qs), &n);
   dds::Reader<msg::AgentStatusPubSubType> status_r(p, dds::topics::kStatus, dds::readerQos(dds::TopicKind::Status, qs), &n);
 
   const auto deadline = Clock::now() + std::chrono::duration<double>(c.timeout_s);
@@ -135,7 +136,7 @@ int inject(const Common& c, std::uint32_t id, const std::vector<std::string>& ki
   // cannot be told apart, and a sample sent before K's reader is matched goes nowhere), the
   // world's command reader, the monitor's pose reader.
   const int agents = static_cast<int>(sc.robotCount());
-  while ((sensing_w.matched() < agents || cmd_w.matched() < 1 || pose_w.matched() < 1) && Clock::now() < deadline) {
+  while ((sensing_w.matched() < agents || cmd_w.matched() < 1 || swarm_w.matched() < 1) && Clock::now() < deadline) {
     n.wait(n.generation(), std::chrono::milliseconds(50));
   }
   if (sensing_w.matched() < agents || cmd_w.matched() < 1) {
@@ -175,14 +176,16 @@ int inject(const Common& c, std::uint32_t id, const std::vector<std::string>& ki
     cmd.robot_id(sc.robotCount() + 7);
     cmd.vx(0.0);
     cmd_w.write(cmd);
-    msg::RobotState pose;
-    pose.id(id);
-    pose.group(bad_group);
-    pose.step(0);
-    pose_w.write(pose);
+    msg::SwarmState swarm;
+    swarm.step(0);
+    swarm.robots().resize(sc.robotCount());
+    const auto group_of = sc.groupOfRobots();
+    for (std::uint32_t j = 0; j < sc.robotCount(); ++j) swarm.robots()[j].group(group_of[j]);
+    swarm.robots()[id].group(bad_group);
+    swarm_w.write(swarm);
     std::this_thread::sleep_for(std::chrono::milliseconds(30));
   }
-  spdlog::info("injected {} round(s) of {} malformed Sensing samples for robot {}, plus bad commands and poses",
+  spdlog::info("injected {} round(s) of {} malformed Sensing samples for robot {}, plus bad commands and swarm states",
                rounds, sent.size(), id);
 
   // Wait for the agent's report of all of them.
@@ -252,11 +255,11 @@ int main(int argc, char** argv) {
   std::uint32_t id = 0;
   std::string kinds = "nan,group,oversize,duplicate,unknown-id";
   int rounds = 1;
-  inj->add_option("--id", id, "Robot whose agent receives the malformed Sensing samples")->required();
+  grf::cli::addCount(*inj, "--id", id, "Robot whose agent receives the malformed Sensing samples")->required();
   inj->add_option("--kinds", kinds, "Comma-separated: nan,group,oversize,duplicate,unknown-id");
-  inj->add_option("--rounds", rounds, "How many samples of each kind")->check(CLI::PositiveNumber);
+  grf::cli::addCount(*inj, "--rounds", rounds, "How many samples of each kind", 1);
   auto* st = app.add_subcommand("status", "Print AgentStatus samples as JSON lines");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = grf::cli::parse(app, argc, argv, "grf-probe")) return *rc;
   grf::dds::setupLogging("grf-probe");
   grf::dds::installStopSignals();
   try {

@@ -481,8 +481,9 @@ def test_fault_inject(run):
     check(run.wait_exit(monitor, 30) == 0, "grf-monitor exits 0")
     for a in agents:
         check(run.wait_exit(a, 30) == 0, f"{a.name} exits 0")
-    # grf/cmd and grf/pose are best-effort keep-last 1 per robot: an injected sample can be
-    # superseded in the reader's history (by robot 7's own command or pose) before it is taken,
+    # grf/cmd and grf/swarm are best-effort keep-last 1 (per robot for commands): an injected
+    # sample can be superseded in the reader's history (by robot 7's own command or the world's
+    # next grf/swarm sample) before it is taken,
     # so not all three rounds need arrive; every one that does must be dropped and counted, each
     # kind at least once (the Sensing samples above are checked round by round by the probe).
     w = world.text()
@@ -491,9 +492,9 @@ def test_fault_inject(run):
           and re.search(r"unknown-id [1-3]\b", m.group(2)),
           f"the world dropped and counted the bad commands ({m.group(0) if m else 'no report'})")
     mon = monitor.text()
-    m = re.search(r"poses: received \d+, rejected (\d+) \(([^)]*)\)", mon)
+    m = re.search(r"swarm samples: received \d+, rejected (\d+) \(([^)]*)\)", mon)
     check(m and 1 <= int(m.group(1)) <= 3 and "unknown-group" in m.group(2),
-          f"the monitor dropped and counted the bad poses ({m.group(0) if m else 'no report'})")
+          f"the monitor dropped and counted the bad swarm states ({m.group(0) if m else 'no report'})")
     s = agent_summary(agents[victim].text())
     check(s and int(s["non_finite"]) >= 3 and int(s["oversize"]) >= 3 and int(s["duplicate"]) >= 3,
           f"agent {victim}'s own summary counts them too")

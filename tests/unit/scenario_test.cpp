@@ -544,6 +544,35 @@ TEST(ScenarioOverrides, ErrorsNameTheOverride) {
             0.4);
 }
 
+// A negative value of an unsigned key (grf-sim --steps -5 becomes steps=-5 ... or the user's own
+// --set) is an error naming the key and the value, never wrapped around to 2^64 - 5.
+TEST(ScenarioOverrides, NegativeCountsAreErrors) {
+  const std::string u64 = "18446744073709551615";
+  expectOverrideError("", "steps=-5", "steps", "must be in [1, " + u64 + "], got -5");
+  expectOverrideError("", "seed=-1", "seed", "must be in [0, " + u64 + "], got -1");
+  expectOverrideError("", "seed=-18446744073709551615", "seed", "got -18446744073709551615");
+  expectOverrideError("", "groups.count=-2", "groups.count", "must be in [1, 100000], got -2");
+  expectOverrideError("", "groups.size=-3", "groups.size", "must be in [1, 100000], got -3");
+  expectOverrideError("", "groups.sizes=[3, -1]", "groups.sizes[1]", "must be in [1, 100000], got -1");
+  expectOverrideError("", "run.domain=-1", "run.domain", "must be in [0, 232], got -1");
+  expectOverrideError("", "sampler.proposals=-4", "sampler.proposals", "must be in [1, 100000], got -4");
+  expectOverrideError("", "steps=-0", "steps", "got -0");
+  expectOverrideError("", "steps=-1.5", "steps", "must be an integer, got -1.5");
+  expectOverrideError("", "steps=0x10", "steps", "expected an integer");
+  expectOverrideError("", "steps=18446744073709551616", "steps", "got 18446744073709551616");
+  // The same in a file, at the key's line.
+  expectError("steps: -5\n", 1, "steps", "must be in [1, " + u64 + "], got -5");
+  expectError("name: a\nseed: -1\n", 2, "seed", "got -1");
+  expectError("groups:\n  count: -2\n", 2, "groups.count", "got -2");
+  expectError("groups:\n  size: -1\n", 2, "groups.size", "got -1");
+  expectError("groups:\n  sizes: [-1, 2]\n", 2, "groups.sizes[0]", "got -1");
+  expectError("run:\n  domain: -7\n", 2, "run.domain", "got -7");
+  expectError("sampler:\n  proposals: -1\n", 2, "sampler.proposals", "got -1");
+  // Leading zeros are decimal, and an explicit + is allowed.
+  EXPECT_EQ(parseScenario("", "", {"steps=010", "seed=+5"}).steps, 10u);
+  EXPECT_EQ(parseScenario("", "", {"seed=+5"}).seed, 5u);
+}
+
 TEST(ScenarioOverrides, IntoEmptyOrNullSections) {
   Scenario s = parseScenario("model:\n", "", {"model.dt=0.05", "sampler.sigma=0.3"});
   EXPECT_EQ(s.model.dt, 0.05);

@@ -139,11 +139,11 @@ void MetricsCsvWriter::flush() { std::fflush(f_); }
 
 // ------------------------------------------------------------- trajectory.csv
 
-TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path)
-    : f_(openForWriting(path, "trajectory file")), path_(path) {
-  static constexpr std::string_view kHeader = "step,id,group,x,y,vx,vy\n";
+TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path, bool with_stale)
+    : f_(openForWriting(path, "trajectory file")), with_stale_(with_stale), path_(path) {
+  const std::string_view header = with_stale ? "step,id,group,x,y,vx,vy,stale\n" : "step,id,group,x,y,vx,vy\n";
   try {
-    writeAll(f_, kHeader.data(), kHeader.size(), path_);
+    writeAll(f_, header.data(), header.size(), path_);
   } catch (...) {
     std::fclose(f_);
     throw;
@@ -154,9 +154,9 @@ TrajectoryCsvWriter::~TrajectoryCsvWriter() {
   if (f_ != nullptr) std::fclose(f_);
 }
 
-void TrajectoryCsvWriter::write(const SwarmState& s) {
-  // Worst case per row: step, id, group, four doubles, six commas and a newline.
-  constexpr std::size_t kRowMax = 3 * kMaxIntChars + 4 * kMaxDoubleChars + 8;
+void TrajectoryCsvWriter::write(const SwarmState& s, const std::vector<bool>* stale) {
+  // Worst case per row: step, id, group, four doubles, seven commas, the flag and a newline.
+  constexpr std::size_t kRowMax = 3 * kMaxIntChars + 4 * kMaxDoubleChars + 10;
   const std::size_t need = s.robots.size() * kRowMax;
   if (line_.size() < need) line_.resize(need);  // grows once; reused every step after
 
@@ -180,6 +180,10 @@ void TrajectoryCsvWriter::write(const SwarmState& s) {
     p = putDouble(p, r.velocity.x);
     *p++ = ',';
     p = putDouble(p, r.velocity.y);
+    if (with_stale_) {
+      *p++ = ',';
+      *p++ = stale != nullptr && r.id < stale->size() && (*stale)[r.id] ? '1' : '0';
+    }
     *p++ = '\n';
   }
   writeAll(f_, begin, static_cast<std::size_t>(p - begin), path_);
@@ -211,6 +215,12 @@ void writeSummaryJson(const std::string& path, const RunSummary& s) {
   j["robot_steps_per_s"] = s.robot_steps_per_s;
   j["interrupted"] = s.interrupted;
   j["controller"] = s.controller;
+  if (s.recording) {
+    j["recorded"] = Json{{"first_step", s.recording->first_step},
+                         {"missing_poses", s.recording->missing_poses},
+                         {"stale_steps", s.recording->stale_steps},
+                         {"rejected_samples", s.recording->rejected_samples}};
+  }
 
   // Invalid UTF-8 in a name is replaced rather than thrown on: the run's results matter more.
   const std::string text = j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";

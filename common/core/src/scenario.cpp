@@ -217,7 +217,7 @@ constexpr EnumTable<RunMode, 2> kRunModes{{{"lockstep", RunMode::LockStep},
                                            {"realtime", RunMode::RealTime}}};
 constexpr EnumTable<NeighbourSource, 2> kSources{{{"sensing", NeighbourSource::Sensing},
                                                   {"peer", NeighbourSource::Peer}}};
-const std::vector<std::string> kTransports{"shm", "udp", "discovery", "secure"};
+const std::vector<std::string> kTransports{"shm", "udp", "star", "discovery", "secure"};
 
 template <typename E, std::size_t N>
 const char* enumName(const EnumTable<E, N>& table, E v) {

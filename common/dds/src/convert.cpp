@@ -113,6 +113,39 @@ void fromMsgs(const std::vector<grf_msgs::RobotState>& samples, std::uint64_t st
   for (std::size_t i = 0; i < samples.size(); ++i) out.robots[i] = fromMsg(samples[i]);
 }
 
+void toMsg(const SwarmState& in, std::int64_t stamp_ns, const std::vector<bool>* stale, grf_msgs::SwarmState& out) {
+  checkBound(in.robots.size(), grf_msgs::MAX_ROBOTS, "robots of a grf/swarm sample", "MAX_ROBOTS");
+  out.step(in.step);
+  out.stamp_ns(stamp_ns);
+  auto& rs = out.robots();
+  rs.resize(in.robots.size());
+  for (std::size_t i = 0; i < in.robots.size(); ++i) {
+    const RobotState& r = in.robots[i];
+    auto& m = rs[i];
+    m.group(r.group);
+    m.x(r.position.x);
+    m.y(r.position.y);
+    m.vx(r.velocity.x);
+    m.vy(r.velocity.y);
+    m.stale(stale != nullptr && i < stale->size() && (*stale)[i]);
+  }
+}
+
+void fromMsg(const grf_msgs::SwarmState& in, SwarmState& out, std::vector<bool>* stale) {
+  out.step = in.step();
+  const auto& rs = in.robots();
+  out.robots.resize(rs.size());
+  if (stale) stale->assign(rs.size(), false);
+  for (std::size_t i = 0; i < rs.size(); ++i) {
+    RobotState& r = out.robots[i];
+    r.id = static_cast<std::uint32_t>(i);
+    r.group = rs[i].group();
+    r.position = {rs[i].x(), rs[i].y()};
+    r.velocity = {rs[i].vx(), rs[i].vy()};
+    if (stale) (*stale)[i] = rs[i].stale();
+  }
+}
+
 void toMsg(const SwarmMetrics& in, grf_msgs::SwarmMetrics& out) {
   checkBound(in.group_clusters.size(), grf_msgs::MAX_GROUPS, "per-group metrics", "MAX_GROUPS");
   out.step(in.step);

@@ -5,6 +5,8 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
+#include <fastdds/rtps/common/Locator.h>
+#include <fastrtps/utils/IPLocator.h>
 
 #include <spdlog/spdlog.h>
 
@@ -83,6 +85,56 @@ std::uint32_t domainSpan(std::uint32_t robots) {
 
 namespace {
 
+std::uint32_t metatrafficUnicastPort(std::uint32_t domain, std::int32_t participant_id) {
+  return 7400u + 250u * domain + 10u + 2u * static_cast<std::uint32_t>(participant_id);
+}
+
+// run.transport "star": whom this participant sends its participant announcements to. The
+// world keeps the default (the domain's multicast group, and everyone who announced to it);
+// the monitor tells the world; agents and tools tell the world and the monitor. An agent thus
+// discovers only those two: discovery costs O(N), not O(N^2), and no server is needed.
+void applyStarPeers(fdds::DomainParticipantQos& qos, const ParticipantOptions& options) {
+  using eprosima::fastrtps::rtps::IPLocator;
+  using eprosima::fastrtps::rtps::Locator_t;
+  // Unicast only, on every interface, at the id's port: with a multicast locator in the world's
+  // announcement, every agent would send its own announcements to that group, and all agents
+  // would discover each other after all (measured: the mesh's discovery time).
+  auto& builtin = qos.wire_protocol().builtin;
+  if (options.participant_id < 0) throw DdsError("run.transport star needs a fixed participant id");
+  Locator_t own;
+  own.kind = LOCATOR_KIND_UDPv4;
+  IPLocator::setIPv4(own, "0.0.0.0");
+  own.port = metatrafficUnicastPort(options.domain, options.participant_id);
+  builtin.metatrafficMulticastLocatorList.clear();
+  builtin.metatrafficUnicastLocatorList.clear();
+  builtin.metatrafficUnicastLocatorList.push_back(own);
+  if (options.role == Role::World) {
+    // Nobody to call: the others call the world, which answers each of them.
+    builtin.initialPeersList.clear();
+    Locator_t self = own;
+    IPLocator::setIPv4(self, "127.0.0.1");
+    builtin.initialPeersList.push_back(self);
+    return;
+  }
+  const char* env = std::getenv("GRF_WORLD_HOST");
+  const std::string host = env != nullptr && *env != '\0' ? env : "127.0.0.1";
+  eprosima::fastrtps::rtps::Locator_t probe;
+  if (!eprosima::fastrtps::rtps::IPLocator::setIPv4(probe, host) || eprosima::fastrtps::rtps::IPLocator::isAny(probe)) {
+    throw DdsError("GRF_WORLD_HOST='" + host + "' is not an IPv4 address of the world's host");
+  }
+  auto& peers = qos.wire_protocol().builtin.initialPeersList;
+  peers.clear();
+  const std::vector<Role> targets =
+      options.role == Role::Monitor ? std::vector<Role>{Role::World} : std::vector<Role>{Role::World, Role::Monitor};
+  for (Role r : targets) {
+    eprosima::fastrtps::rtps::Locator_t loc;
+    loc.kind = LOCATOR_KIND_UDPv4;
+    eprosima::fastrtps::rtps::IPLocator::setIPv4(loc, host);
+    loc.port = metatrafficUnicastPort(options.domain, participantIdFor(r, 0, options.domain));
+    peers.push_back(loc);
+  }
+}
+
 // Loads each profile file once per process (a second load of the same names fails).
 void loadProfileFile(const std::filesystem::path& file) {
   static std::mutex mutex;
@@ -110,6 +162,7 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
   }
   qos.name(options.name);
   if (options.participant_id >= 0) qos.wire_protocol().participant_id = options.participant_id;
+  if (options.transport == "star") applyStarPeers(qos, options);
   if (options.transport == "discovery") {
     const char* env = std::getenv("ROS_DISCOVERY_SERVER");
     if (applyDiscoveryServerEnv(qos, env)) {

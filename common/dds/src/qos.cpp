@@ -8,6 +8,7 @@
 // | grf/sensing | best-effort* | volatile        | keep-last 1 | keyed; filters evaluated at the writer   |
 // | grf/cmd     | best-effort* | volatile        | keep-last 1 | keyed; deadline in real-time mode        |
 // | grf/pose    | best-effort* | volatile        | keep-last 1 | keyed; filters evaluated at the writer   |
+// | grf/swarm   | best-effort* | volatile        | keep-last 1 | every robot of one step in one sample    |
 // | grf/state   | configurable | volatile        | keep-last 1 | keyed; readers best-effort (match both)  |
 // | grf/metrics | best-effort* | volatile        | keep-last 1 |                                          |
 // | grf/status  | reliable     | transient-local | keep-last 1 | keyed; liveliness (manual by topic) with |
@@ -78,7 +79,7 @@ bool transientLocal(TopicKind t) { return t == TopicKind::World || t == TopicKin
 
 }  // namespace
 
-bool isKeyed(TopicKind t) { return !(t == TopicKind::World || t == TopicKind::Metrics); }
+bool isKeyed(TopicKind t) { return !(t == TopicKind::World || t == TopicKind::Metrics || t == TopicKind::Swarm); }
 
 fdds::DataWriterQos writerQos(TopicKind t, const QosSettings& s) {
   fdds::DataWriterQos q = fdds::DATAWRITER_QOS_DEFAULT;

@@ -133,6 +133,17 @@ Reject checkRobotState(const grf_msgs::RobotState& r, const SwarmShape& shape) {
   return Reject::None;
 }
 
+Reject checkSwarm(const grf_msgs::SwarmState& s, const SwarmShape& shape) {
+  const auto& rs = s.robots();
+  if (rs.size() > grf_msgs::MAX_ROBOTS) return Reject::Oversize;  // fastcdr does not enforce bounds
+  if (rs.size() != shape.robots) return Reject::UnknownId;
+  for (std::size_t i = 0; i < rs.size(); ++i) {
+    if (!groupOk(shape, static_cast<std::uint32_t>(i), rs[i].group())) return Reject::UnknownGroup;
+    if (!finite(rs[i].x()) || !finite(rs[i].y()) || !finite(rs[i].vx()) || !finite(rs[i].vy())) return Reject::NonFinite;
+  }
+  return Reject::None;
+}
+
 Reject checkMetrics(const grf_msgs::SwarmMetrics& m, const SwarmShape& shape) {
   const std::size_t g = m.group_clusters().size();
   if (g > grf_msgs::MAX_GROUPS || m.group_cohesion().size() > grf_msgs::MAX_GROUPS ||

@@ -34,15 +34,19 @@ class MetricsCsvWriter {
 
 class TrajectoryCsvWriter {
  public:
-  explicit TrajectoryCsvWriter(const std::string& path);
+  /// `with_stale`: a last column `stale` (1: the pose was not updated at that step, a lost
+  /// sample; real-time runs recorded by the monitor). grf-sim and lock-step runs have none.
+  explicit TrajectoryCsvWriter(const std::string& path, bool with_stale = false);
   ~TrajectoryCsvWriter();
   TrajectoryCsvWriter(const TrajectoryCsvWriter&) = delete;
   TrajectoryCsvWriter& operator=(const TrajectoryCsvWriter&) = delete;
-  void write(const SwarmState& s);
+  /// `stale` (by robot id) is read only when the file has the column.
+  void write(const SwarmState& s, const std::vector<bool>* stale = nullptr);
   void flush();
 
  private:
   std::FILE* f_;
+  bool with_stale_;
   std::string path_;  // for error messages
   std::string line_;  // reused text of one step (all robots), written with one fwrite
 };
@@ -61,6 +65,14 @@ struct RunSummary {
   double robot_steps_per_s = 0.0;
   bool interrupted = false;
   std::string controller = "grf";
+  /// What a monitor saw of a distributed run (absent from grf-sim's summary).
+  struct Recording {
+    std::uint64_t first_step = 0;      ///< the first step it recorded (> 0: it joined late)
+    std::uint64_t missing_poses = 0;   ///< robot-steps recorded from an older (stale) pose
+    std::uint64_t stale_steps = 0;     ///< steps with at least one stale pose
+    std::uint64_t rejected_samples = 0;
+  };
+  std::optional<Recording> recording;
 };
 
 void writeSummaryJson(const std::string& path, const RunSummary& s);

@@ -30,6 +30,12 @@ void toMsg(const Neighbourhood& in, grf_msgs::Sensing& out);
 /// The Sensing sample does not carry the robot's own group: `self_group` (from the scenario).
 void fromMsg(const grf_msgs::Sensing& in, std::uint32_t self_group, Neighbourhood& out);
 
+// ---- SwarmState (grf/swarm) ----------------------------------------------------------------------
+/// Throws DdsError past MAX_ROBOTS. `stale` (optional, by robot id) marks poses not updated.
+void toMsg(const SwarmState& in, std::int64_t stamp_ns, const std::vector<bool>* stale, grf_msgs::SwarmState& out);
+/// Robot ids are the indices; `stale` (optional) receives the flags.
+void fromMsg(const grf_msgs::SwarmState& in, SwarmState& out, std::vector<bool>* stale);
+
 // ---- RobotState (grf/pose, grf/state) ----------------------------------------------------------
 void toMsg(const RobotState& in, std::uint64_t step, std::int64_t stamp_ns, grf_msgs::RobotState& out);
 RobotState fromMsg(const grf_msgs::RobotState& in);

@@ -42,6 +42,10 @@ std::filesystem::path profileFile(const std::string& transport);
 /// ContentFilteredTopic). Called by the Participant constructor; idempotent and thread-safe.
 void registerTypes();
 
+/// What a process is in a run: it decides the participant id and, with run.transport "star",
+/// whom the participant announces itself to.
+enum class Role { World, Monitor, Tool, Agent };
+
 struct ParticipantOptions {
   std::string transport = "shm";  ///< profile: shm | udp | discovery | secure
   std::uint32_t domain = 0;
@@ -52,6 +56,10 @@ struct ParticipantOptions {
   /// up with the metatraffic port of one id and the user port of another, and never complete
   /// discovery with some peer (seen with 20 agents started together).
   std::int32_t participant_id = -1;
+  /// With run.transport "star": the monitor announces itself to the world only, agents and
+  /// tools to the world and the monitor only (at $GRF_WORLD_HOST, default 127.0.0.1), so agents
+  /// never discover each other (see deploy/fastdds/star.xml). Ignored by the other transports.
+  Role role = Role::Tool;
 };
 
 /// Fixed participant ids, so that participants started in the same instant never race for
@@ -60,7 +68,6 @@ struct ParticipantOptions {
 /// data), so a swarm of more than 117 robots also uses port numbers of the next domains' ranges:
 /// two runs on one host must have domains at least domainSpan(robots) apart. Throws DdsError
 /// when a port would pass 65535.
-enum class Role { World, Monitor, Tool, Agent };
 std::int32_t participantIdFor(Role role, std::uint32_t robot, std::uint32_t domain);
 
 /// How many consecutive domains' port ranges a run of `robots` agents occupies on one host

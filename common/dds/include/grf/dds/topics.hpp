@@ -14,6 +14,8 @@ inline constexpr const char* kSensing = "grf/sensing";
 inline constexpr const char* kCmd = "grf/cmd";
 /// RobotState, keyed by robot id: true or localised pose. world (or localisation) -> agents, monitor.
 inline constexpr const char* kPose = "grf/pose";
+/// SwarmState: every robot's true state of one step in one sample. world -> monitor.
+inline constexpr const char* kSwarm = "grf/swarm";
 /// RobotState, keyed by robot id: self-published state for peer mode. agent -> agents.
 inline constexpr const char* kState = "grf/state";
 /// SwarmMetrics: one step's metrics. monitor -> anyone.
@@ -22,6 +24,6 @@ inline constexpr const char* kMetrics = "grf/metrics";
 inline constexpr const char* kStatus = "grf/status";
 
 /// Every topic name, for checks and tooling.
-inline constexpr std::string_view kAll[] = {kWorld, kSensing, kCmd, kPose, kState, kMetrics, kStatus};
+inline constexpr std::string_view kAll[] = {kWorld, kSensing, kCmd, kPose, kSwarm, kState, kMetrics, kStatus};
 
 }  // namespace grf::dds::topics

@@ -52,6 +52,8 @@ Reject checkSensing(const grf_msgs::Sensing& s, const SwarmShape& shape, std::ui
 Reject checkCommand(const grf_msgs::VelocityCommand& c, const SwarmShape& shape);
 /// A RobotState of grf/pose or grf/state.
 Reject checkRobotState(const grf_msgs::RobotState& r, const SwarmShape& shape);
+/// A SwarmState sample: one pose per robot of the swarm, known groups, finite values.
+Reject checkSwarm(const grf_msgs::SwarmState& s, const SwarmShape& shape);
 /// A SwarmMetrics sample.
 Reject checkMetrics(const grf_msgs::SwarmMetrics& m, const SwarmShape& shape);
 /// An AgentStatus sample.
