@@ -24,6 +24,7 @@
 #include "grf/dds/validate.hpp"
 #include "grf/obstacles.hpp"
 #include "grf/world.hpp"
+#include "grf/world_watch.hpp"
 
 namespace grf::agent {
 
@@ -89,6 +90,11 @@ class AgentNode {
     shape_ = dds::SwarmShape::of(scenario_);
     group_ = shape_.group_of[id_];
     source_ = o_.source.value_or(scenario_.run.source);
+    if (source_ == NeighbourSource::Peer && scenario_.run.transport == "star") {
+      spdlog::error("--source peer needs agents to reach each other, and run.transport 'star' lets them discover only "
+                    "the world and the monitor: run with --set run.transport=udp (or shm, discovery)");
+      return finish(2);
+    }
     realtime_ = scenario_.run.mode == RunMode::RealTime;
     controller_ = makeController(scenario_);
     stale_after_s_ = realtime_ ? scenario_.run.command_deadline_s : scenario_.run.command_timeout_s;
@@ -139,11 +145,20 @@ class AgentNode {
         }
       }
       if (!world_guard_.accept(r, detail)) continue;
-      if (world_info_ && world_info_->run_id() != world_in_->run_id()) {
+      const auto change = watch_.onWorldInfo(world_in_->run_id().to_string(), world_in_->ended(), Clock::now());
+      if (change == WorldWatch::Change::Replaced) {
         spdlog::info("a new run ({}) replaced run {}: this agent's run is over", world_in_->run_id().to_string(),
                      world_info_->run_id().to_string());
-        run_over_ = true;
       }
+      onWorldChange(change);
+      if (world_writer_.isDefined() && info.publication_handle != world_writer_ && change == WorldWatch::Change::None &&
+          !watch_.over()) {
+        // Another writer of the same run: a restarted world (maybe back before our lease of the
+        // old one lapsed). It may resume from an earlier step: answer every step again.
+        spdlog::info("a restarted world took over run {}: resuming", watch_.runId());
+        last_step_.reset();
+      }
+      world_writer_ = info.publication_handle;
       if (!world_info_) {
         spdlog::info("world found: run {}", world_in_->run_id().to_string());
         if (!o_.scenario_file.empty() && world_in_->robot_count() != scenario_.robotCount()) {
@@ -255,10 +270,8 @@ class AgentNode {
       const auto seen = notifier_.generation();
       std::unique_lock<std::mutex> lock(mu_);
       takeWorldInfo();
-      if (world_r_->everMatched() > 0 && world_r_->matched() == 0) {
-        spdlog::info("the world left (grf/world unmatched): the run is over");
-        break;
-      }
+      onWorldChange(watch_.onAlive(world_r_->writersAlive(), Clock::now()));
+      onWorldChange(watch_.poll(Clock::now()));
       if (run_over_) break;
       if (state_ == msg::Starting && endpointsMatched()) {
         setState(msg::Running);
@@ -279,6 +292,38 @@ class AgentNode {
       lock.unlock();
       if (source_ == NeighbourSource::Peer) applyBox();
       notifier_.wait(seen, std::clamp<Clock::duration>(wait, Clock::duration::zero(), std::chrono::milliseconds(100)));
+    }
+  }
+
+  // What the world's comings and goings mean here (called with mu_ held, or before the loop).
+  void onWorldChange(WorldWatch::Change c) {
+    using C = WorldWatch::Change;
+    switch (c) {
+      case C::None:
+      case C::Found: return;
+      case C::Lost:
+        spdlog::warn("the world of run {} is no longer alive and did not end the run (killed, crashed or cut off): "
+                     "commanding zero velocity, waiting up to {} s for it to come back",
+                     watch_.runId(), watch_.waitSeconds());
+        if (cmd_w_) publishCommand(last_step_.value_or(0), {0.0, 0.0});
+        return;
+      case C::Back:
+        // A restarted world may resume from an earlier step: every step is answered again
+        // (the controller is a function of the step's inputs, so the answers are the same).
+        spdlog::info("the world of run {} is alive again: resuming", watch_.runId());
+        last_step_.reset();
+        return;
+      case C::Ended:
+        spdlog::info("the world ended run {}", watch_.runId());
+        run_over_ = true;
+        return;
+      case C::Replaced: run_over_ = true; return;
+      case C::GaveUp:
+        spdlog::error("the world of run {} did not come back within {} s: giving up", watch_.runId(),
+                      watch_.waitSeconds());
+        exit_code_ = 3;
+        run_over_ = true;
+        return;
     }
   }
 
@@ -587,6 +632,8 @@ class AgentNode {
   std::unique_ptr<VelocityController> controller_;
   int exit_code_ = 0;
   bool run_over_ = false;
+  WorldWatch watch_{o_.world_wait_s};
+  fdds::InstanceHandle_t world_writer_;  // the grf/world writer of the last sample
 
   dds::Notifier notifier_;
   std::mutex mu_;                    // everything below, between the main loop and input callbacks

@@ -22,10 +22,13 @@ struct AgentOptions {
   bool state_reliable = false;             ///< peer mode: grf/state written RELIABLE (else best-effort)
   double box_margin = 0.25;                ///< peer mode: the filter box is lambda + margin around the pose
   double peer_wait_s = 0.05;               ///< peer mode: longest wait for the current step's peer states
+  double world_wait_s = 10.0;              ///< how long a lost world (killed, cut off) may take to come back
 };
 
-/// Runs until the world ends the run (its grf/world writer goes away, or a new run id appears),
-/// or SIGINT/SIGTERM. Returns the process exit code (0 on a clean end).
+/// Runs until the world ends the run (grf/world says so, or a new run id appears), or
+/// SIGINT/SIGTERM: exit code 0. A world lost without ending the run (its liveliness lapsed)
+/// makes the agent command zero and wait world_wait_s for it to come back (a restarted world of
+/// the same run resumes it); then exit code 3.
 int runAgent(const AgentOptions& options);
 
 }  // namespace grf::agent

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   app.add_option("--status-period-s", o.status_period_s, "AgentStatus period")->check(CLI::PositiveNumber);
   app.add_flag("--state-reliable", o.state_reliable, "Peer mode: publish grf/state reliably (default best-effort)");
   app.add_option("--box-margin", o.box_margin, "Peer mode: filter box half side is lambda + this (m)")->check(CLI::PositiveNumber);
+  app.add_option("--world-wait-s", o.world_wait_s, "How long a lost world (killed, cut off) may take to come back before this agent exits 3")->check(CLI::NonNegativeNumber);
   app.add_option("--peer-wait-s", o.peer_wait_s, "Peer mode: longest wait for the step's peer states")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--log-level", log_level, "trace|debug|info|warn|error|off (default $GRF_LOG_LEVEL or info)");

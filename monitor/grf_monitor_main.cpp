@@ -22,6 +22,9 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", o.quiet, "No live status line");
   app.add_option("--status-lease-s", o.status_lease_s, "Liveliness lease requested on grf/status")
       ->check(CLI::PositiveNumber);
+  app.add_option("--world-wait-s", o.world_wait_s,
+                 "How long a lost world (killed, cut off) may take to come back before the monitor ends (exit 3)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--log-level", log_level, "trace|debug|info|warn|error|off (default $GRF_LOG_LEVEL or info)");
   CLI11_PARSE(app, argc, argv);
 

@@ -27,6 +27,7 @@
 #include "grf/metrics.hpp"
 #include "grf/run_output.hpp"
 #include "grf/scenario.hpp"
+#include "grf/world_watch.hpp"
 
 namespace grf::monitor {
 
@@ -93,12 +94,13 @@ class MonitorNode {
         }
       }
       if (!world_guard_.accept(r, detail)) continue;
-      if (world_info_ && world_info_->run_id() != in->run_id()) {
+      const auto change = watch_.onWorldInfo(in->run_id().to_string(), in->ended(), Clock::now());
+      if (change == WorldWatch::Change::Replaced) {
         spdlog::info("a new run ({}) replaced run {}: this run is over", in->run_id().to_string(),
                      world_info_->run_id().to_string());
-        run_over_ = true;
-        continue;  // keep the run being monitored
       }
+      onWorldChange(change);
+      if (change == WorldWatch::Change::Replaced) continue;  // keep the run being monitored
       if (!world_info_) spdlog::info("world found: run {}", in->run_id().to_string());
       world_info_ = std::move(in);
       in = std::make_unique<msg::WorldInfo>();
@@ -155,15 +157,37 @@ class MonitorNode {
       takeWorldInfo();
       // (grf/swarm is taken in its callback only: see drainSwarm)
       takeStatus();
-      if (world_r_->everMatched() > 0 && world_r_->matched() == 0) {
-        spdlog::info("the world left (grf/world unmatched): the run is over");
-        break;
-      }
+      onWorldChange(watch_.onAlive(world_r_->writersAlive(), Clock::now()));
+      onWorldChange(watch_.poll(Clock::now()));
       liveLine(false);
       lock.unlock();
       notifier_.wait(seen, std::chrono::milliseconds(100));
     }
     drainSwarm();  // what the world sent before it left (its last poses precede its leaving)
+  }
+
+  void onWorldChange(WorldWatch::Change c) {
+    using C = WorldWatch::Change;
+    switch (c) {
+      case C::None:
+      case C::Found: return;
+      case C::Lost:
+        spdlog::warn("the world of run {} is no longer alive and did not end the run: waiting up to {} s for it",
+                     watch_.runId(), watch_.waitSeconds());
+        return;
+      case C::Back: spdlog::info("the world of run {} is alive again: recording on", watch_.runId()); return;
+      case C::Ended:
+        spdlog::info("the world ended run {}", watch_.runId());
+        run_over_ = true;
+        return;
+      case C::Replaced: run_over_ = true; return;
+      case C::GaveUp:
+        spdlog::error("the world of run {} did not come back within {} s: the run is over, unfinished", watch_.runId(),
+                      watch_.waitSeconds());
+        world_gone_ = true;
+        run_over_ = true;
+        return;
+    }
   }
 
   // In the grf/swarm callback (Fast DDS holds the reader's lock, then we take mu_).
@@ -329,8 +353,9 @@ class MonitorNode {
     swarm_r_.reset();
     world_r_.reset();
     participant_.reset();
+    if (code == 0 && world_gone_) code = 3;
     if (code == 0 && emitted_ == 0 && !dds::stopRequested()) {
-      spdlog::error("no complete step was received");
+      spdlog::error("no step was received");
       code = 3;
     }
     return code;
@@ -342,6 +367,8 @@ class MonitorNode {
   std::uint32_t n_ = 0;
   dds::SwarmShape shape_;
   bool run_over_ = false;
+  bool world_gone_ = false;  // the world was lost and did not come back: exit code 3
+  WorldWatch watch_{o_.world_wait_s};
 
   dds::Notifier notifier_;
   std::mutex mu_;                   // the run's state, between the main loop and the grf/swarm callback

@@ -16,10 +16,14 @@ struct MonitorOptions {
   std::vector<std::string> overrides;  ///< --set
   bool quiet = false;                  ///< no live status line
   double status_lease_s = 1.5;         ///< liveliness lease requested on grf/status
+  double world_wait_s = 10.0;          ///< how long a lost world may take to come back
 };
 
-/// Runs until the world ends the run (its grf/world writer goes away, or a new run id appears)
-/// or SIGINT/SIGTERM; outputs are flushed on every way out. Returns the exit code.
+/// Runs until the world ends the run (grf/world says so, or a new run id appears) or
+/// SIGINT/SIGTERM; outputs are flushed on every way out. A monitor started during a run records
+/// from the step it joins at (summary.json: recorded.first_step). A world lost without ending
+/// the run is waited for world_wait_s (a restarted world resumes the run), then exit code 3.
+/// Returns the exit code.
 int runMonitor(const MonitorOptions& options);
 
 }  // namespace grf::monitor

@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
   app.add_option("--status-lease-s", options.status_lease_s, "Liveliness lease of grf/status (as the agents use)")
       ->check(CLI::PositiveNumber);
   app.add_flag("-q,--quiet", options.quiet, "No progress log");
+  app.add_option("--checkpoint", options.checkpoint,
+                 "Save the state here every step; a world restarted with the same --run-id resumes from it");
   app.add_option("--log-level", log_level, "trace|debug|info|warn|error|off (default $GRF_LOG_LEVEL or info)");
   if (const auto rc = grf::cli::parse(app, argc, argv, "grf-world")) return *rc;
 

@@ -23,6 +23,7 @@
 #include "grf/dds/pubsub.hpp"
 #include "grf/dds/qos.hpp"
 #include "grf/dds/topics.hpp"
+#include "grf/checkpoint.hpp"
 #include "grf/dds/validate.hpp"
 #include "grf/resend_timer.hpp"
 #include "grf/sensing.hpp"
@@ -90,6 +91,7 @@ class WorldNode {
         sensing_model_(scenario.model, scenario.noise, scenario.worldObstacles(), scenario.seed),
         robots_(n_),
         commands_(n_),
+        resend_timer_(ResendTimerSettings{.on_silence = scenario.run.source == NeighbourSource::Sensing}),
         cmd_guard_(std::string(dds::topics::kCmd)),
         status_guard_(std::string(dds::topics::kStatus)),
         metrics_guard_(std::string(dds::topics::kMetrics)) {
@@ -139,6 +141,16 @@ class WorldNode {
     // The poses are best-effort (acknowledged at once): give the monitor time to take the last
     // ones before it sees the world leave (in lock-step with --monitor it already has).
     if (!monitor_sync_) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    // The run is over: said on grf/world (reliable), so that agents and the monitor end too,
+    // and tell this from a world that was killed (whose liveliness just lapses).
+    try {
+      auto info = dds::makeWorldInfo(published_, run_id_);
+      info->ended(true);
+      world_w_->write(*info);
+      world_w_->waitForAcknowledgments(1.0);
+    } catch (const std::exception& e) {
+      spdlog::warn("cannot publish the end of the run on grf/world: {}", e.what());
+    }
     world_w_.reset();
     metrics_r_.reset();
     status_r_.reset();
@@ -151,6 +163,7 @@ class WorldNode {
 
   WorldReport run() {
     const auto t0 = Clock::now();
+    resumeFromCheckpoint();
     ready_.store(true);
     publishWorldInfo();
     if (!waitForAgents()) {
@@ -189,10 +202,39 @@ class WorldNode {
     return report_;
   }
 
+  // A checkpoint of this run (a restarted world): the run goes on from its step.
+  void resumeFromCheckpoint() {
+    if (options_.checkpoint.empty()) return;
+    const auto c = readCheckpoint(options_.checkpoint);
+    if (!c) return;
+    if (c->run_id != run_id_) {
+      spdlog::info("checkpoint {} is of run {}, not {}: starting at step 0 (and replacing it)", options_.checkpoint,
+                   c->run_id, run_id_);
+      return;
+    }
+    if (c->state.robots.size() != n_) {
+      throw std::runtime_error("checkpoint " + options_.checkpoint + " of run " + run_id_ + " has " +
+                               std::to_string(c->state.robots.size()) + " robots, the scenario " + std::to_string(n_));
+    }
+    for (std::uint32_t i = 0; i < n_; ++i) {
+      if (c->state.robots[i].group != state_.robots[i].group) {
+        throw std::runtime_error("checkpoint " + options_.checkpoint + ": robot " + std::to_string(i) +
+                                 " is in another group than in the scenario");
+      }
+    }
+    state_ = c->state;
+    report_.resumed_at = state_.step;
+    spdlog::info("resuming run {} at step {} from checkpoint {}", run_id_, state_.step, options_.checkpoint);
+  }
+
+  void saveCheckpoint() {
+    if (!options_.checkpoint.empty()) writeCheckpoint(options_.checkpoint, Checkpoint{run_id_, state_});
+  }
+
   void publishWorldInfo() {
-    Scenario published = scenario_;
-    published.source.clear();
-    auto info = dds::makeWorldInfo(published, run_id_);
+    published_ = scenario_;
+    published_.source.clear();
+    auto info = dds::makeWorldInfo(published_, run_id_);
     if (!world_w_->write(*info)) throw dds::DdsError("cannot publish grf/world");
     spdlog::info("run {}: {} robots in {} groups, {} steps, {}, neighbours from {}, transport {}, domain {}", run_id_,
                  n_, scenario_.groupCount(), scenario_.steps, lockstep_ ? "lock-step" : "real-time",
@@ -590,7 +632,8 @@ class WorldNode {
 
   void runLockStep() {
     std::unique_lock<std::mutex> lock(mu_);
-    publishPoses();  // step 0
+    saveCheckpoint();
+    publishPoses();  // step 0 (or the step resumed at)
     auto last_log = Clock::now();
     std::uint64_t last_log_step = 0;
     while (state_.step < scenario_.steps) {
@@ -613,6 +656,7 @@ class WorldNode {
         return;
       }
       integrateStep();
+      saveCheckpoint();
       publishPoses();
       if (!options_.quiet && Clock::now() - last_log >= std::chrono::seconds(5)) {
         const double dt = secondsSince(last_log);
@@ -675,6 +719,7 @@ class WorldNode {
         if (!fresh) ++report_.stopped_robot_steps;
       }
       integrate(state_, commands_, scenario_);
+      saveCheckpoint();
       publishPoses();
       publishSensing();
       next += period;
@@ -702,6 +747,7 @@ class WorldNode {
   bool monitor_sync_;
   bool started_ = false;
   std::string run_id_;
+  Scenario published_;  // the scenario as grf/world carries it
   SwarmState state_;
   SensingModel sensing_model_;
   std::vector<Robot> robots_;

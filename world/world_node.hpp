@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "grf/scenario.hpp"
@@ -17,6 +18,9 @@ struct WorldOptions {
   std::string run_id;           ///< empty: <scenario>-<seed>-<pid>
   double status_lease_s = 1.5;  ///< liveliness lease requested on grf/status
   bool quiet = false;           ///< no per-second progress log
+  /// Where the state is saved at every step; when the file holds a checkpoint of this run id
+  /// (a restarted world), the run resumes from it, bit for bit. Empty: none.
+  std::string checkpoint;
 };
 
 /// What the run did, for the closing report and tests.
@@ -33,6 +37,7 @@ struct WorldReport {
   double wall_s = 0.0;
   double discovery_s = 0.0;           ///< from start until every agent (and the monitor) was present
   bool interrupted = false;
+  std::optional<std::uint64_t> resumed_at;  ///< the step a restarted world resumed the run at
 };
 
 /// Runs the world until the scenario's steps are done or SIGINT/SIGTERM (dds::stopRequested()).

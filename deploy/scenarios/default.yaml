@@ -20,4 +20,4 @@ init:
   spread: 0.9
 run:
   mode: lockstep
-  transport: shm
+  transport: star

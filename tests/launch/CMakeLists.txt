@@ -1,6 +1,7 @@
 # grf-launch: its pieces (unit tests, no DDS) and whole runs of the real processes (system tests).
 add_executable(grf_launch_unit_tests launch_unit_test.cpp)
 target_link_libraries(grf_launch_unit_tests PRIVATE grf_launch grf_build_flags GTest::gtest_main)
+target_compile_definitions(grf_launch_unit_tests PRIVATE GRF_FASTDDS_PROFILES_DIR="${PROJECT_SOURCE_DIR}/deploy/fastdds")
 # gtest_add_tests (sources scanned at configure time), not gtest_discover_tests: CMake 3.25's
 # gtest_discover_tests splits a list given in PROPERTIES (LABELS "a;b" becomes LABELS a plus a
 # property named b), so ctest -L sanitize would not select these.

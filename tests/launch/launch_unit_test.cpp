@@ -299,7 +299,11 @@ TEST(BuildPlan, SplitOverHostsAndDiscoveryServer) {
   plan = buildPlan(all, sc, Binaries{"/w", "/a", "/m", "/usr/bin/fast-discovery-server"}, "r", {"ROS_DISCOVERY_SERVER="});
   ASSERT_EQ(plan.size(), 9u);
   EXPECT_EQ(plan[0].role, Role::DiscoveryServer);
-  EXPECT_EQ(plan[0].spec.args, (std::vector<std::string>{"-i", "0", "-l", "127.0.0.1", "-p", "11818"}));
+  // The server gets the profile with large socket buffers of the profile folder in use.
+  EXPECT_EQ(plan[0].spec.args, (std::vector<std::string>{"-i", "0", "-l", "127.0.0.1", "-p", "11818", "-x",
+                                                         GRF_FASTDDS_PROFILES_DIR "/discovery-server.xml"}));
+  EXPECT_EQ(plan[3].spec.nice, 5) << "agents run below the hubs";
+  EXPECT_EQ(plan[2].spec.nice, 0) << "the world does not";
   EXPECT_TRUE(has(plan[5].spec.env, "ROS_DISCOVERY_SERVER=127.0.0.1:11818"));
   EXPECT_FALSE(has(plan[5].spec.env, "ROS_DISCOVERY_SERVER="));
 }

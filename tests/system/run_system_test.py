@@ -95,6 +95,11 @@ class Run:
         return p
 
     def world(self, scenario, *extra):
+        # Processes started without the scenario file take run.transport from their defaults:
+        # give them the world's, as every process of a run must use the same.
+        m = re.search(r"^\s*transport:\s*(\w+)", Path(scenario).read_text(), re.M)
+        if m:
+            self.common = [*self.common, "--set", f"run.transport={m.group(1)}"]
         return self.start("world", [self.bin / "world/grf-world", scenario, *self.common, "--wait-agents-s", "60",
                                     *extra])
 
@@ -233,12 +238,13 @@ def metrics_rows(path):
 
 
 def trajectory(path):
-    """{step: {id: (group, x, y, vx, vy)}}"""
+    """{step: {id: (group, x, y, vx, vy)}} (a real-time run's `stale` column is left out)"""
     out = {}
     with open(path) as f:
         r = csv.reader(f)
         next(r)
-        for step, rid, group, x, y, vx, vy in r:
+        for row in r:
+            step, rid, group, x, y, vx, vy = row[:7]
             out.setdefault(int(step), {})[int(rid)] = (int(group), float(x), float(y), float(vx), float(vy))
     return out
 

@@ -145,7 +145,7 @@ TEST(ScenarioDefaults, StructDefaults) {
   EXPECT_EQ(s.sampler.proposals, 100);
   EXPECT_EQ(s.noise.level, 0.0);
   EXPECT_EQ(s.run.mode, RunMode::LockStep);
-  EXPECT_EQ(s.run.transport, "shm");
+  EXPECT_EQ(s.run.transport, "star");
 }
 
 TEST(ScenarioDefaults, EmptySectionsAreDefaults) {
@@ -394,7 +394,7 @@ TEST(ScenarioErrors, UnknownEnumValues) {
   expectError("noise:\n  mode: global\n", 2, "noise.mode", "per_observation, per_robot");
   expectError("run:\n  mode: fast\n", 2, "run.mode", "lockstep, realtime");
   expectError("run:\n  source: radio\n", 2, "run.source", "sensing, peer");
-  expectError("run:\n  transport: tcp\n", 2, "run.transport", "shm, udp, discovery, secure");
+  expectError("run:\n  transport: tcp\n", 2, "run.transport", "shm, udp, star, discovery, secure");
   expectError("controller: {a: 1}\n", 1, "controller", "expected one of");
 }
 

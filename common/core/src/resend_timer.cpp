@@ -43,7 +43,7 @@ double ResendTimer::dueAfter(int k, double since_previous_send_s) const {
   const double cap = std::max(s_.max_timeout_s, rto_);
   const double silence = std::min(silence_timeout_ * std::ldexp(1.0, doublings), cap);
   const double round_trip = std::min(rto_ * std::ldexp(1.0, doublings), cap) - since_previous_send_s;
-  return std::max(0.0, std::min(silence, round_trip));
+  return std::max(0.0, s_.on_silence ? std::min(silence, round_trip) : round_trip);
 }
 
 }  // namespace grf

@@ -480,12 +480,20 @@ class Reader {
       sec.number("command_timeout_s", r.command_timeout_s, kPositive);
       sec.number("command_deadline_s", r.command_deadline_s, kPositive);
       sec.enumeration("source", r.source, kSources);
+      const auto source_key = sec.get("source");
       if (auto v = sec.get("transport")) {
         std::string t = v->string();
         if (std::find(kTransports.begin(), kTransports.end(), t) == kTransports.end()) {
           v->error("unknown value '" + t + "' (allowed: " + joinNames(kTransports) + ")");
         }
         r.transport = t;
+        if (t == "star" && r.source == NeighbourSource::Peer) {
+          v->error("'star' lets agents discover only the world and the monitor, and run.source: peer needs "
+                   "agents to reach each other: use udp, shm or discovery");
+        }
+      } else if (r.transport == "star" && r.source == NeighbourSource::Peer && source_key) {
+        source_key->error("peer needs agents to reach each other, and the default run.transport 'star' lets them "
+                          "discover only the world and the monitor: set run.transport to udp, shm or discovery");
       }
       sec.unsignedInt("domain", r.domain, 0, kMaxDomain);
     }

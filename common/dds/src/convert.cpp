@@ -193,6 +193,7 @@ std::unique_ptr<grf_msgs::WorldInfo> makeWorldInfo(const Scenario& s, const std:
   info->mode(s.run.mode == RunMode::RealTime ? grf_msgs::RealTime : grf_msgs::LockStep);
   info->robot_count(s.robotCount());
   info->group_count(s.groupCount());
+  info->ended(false);
   return info;
 }
 

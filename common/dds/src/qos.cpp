@@ -98,6 +98,13 @@ fdds::DataWriterQos writerQos(TopicKind t, const QosSettings& s) {
   // (Agents and world must then agree on the mode and on run.command_deadline_s, or the
   // endpoints do not match: an "incompatible QoS (deadline)" error is logged.)
   if (t == TopicKind::Cmd && s.realtime) q.deadline().period = seconds(s.command_deadline_s);
+  if (t == TopicKind::World) {
+    // Automatic: asserted by the world's participant (one message per lease to each process
+    // that discovered it), so agents and the monitor tell a killed world from a slow step.
+    q.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
+    q.liveliness().lease_duration = seconds(s.world_lease_s);
+    q.liveliness().announcement_period = seconds(s.world_lease_s / 4.0);  // 3 of 4 may be lost
+  }
   if (t == TopicKind::Status) {
     // Asserted by the agent's own status samples (every --status-period-s), not by the
     // participant: AUTOMATIC liveliness goes through the participant-wide WLP, which sends every
@@ -117,6 +124,10 @@ fdds::DataReaderQos readerQos(TopicKind t, const QosSettings& s) {
   q.reliability().kind = reliable(t, s, false) ? fdds::RELIABLE_RELIABILITY_QOS : fdds::BEST_EFFORT_RELIABILITY_QOS;
   q.durability().kind = transientLocal(t) ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
   if (t == TopicKind::Cmd && s.realtime) q.deadline().period = seconds(s.command_deadline_s);
+  if (t == TopicKind::World) {
+    q.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
+    q.liveliness().lease_duration = seconds(s.world_lease_s);
+  }
   if (t == TopicKind::Status) {
     q.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
     q.liveliness().lease_duration = seconds(s.status_lease_s);

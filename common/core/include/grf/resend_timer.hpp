@@ -23,6 +23,9 @@ struct ResendTimerSettings {
   double max_timeout_s = 0.1;     ///< cap of both timeouts and of every backed-off interval
   double initial_s = 0.002;       ///< both timeouts before the first sample (a loopback step round trip)
   int steady_resends = 6;         ///< resends at the learnt pace before backing off
+  /// Resend after a silence. Off where answers do not come in one burst (peer mode: each agent
+  /// first waits for its neighbours' states), leaving the round-trip bound alone.
+  bool on_silence = true;
 };
 
 class ResendTimer {

@@ -32,7 +32,9 @@ struct RunParams {
   double command_timeout_s = 2.0;         // lock-step: a silent robot is stopped after this
   double command_deadline_s = 0.5;        // real-time: an older command stops the robot
   NeighbourSource source = NeighbourSource::Sensing;
-  std::string transport = "shm";          // deploy/fastdds profile: shm | udp | discovery | secure
+  // deploy/fastdds profile: star (the default: UDP, agents discover only the world and the
+  // monitor) | udp | shm | discovery | secure. See deploy/fastdds/README.md for which to use.
+  std::string transport = "star";
   std::uint32_t domain = 0;
 };
 

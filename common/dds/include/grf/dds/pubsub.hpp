@@ -206,6 +206,13 @@ class Reader {
 
   int matched() const { return listener_.counters.matched.load(); }
   int everMatched() const { return listener_.counters.ever_matched.load(); }
+  /// Readers with a liveliness lease: whether the matched writers are alive as far as this
+  /// reader knows. True until a writer was reported not alive, or every writer unmatched.
+  bool writersAlive() const {
+    const auto& c = listener_.counters;
+    if (c.alive_writers.load() > 0) return true;
+    return c.liveliness_lost_events.load() == 0 && !(c.ever_matched.load() > 0 && c.matched.load() == 0);
+  }
   const EndpointCounters& counters() const { return listener_.counters; }
   eprosima::fastdds::dds::DataReader* get() const { return reader_; }
 

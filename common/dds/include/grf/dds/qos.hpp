@@ -21,6 +21,7 @@ struct QosSettings {
   double command_deadline_s = 0.5;  ///< run.command_deadline_s
   double status_lease_s = 1.5;      ///< liveliness lease of grf/status (writers offer, readers request)
   bool state_reliable = false;      ///< grf/state writers RELIABLE (readers are BEST_EFFORT: they match both)
+  double world_lease_s = 2.0;       ///< liveliness lease of grf/world: a killed world is noticed this fast
 };
 
 /// Instances a keyed reader or writer may hold beyond the robots (room for samples from unknown
