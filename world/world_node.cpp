@@ -370,7 +370,10 @@ class WorldNode {
       agentGone(a.id(), "it is stopping");
       return;
     }
-    if (a.state() == msg::Running && rb.presence == Presence::Absent && !rb.join_next_step) {
+    // Stale is alive too: an agent whose inputs stopped (its world was restarted, say) waits for
+    // them, and is in the run.
+    const bool up = a.state() == msg::Running || a.state() == msg::Stale;
+    if (up && rb.presence == Presence::Absent && !rb.join_next_step) {
       if (!started_) {
         rb.presence = Presence::Active;
       } else {

@@ -103,8 +103,8 @@ class Run:
         return self.start("world", [self.bin / "world/grf-world", scenario, *self.common, "--wait-agents-s", "60",
                                     *extra])
 
-    def monitor(self, *extra, out="dist"):
-        return self.start("monitor", [self.bin / "monitor/grf-monitor", "--out", self.dir / out, "--trajectory",
+    def monitor(self, *extra, out="dist", name="monitor"):
+        return self.start(name, [self.bin / "monitor/grf-monitor", "--out", self.dir / out, "--trajectory",
                                       "--quiet", *self.common, *extra])
 
     def agent(self, i, *extra, tag=""):
@@ -506,6 +506,113 @@ def test_fault_inject(run):
           f"agent {victim}'s own summary counts them too")
     same = (run.dir / "dist/trajectory.csv").read_bytes() == (sim / "trajectory.csv").read_bytes()
     check(same, "and the run is unchanged: trajectory byte-identical to grf-sim's")
+
+
+def lockstep_faults(run, *extra):
+    """The world of fault-2x4 in lock-step (waiting for the monitor), over the default transport
+    (star: UDP; a process restarted over shared memory meets the ports its predecessor left)."""
+    scenario = run.src / "tests/system/scenarios/fault-2x4.yaml"
+    world = run.world(scenario, "--mode", "lockstep", "--monitor", "--set", "run.transport=star", *extra)
+    run.common = [*run.common, "--set", "run.transport=star"]
+    return scenario, world
+
+
+def csv_steps(path):
+    """The step numbers of a metrics.csv or trajectory.csv (first column), in file order; only
+    whole lines (the file may be being written)."""
+    try:
+        lines = Path(path).read_text().split("\n")[1:-1]
+    except OSError:
+        return []
+    return [int(line.split(",", 1)[0]) for line in lines if line.strip()]
+
+
+def test_world_killed(run):
+    """kill -9 of the world: every agent commands zero, waits --world-wait-s for a world to come
+    back, then exits 3 saying so; the monitor writes what it has and exits 3 too."""
+    _, world = lockstep_faults(run, "--steps", "100000")
+    monitor = run.monitor("--world-wait-s", "3")
+    agents = [run.agent(i, "--world-wait-s", "3") for i in range(8)]
+    run.wait_for(lambda: "present after" in world.text(), 60, "every agent present")
+    run.wait_for(lambda: len(csv_steps(run.dir / "dist/metrics.csv")) > 20, 60, "some steps recorded")
+    run.kill9(world)
+    t_kill = time.time()
+    for a in agents:
+        check(run.wait_exit(a, 60) == 3, f"{a.name} exits 3 after the world was killed")
+    check(run.wait_exit(monitor, 60) == 3, "grf-monitor exits 3 after the world was killed")
+    waited = time.time() - t_kill
+    print(f"every process ended {waited:.1f} s after the kill (world lease 2 s + wait 3 s)")
+    check(waited < 40, "within the lease and the wait (and a generous margin)")
+    for a in agents:
+        t = a.text()
+        check("is no longer alive and did not end the run" in t and "commanding zero velocity" in t,
+              f"{a.name} noticed the lost world and commanded zero")
+        check("did not come back within 3 s: giving up" in t, f"{a.name} says why it gives up")
+    s = read_summary(run.dir / "dist/summary.json")
+    check(s["interrupted"] and s["steps"] > 0, f"the monitor's summary has the {s['steps']} steps it saw, interrupted")
+
+
+def test_monitor_restart(run):
+    """kill -9 of the monitor: the lock-step run goes on without it; a new monitor joins, records
+    from the step it joins at (summary: recorded.first_step) and the world waits for it again.
+    What both monitors recorded is grf-sim's run, byte for byte."""
+    scenario, world = lockstep_faults(run, "--steps", "100000")
+    monitor = run.monitor()
+    agents = [run.agent(i) for i in range(8)]
+    run.wait_for(lambda: "present after" in world.text(), 60, "every agent present")
+    run.wait_for(lambda: len(csv_steps(run.dir / "dist/metrics.csv")) > 20, 60, "some steps recorded")
+    run.kill9(monitor)
+    run.wait_for(lambda: "no metrics from the monitor within" in world.text(), 30, "the world going on without it")
+    second = run.monitor(out="dist2", name="monitor2")
+    run.wait_for(lambda: "recording from step" in second.text(), 60, "the new monitor joining")
+    run.wait_for(lambda: "the monitor answers again" in world.text(), 60, "the world waiting for it again")
+    time.sleep(1.0)
+    run.stop_all()
+    check(world.p.returncode == 0 and second.p.returncode == 0, "world and new monitor exit 0 on SIGINT")
+    s = read_summary(run.dir / "dist2/summary.json")
+    first = s["recorded"]["first_step"]
+    old_steps = csv_steps(run.dir / "dist/trajectory.csv")
+    new_steps = csv_steps(run.dir / "dist2/trajectory.csv")
+    check(first > old_steps[-1], f"the new monitor recorded from step {first}, after the old one's last ({old_steps[-1]})")
+    check(new_steps[0] == first, "its trajectory starts there")
+    sim = run.sim(scenario, "--steps", str(new_steps[-1]))
+    sim_lines = (sim / "trajectory.csv").read_text().splitlines()[1:]
+    for d in ("dist", "dist2"):
+        lines = (run.dir / d / "trajectory.csv").read_text().splitlines()[1:]
+        lines = lines[:len(lines) - len(lines) % 8]  # a monitor killed mid-write may leave a partial step
+        start = sim_lines.index(lines[0])
+        check(sim_lines[start:start + len(lines)] == lines, f"{d}: {len(lines) // 8} steps byte-identical to grf-sim's")
+
+
+def test_world_restart(run):
+    """kill -9 of the world and a new one with the same run id and --checkpoint: it resumes the
+    run at its checkpoint; agents and the monitor carry on; the run is grf-sim's, byte for byte."""
+    ckpt = run.dir / "world.checkpoint"
+    args = ["--steps", "600", "--run-id", "restart-test", "--checkpoint", ckpt]
+    scenario, world = lockstep_faults(run, *args)
+    monitor = run.monitor()
+    agents = [run.agent(i) for i in range(8)]
+    run.wait_for(lambda: "present after" in world.text(), 60, "every agent present")
+
+    def checkpoint_step():
+        try:
+            return int(re.search(r"^step (\d+)$", ckpt.read_text(), re.M).group(1))
+        except (OSError, AttributeError):
+            return -1
+    run.wait_for(lambda: checkpoint_step() >= 100, 60, "the checkpoint past step 100")
+    run.kill9(world)
+    world2 = run.start("world2", [run.bin / "world/grf-world", scenario, *run.common, "--wait-agents-s", "60",
+                                  "--mode", "lockstep", "--monitor", *args])
+    check(run.wait_exit(world2, 180) == 0, "the restarted world finishes the run, exit 0")
+    check(run.wait_exit(monitor, 30) == 0, "grf-monitor exits 0")
+    for a in agents:
+        check(run.wait_exit(a, 30) == 0, f"{a.name} exits 0")
+    m = re.search(r"resuming run restart-test at step (\d+)", world2.text())
+    check(m and int(m.group(1)) >= 100, f"the new world resumed at step {m.group(1) if m else '?'}")
+    check(all("resuming" in a.text() for a in agents), "every agent followed the restarted world")
+    sim = run.sim(scenario, "--steps", "600")
+    same = (run.dir / "dist/trajectory.csv").read_bytes() == (sim / "trajectory.csv").read_bytes()
+    check(same, "the monitor's trajectory.csv is byte-identical to grf-sim's")
 
 
 def test_duplicate_agent(run):
