@@ -362,7 +362,7 @@ class AgentNode {
       if (!info.valid_data) continue;
       Reject r = dds::checkSensing(sensing_in_, shape_, id_);
       if (r == Reject::None && last_step_ && sensing_in_.step() == *last_step_) {
-        repeat(sensing_in_.step());  // the world did not get our answer: the same again
+        repeat(sensing_in_.step(), sensing_in_.transmission());  // the world did not get our answer: the same again
         continue;
       }
       if (r == Reject::None && last_step_ && sensing_in_.step() < *last_step_) r = Reject::StaleStep;
@@ -370,12 +370,14 @@ class AgentNode {
       noteInput();
       dds::fromMsg(sensing_in_, group_, nb_);
       last_step_ = nb_.step;
-      answer();
+      answer(sensing_in_.transmission());
     }
   }
 
   // Runs the controller on nb_ and publishes the command for nb_.step.
-  void answer() {
+  // `transmission`: of the input answered, echoed to the world (its resend timer learns from
+  // the answers to first transmissions only).
+  void answer(std::uint8_t transmission = 0) {
     if (spdlog::should_log(spdlog::level::trace)) {
       std::string ids;
       for (const auto& n : nb_.neighbours) ids += fmt::format(" {}({:.17g},{:.17g})", n.id, n.rel_position.x, n.rel_position.y);
@@ -388,23 +390,25 @@ class AgentNode {
     sampler_total_us_ += us;
     sampler_max_us_ = std::max(sampler_max_us_, us);
     ++sampler_calls_;
-    publishCommand(nb_.step, v);
+    publishCommand(nb_.step, v, transmission);
   }
 
   // A repeated input of a step already answered: the world lost the command (or the input
   // was duplicated); send the same command again, without recomputing it, twice: the link is
   // lossy (the world re-sends its inputs twice for the same reason, world_node.cpp).
-  void repeat(std::uint64_t step) {
+  void repeat(std::uint64_t step, std::uint8_t transmission = 0) {
     ++repeats_;
     if (commands_published_ > 0 && cmd_out_.step() == step) {
+      cmd_out_.transmission(transmission);
       cmd_w_->write(cmd_out_);
       cmd_w_->write(cmd_out_);
     }
   }
 
-  void publishCommand(std::uint64_t step, Vec2 v) {
+  void publishCommand(std::uint64_t step, Vec2 v, std::uint8_t transmission = 0) {
     cmd_out_.robot_id(id_);
     cmd_out_.step(step);
+    cmd_out_.transmission(transmission);
     cmd_out_.vx(v.x);
     cmd_out_.vy(v.y);
     if (cmd_w_->write(cmd_out_)) {

@@ -64,6 +64,20 @@ struct Robot {
   Clock::time_point last_heard{};
 };
 
+// The resend timer of a swarm of this size. Its floor and its start grow with the robots: a step's
+// answers come one agent at a time, and with hundreds of agents on a few cores silences of a few
+// milliseconds are the scheduler, not loss. Without that, 150 agents on 2 cores began resending
+// every 2 ms, never had a step without a resend to learn from (Karn), and the copies kept the
+// machine too busy to have one: 3.6 steps/s instead of 35 (measured).
+ResendTimerSettings resendSettings(const Scenario& s) {
+  ResendTimerSettings r;
+  const double n = static_cast<double>(s.robotCount());
+  r.min_timeout_s = std::max(r.min_timeout_s, 20e-6 * n);
+  r.initial_s = std::max(r.initial_s, 100e-6 * n);
+  r.on_silence = s.run.source == NeighbourSource::Sensing;
+  return r;
+}
+
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 Clock::duration toDuration(double s) {
@@ -91,7 +105,7 @@ class WorldNode {
         sensing_model_(scenario.model, scenario.noise, scenario.worldObstacles(), scenario.seed),
         robots_(n_),
         commands_(n_),
-        resend_timer_(ResendTimerSettings{.on_silence = scenario.run.source == NeighbourSource::Sensing}),
+        resend_timer_(resendSettings(scenario)),
         cmd_guard_(std::string(dds::topics::kCmd)),
         status_guard_(std::string(dds::topics::kStatus)),
         metrics_guard_(std::string(dds::topics::kMetrics)) {
@@ -302,7 +316,6 @@ class WorldNode {
         if (!metrics_guard_.check(dds::checkMetrics(metrics_in_, shape_), [&] { return "step " + std::to_string(metrics_in_.step()); })) {
           continue;
         }
-        if (waiting_step_ && metrics_in_.step() >= *waiting_step_ && !metricsDone(*waiting_step_)) noteAnswer();
         last_metrics_step_ = metrics_in_.step();
         monitor_heard_ = Clock::now();
         if (!monitor_sync_ && options_.monitor && lockstep_) {
@@ -340,7 +353,8 @@ class WorldNode {
       if (c.step() == t) {
         if (rb.have_cmd) return;  // a repeat for the same step: the first one counts
         rb.have_cmd = true;
-        noteAnswer();
+        step_last_answer_ = Clock::now();
+        if (c.transmission() == 0) noteOriginalAnswer();
         rb.cmd = {c.vx(), c.vy()};
         if (rb.presence != Presence::Active) {
           spdlog::info("robot {} answers again: robot {} rejoins at step {}", c.robot_id(), c.robot_id(), t);
@@ -474,6 +488,7 @@ class WorldNode {
     for (std::uint32_t i = 0; i < n_; ++i) {
       sensing_model_.sense(i, nb_);
       dds::toMsg(nb_, sensing_out_);  // throws when a bound of the IDL is exceeded
+      sensing_out_.transmission(0);
       if (!sensing_w_->write(sensing_out_)) spdlog::warn("grf/sensing: write of robot {} step {} failed", i, nb_.step);
     }
   }
@@ -524,6 +539,7 @@ class WorldNode {
       if (sensing_source_) {
         sensing_model_.sense(i, nb_);
         dds::toMsg(nb_, sensing_out_);
+        sensing_out_.transmission(static_cast<std::uint8_t>(std::min(step_resends_ + 1, 255)));
         for (int c = 0; c < kResendCopies; ++c) sensing_w_->write(sensing_out_);
       } else {
         for (int c = 0; c < kResendCopies; ++c) pose_w_->write(pose_out_[i]);
@@ -535,11 +551,15 @@ class WorldNode {
     }
   }
 
-  // An awaited answer of the current step arrived (with mu_ held): what the resend timer learns.
-  void noteAnswer() {
+  // An awaited answer of the current step arrived (with mu_ held), to the step's first sending
+  // of the robot's input (the command echoes which transmission it answers). Those answers are
+  // unambiguous round trips even in a step with resends (as TCP's timestamps are): the timer
+  // learns the flow of first answers from them, resends or not, so it never starves (Karn's
+  // rule alone left 150 agents on 2 cores without a single clean step to learn from).
+  void noteOriginalAnswer() {
     const auto now = Clock::now();
-    if (step_resends_ == 0) step_longest_silence_ = std::max(step_longest_silence_, now - std::max(step_sent_, step_last_answer_));
-    step_last_answer_ = now;
+    step_longest_silence_ = std::max(step_longest_silence_, now - std::max(step_sent_, step_last_original_));
+    step_last_original_ = now;
   }
 
   // Lock-step, at the command timeout: a robot still unanswered is stopped only when its agent
@@ -593,9 +613,9 @@ class WorldNode {
     Clock::time_point previous_send = sent;
     step_sent_ = sent;
     step_last_answer_ = sent;
+    step_last_original_ = sent;
     step_longest_silence_ = Clock::duration::zero();
     step_resends_ = 0;
-    Clock::duration clean_round_trip = Clock::duration::zero();  // to the last answer before any resend
     waiting_step_ = t;
     struct Clear {
       std::optional<std::uint64_t>& w;
@@ -605,12 +625,13 @@ class WorldNode {
     for (;;) {
       const auto seen = notifier_.generation();
       pollInputs();
-      if (step_resends_ == 0) clean_round_trip = step_last_answer_ - sent;
       if (stepDone(t)) {
-        // Only steps without a resend teach the timer (Karn). Sampling the answers that came
-        // before a first resend as well made a feedback loop: an early resend shortened the
-        // sample, which made the next resend earlier, down to the floor (measured).
-        if (learn && step_resends_ == 0) resend_timer_.addStep(seconds(clean_round_trip), seconds(step_longest_silence_));
+        // The first answers' flow (noteOriginalAnswer). Answers that came before a first resend
+        // alone (without the echo) made a feedback loop: an early resend cut the sample short,
+        // which made the next resend earlier, down to the floor (measured).
+        if (learn && step_last_original_ > sent) {
+          resend_timer_.addStep(seconds(step_last_original_ - sent), seconds(step_longest_silence_));
+        }
         return true;
       }
       if (dds::stopRequested()) return false;
@@ -762,7 +783,7 @@ class WorldNode {
   ResendTimer resend_timer_;
   // The step being waited for (lock-step): when its inputs went out, its last awaited answer,
   // the longest silence before its first resend, and how many resends it took.
-  Clock::time_point step_sent_{}, step_last_answer_{};
+  Clock::time_point step_sent_{}, step_last_answer_{}, step_last_original_{};
   Clock::duration step_longest_silence_{};
   int step_resends_ = 0;
 

@@ -33,6 +33,21 @@ set_tests_properties(launch.lan-netns PROPERTIES
   ENVIRONMENT "${GRF_LAUNCH_TEST_ENV};GRF_TEST_DOMAIN=175"
   LABELS "system;netns;launch" TIMEOUT 180 SKIP_RETURN_CODE 77)
 
+# The paper's swarm sizes and lossy links (scale_test.sh): 150 agents on this host; the default
+# scenario at 5 % and 30 % UDP loss in a network namespace; 150 agents on four namespaces with
+# 10 % loss on one. Every run byte-identical to grf-sim. A swarm of more than 117 robots uses the
+# ports of the next domain too (participant.hpp): 100-101 and 106-107 are theirs.
+set(GRF_SCALE_TEST ${CMAKE_CURRENT_SOURCE_DIR}/scale_test.sh)
+add_test(NAME launch.swarm150 COMMAND bash ${GRF_SCALE_TEST} swarm)
+set_tests_properties(launch.swarm150 PROPERTIES ENVIRONMENT "${GRF_LAUNCH_TEST_ENV};GRF_TEST_DOMAIN=100"
+  LABELS "system;launch" TIMEOUT 500 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+add_test(NAME launch.loss-netns COMMAND bash ${GRF_SCALE_TEST} loss)
+set_tests_properties(launch.loss-netns PROPERTIES ENVIRONMENT "${GRF_LAUNCH_TEST_ENV};GRF_TEST_DOMAIN=104"
+  LABELS "system;netns;launch" TIMEOUT 500 SKIP_RETURN_CODE 77)
+add_test(NAME launch.hosts-netns COMMAND bash ${GRF_SCALE_TEST} hosts)
+set_tests_properties(launch.hosts-netns PROPERTIES ENVIRONMENT "${GRF_LAUNCH_TEST_ENV};GRF_TEST_DOMAIN=106"
+  LABELS "system;netns;launch" TIMEOUT 700 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+
 # The compose file's structure (no container engine is needed).
 add_test(NAME deploy.compose-check COMMAND bash ${PROJECT_SOURCE_DIR}/deploy/compose/check.sh)
 set_tests_properties(deploy.compose-check PROPERTIES LABELS "deploy")
