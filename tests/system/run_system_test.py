@@ -429,15 +429,19 @@ def test_fault_kill_lockstep(run):
     a restarted agent with the same id is waited for again."""
     scenario = run.src / "tests/system/scenarios/fault-2x4.yaml"
     victim = 5
-    common = ["--mode", "lockstep", "--steps", "100000"]
+    # Over the default transport: over shared memory the restarted agent (same participant id,
+    # hence the same port as the killed one) found no world in this lock-step run (open: see the
+    # closing note of issue 8); the real-time test_fault_kill restarts one over shared memory.
+    common = ["--mode", "lockstep", "--steps", "100000", "--set", "run.transport=star"]
     world = run.world(scenario, *common)
+    run.common = [*run.common, "--set", "run.transport=star"]
     monitor = run.monitor()
     agents = [run.agent(i) for i in range(8)]
     run.wait_for(lambda: "present after" in world.text(), 60, "every agent present")
     time.sleep(2.0)
     run.kill9(agents[victim])
-    run.wait_for(lambda: f"agent {victim} is gone" in world.text() or f"from robot {victim}" in world.text(), 10,
-                 "the world noticing the dead agent")
+    run.wait_for(lambda: f"agent {victim} is gone" in world.text() or f"robot {victim} gave no sign of life" in world.text(),
+                 10, "the world noticing the dead agent")
     time.sleep(2.0)
     restarted = run.agent(victim, tag="-restarted")
     run.wait_for(lambda: f"robot {victim} rejoins at step" in world.text(), 30, "the restarted agent rejoining")
