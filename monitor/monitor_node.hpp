@@ -1,4 +1,4 @@
-// grf-monitor: observes the true states (grf/pose) and computes the swarm metrics every step
+// grf-monitor: observes the true states (grf/swarm, one sample per step) and computes the swarm metrics every step
 // with the core's MetricsComputer; publishes them on grf/metrics and writes metrics.csv,
 // summary.json, scenario.yaml, snapshot.svg and optionally trajectory.csv with the core's
 // writers (run_output.hpp): exactly grf-sim's format, from the same code.

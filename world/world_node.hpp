@@ -1,6 +1,6 @@
 // grf-world: the body and the senses of the swarm over DDS (architecture.md, "world").
 // Integrates the kinematics and emulates each robot's sensing with the core's code
-// (initialState, SensingModel, integrate), publishes grf/world, grf/sensing and grf/pose, and
+// (initialState, SensingModel, integrate), publishes grf/world, grf/sensing, grf/swarm (grf/pose in peer mode), and
 // takes the agents' commands from grf/cmd, in lock-step or in real time.
 #pragma once
 
