@@ -74,6 +74,10 @@ ResendTimerSettings resendSettings(const Scenario& s) {
   const double n = static_cast<double>(s.robotCount());
   r.min_timeout_s = std::max(r.min_timeout_s, 20e-6 * n);
   r.initial_s = std::max(r.initial_s, 100e-6 * n);
+  // The cap follows the liveness timeout, not a fixed 100 ms: with 300 agents on 2 cores a
+  // step's round trip was 0.7 s, a 100 ms cap resent to hundreds of robots ten times a step,
+  // and the copies kept the machine saturated (373 190 resent samples in 300 steps, measured).
+  r.max_timeout_s = std::max(r.max_timeout_s, 0.5 * s.run.command_timeout_s);
   r.on_silence = s.run.source == NeighbourSource::Sensing;
   return r;
 }
