@@ -302,10 +302,14 @@ class AgentNode {
       case C::None:
       case C::Found: return;
       case C::Lost:
+        // In real time a robot moves on its last command: stop it. In lock-step nothing moves
+        // without the world, and a zero command could answer a step whose real answer was lost
+        // (a world that only looked lost, at 30 % loss: the run diverged, measured).
         spdlog::warn("the world of run {} is no longer alive and did not end the run (killed, crashed or cut off): "
-                     "commanding zero velocity, waiting up to {} s for it to come back",
-                     watch_.runId(), watch_.waitSeconds());
-        if (cmd_w_) publishCommand(last_step_.value_or(0), {0.0, 0.0});
+                     "{}, waiting up to {} s for it to come back",
+                     watch_.runId(), realtime_ ? "commanding zero velocity" : "lock-step, so nothing moves",
+                     watch_.waitSeconds());
+        if (cmd_w_ && realtime_) publishCommand(last_step_.value_or(0), {0.0, 0.0});
         return;
       case C::Back:
         // A restarted world may resume from an earlier step: every step is answered again

@@ -532,8 +532,9 @@ def csv_steps(path):
 
 
 def test_world_killed(run):
-    """kill -9 of the world: every agent commands zero, waits --world-wait-s for a world to come
-    back, then exits 3 saying so; the monitor writes what it has and exits 3 too."""
+    """kill -9 of the world: every agent notices (in real time it also commands zero), waits
+    --world-wait-s for a world to come back, then exits 3 saying so; the monitor writes what it
+    has and exits 3 too."""
     _, world = lockstep_faults(run, "--steps", "100000")
     monitor = run.monitor("--world-wait-s", "3")
     agents = [run.agent(i, "--world-wait-s", "3") for i in range(8)]
@@ -549,8 +550,8 @@ def test_world_killed(run):
     check(waited < 40, "within the lease and the wait (and a generous margin)")
     for a in agents:
         t = a.text()
-        check("is no longer alive and did not end the run" in t and "commanding zero velocity" in t,
-              f"{a.name} noticed the lost world and commanded zero")
+        check("is no longer alive and did not end the run" in t and "lock-step, so nothing moves" in t,
+              f"{a.name} noticed the lost world (lock-step: no zero command, which could answer a step)")
         check("did not come back within 3 s: giving up" in t, f"{a.name} says why it gives up")
     s = read_summary(run.dir / "dist/summary.json")
     check(s["interrupted"] and s["steps"] > 0, f"the monitor's summary has the {s['steps']} steps it saw, interrupted")
