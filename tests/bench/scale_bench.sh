@@ -8,7 +8,8 @@
 #   3. CPU (% of one core) and RSS per agent in real time at 10 Hz with 50 and 150 agents.
 # Every lock-step run is also checked byte-identical to grf-sim (trajectory.csv).
 # Usage: tests/bench/scale_bench.sh [BUILD_DIR]  (default build). Env: SIZES (default
-# "10 50 150 300"), LOSSES ("0 5 10 30"), RT_SIZES ("50 150"), RT_SECONDS (window, 20),
+# "10 50 150 300"), LOSSES ("0 5 10 30"), RT_SIZES ("50 150"), RT_SECONDS (window, 20); " "
+# skips a part,
 # DOMAIN (first domain, 120). Prints a report and writes it to BUILD_DIR/scale_bench.txt.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -103,7 +104,8 @@ for n in $rt_sizes; do
   "$launch" "${sc[@]}" --seed 11 --mode realtime --set run.rate_hz=10 --steps 100000 --set "run.domain=$domain" \
     --out "$out" --quiet >"$work/rt-$n.out" 2>&1 &
   lp=$!
-  for _ in $(seq 300); do grep -q '"discovery_s": [0-9]' "$out/launch.json" 2>/dev/null && break; sleep 1; done
+  # launch.json has the discovery time only at the end: the world's log says when all are present.
+  for _ in $(seq 300); do grep -q 'present after' "$out/logs/world.log" 2>/dev/null && break; sleep 1; done
   sleep 3
   python3 - "$out/launch.json" "$rt_seconds" "$hz" <<'EOF' | tee -a "$report"
 import json, sys, time
