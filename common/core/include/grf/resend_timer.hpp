@@ -4,13 +4,15 @@
 // that input again. Too late and a lossy link stalls every step (a fixed 100 ms made 5 % loss
 // cost 100x); too early and a loaded machine is flooded with copies.
 //
-// A step's answers come in a burst. The timer learns two figures from the answers that came
-// before any resend of a step (Karn's rule), smoothed as TCP smooths round trips (RFC 6298,
-// value + 4 x deviation for the round trip, + 2 x for the silence): the round trip of the whole step (inputs out to the last answer) and
-// the longest silence within it (before the first answer, or between two answers). A resend is
-// due when the world has heard nothing for that silence (the answers still missing are most
-// likely lost), and at the latest one step round trip after the previous send. A few resends
-// come at that pace (random loss is not congestion), later ones back off by doubling up to a
+// A step's answers come in a burst. The timer learns two figures from the answers to a step's
+// first transmissions (commands echo the transmission they answer, so this holds in steps with
+// resends too, as TCP's timestamps lift Karn's ambiguity), smoothed as TCP smooths round trips
+// (RFC 6298: value + 4 x deviation for the round trip, + 2 x for the silence): the round trip of
+// the whole step (inputs out to the last first answer) and the longest silence within it (before
+// the first answer, or between two). A resend is due when the world has heard nothing for that
+// silence (the answers still missing are most likely lost), and at the latest one step round
+// trip after the previous send. A few resends come at that pace (random loss is not congestion),
+// later ones back off by doubling up to a
 // cap, so a dead agent costs little. On a loaded machine the answers come slower and the
 // silences grow with them, so the resends slow down by themselves.
 
