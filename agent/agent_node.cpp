@@ -146,10 +146,6 @@ class AgentNode {
       }
       if (!world_guard_.accept(r, detail)) continue;
       const auto change = watch_.onWorldInfo(world_in_->run_id().to_string(), world_in_->ended(), Clock::now());
-      if (change == WorldWatch::Change::Replaced) {
-        spdlog::info("a new run ({}) replaced run {}: this agent's run is over", world_in_->run_id().to_string(),
-                     world_info_->run_id().to_string());
-      }
       onWorldChange(change);
       if (world_writer_.isDefined() && info.publication_handle != world_writer_ && change == WorldWatch::Change::None &&
           !watch_.over()) {
@@ -298,37 +294,24 @@ class AgentNode {
   // What the world's comings and goings mean here (called with mu_ held, or before the loop).
   void onWorldChange(WorldWatch::Change c) {
     using C = WorldWatch::Change;
-    switch (c) {
-      case C::None:
-      case C::Found: return;
-      case C::Lost:
-        // In real time a robot moves on its last command: stop it. In lock-step nothing moves
-        // without the world, and a zero command could answer a step whose real answer was lost
-        // (a world that only looked lost, at 30 % loss: the run diverged, measured).
-        spdlog::warn("the world of run {} is no longer alive and did not end the run (killed, crashed or cut off): "
-                     "{}, waiting up to {} s for it to come back",
-                     watch_.runId(), realtime_ ? "commanding zero velocity" : "lock-step, so nothing moves",
-                     watch_.waitSeconds());
-        if (cmd_w_ && realtime_) publishCommand(last_step_.value_or(0), {0.0, 0.0});
-        return;
-      case C::Back:
-        // A restarted world may resume from an earlier step: every step is answered again
-        // (the controller is a function of the step's inputs, so the answers are the same).
-        spdlog::info("the world of run {} is alive again: resuming", watch_.runId());
-        last_step_.reset();
-        return;
-      case C::Ended:
-        spdlog::info("the world ended run {}", watch_.runId());
-        run_over_ = true;
-        return;
-      case C::Replaced: run_over_ = true; return;
-      case C::GaveUp:
-        spdlog::error("the world of run {} did not come back within {} s: giving up", watch_.runId(),
-                      watch_.waitSeconds());
-        exit_code_ = 3;
-        run_over_ = true;
-        return;
+    if (c == C::None || c == C::Found) return;
+    const std::string what = watch_.describe(c);
+    if (c == C::Lost) {
+      // In real time a robot moves on its last command: stop it. In lock-step nothing moves
+      // without the world, and a zero command could answer a step whose real answer was lost
+      // (a world that only looked lost, at 30 % loss: the run diverged, measured).
+      spdlog::warn("{}; {}", what, realtime_ ? "commanding zero velocity" : "lock-step, so nothing moves");
+      if (cmd_w_ && realtime_) publishCommand(last_step_.value_or(0), {0.0, 0.0});
+    } else if (c == C::GaveUp) {
+      spdlog::error("{}", what);
+      exit_code_ = 3;
+    } else {
+      spdlog::info("{}", what);
     }
+    // A restarted world may resume from an earlier step: every step is answered again (the
+    // controller is a function of the step's inputs, so the answers are the same).
+    if (c == C::Back) last_step_.reset();
+    if (watch_.over()) run_over_ = true;
   }
 
   void setState(msg::AgentState s) {

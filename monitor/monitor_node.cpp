@@ -95,10 +95,6 @@ class MonitorNode {
       }
       if (!world_guard_.accept(r, detail)) continue;
       const auto change = watch_.onWorldInfo(in->run_id().to_string(), in->ended(), Clock::now());
-      if (change == WorldWatch::Change::Replaced) {
-        spdlog::info("a new run ({}) replaced run {}: this run is over", in->run_id().to_string(),
-                     world_info_->run_id().to_string());
-      }
       onWorldChange(change);
       if (change == WorldWatch::Change::Replaced) continue;  // keep the run being monitored
       if (!world_info_) spdlog::info("world found: run {}", in->run_id().to_string());
@@ -168,26 +164,17 @@ class MonitorNode {
 
   void onWorldChange(WorldWatch::Change c) {
     using C = WorldWatch::Change;
-    switch (c) {
-      case C::None:
-      case C::Found: return;
-      case C::Lost:
-        spdlog::warn("the world of run {} is no longer alive and did not end the run: waiting up to {} s for it",
-                     watch_.runId(), watch_.waitSeconds());
-        return;
-      case C::Back: spdlog::info("the world of run {} is alive again: recording on", watch_.runId()); return;
-      case C::Ended:
-        spdlog::info("the world ended run {}", watch_.runId());
-        run_over_ = true;
-        return;
-      case C::Replaced: run_over_ = true; return;
-      case C::GaveUp:
-        spdlog::error("the world of run {} did not come back within {} s: the run is over, unfinished", watch_.runId(),
-                      watch_.waitSeconds());
-        world_gone_ = true;
-        run_over_ = true;
-        return;
+    if (c == C::None || c == C::Found) return;
+    const std::string what = watch_.describe(c);
+    if (c == C::Lost) {
+      spdlog::warn("{}", what);
+    } else if (c == C::GaveUp) {
+      spdlog::error("{}; the run is recorded as unfinished", what);
+      world_gone_ = true;
+    } else {
+      spdlog::info("{}", what);
     }
+    if (watch_.over()) run_over_ = true;
   }
 
   // In the grf/swarm callback (Fast DDS holds the reader's lock, then we take mu_).

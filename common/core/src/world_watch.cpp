@@ -1,5 +1,7 @@
 #include "grf/world_watch.hpp"
 
+#include <cstdio>
+
 namespace grf {
 
 WorldWatch::Change WorldWatch::onWorldInfo(const std::string& run_id, bool ended, Clock::time_point now) {
@@ -40,6 +42,24 @@ WorldWatch::Change WorldWatch::poll(Clock::time_point now) {
     return Change::GaveUp;
   }
   return Change::None;
+}
+
+std::string WorldWatch::describe(Change c) const {
+  const std::string run = run_id_ ? *run_id_ : std::string("?");
+  char wait[32];
+  std::snprintf(wait, sizeof wait, "%g", wait_s_);
+  switch (c) {
+    case Change::None:
+    case Change::Found: return "";
+    case Change::Lost:
+      return "the world of run " + run + " is no longer alive and did not end the run (killed, crashed or cut off); " +
+             "waiting up to " + wait + " s for it to come back";
+    case Change::Back: return "the world of run " + run + " is alive again: resuming";
+    case Change::Ended: return "the world ended run " + run;
+    case Change::Replaced: return "a new run replaced run " + run + ": this run is over";
+    case Change::GaveUp: return "the world of run " + run + " did not come back within " + wait + " s: giving up";
+  }
+  return "";
 }
 
 double WorldWatch::lostFor(Clock::time_point now) const {

@@ -35,6 +35,9 @@ class WorldWatch {
   /// Seconds since the world was lost (0 when it is not).
   double lostFor(Clock::time_point now) const;
   double waitSeconds() const { return wait_s_; }
+  /// What a change means, in the same words for every process that follows a world ("" for
+  /// None and Found); the process adds what it does about it.
+  std::string describe(Change c) const;
 
  private:
   double wait_s_;
