@@ -183,16 +183,19 @@ class AgentNode {
         p, dds::topics::kCmd, dds::writerQos(dds::TopicKind::Cmd, qs), &notifier_);
     const std::string me = std::to_string(id_);
     if (source_ == NeighbourSource::Sensing) {
-      // Only this robot's samples: a content filter on the key (evaluated at the world's writer).
+      // Only this robot's samples: its robot partition, and in it a content filter on the key
+      // (evaluated at the world's writer of that partition).
       auto* cft = p.filteredTopic(p.topic<msg::SensingPubSubType>(dds::topics::kSensing), "grf/sensing/robot" + me,
                                   "robot_id = %0", {me});
       sensing_r_ = std::make_unique<dds::Reader<msg::SensingPubSubType>>(
-          p, cft, dds::readerQos(dds::TopicKind::Sensing, qs), &notifier_, [this] { onInput(); });
+          p, cft, dds::readerQos(dds::TopicKind::Sensing, qs), &notifier_, [this] { onInput(); },
+          dds::topics::robotPartition(id_));
     } else {
       auto* pose_cft = p.filteredTopic(p.topic<msg::RobotStatePubSubType>(dds::topics::kPose), "grf/pose/robot" + me,
                                        "id = %0", {me});
       pose_r_ = std::make_unique<dds::Reader<msg::RobotStatePubSubType>>(
-          p, pose_cft, dds::readerQos(dds::TopicKind::Pose, qs), &notifier_, [this] { onInput(); });
+          p, pose_cft, dds::readerQos(dds::TopicKind::Pose, qs), &notifier_, [this] { onInput(); },
+          dds::topics::robotPartition(id_));
       state_w_ = std::make_unique<dds::Writer<msg::RobotStatePubSubType>>(
           p, dds::topics::kState, dds::writerQos(dds::TopicKind::State, qs), &notifier_);
       // The range-limited neighbourhood, filtered by the middleware: a box of half side

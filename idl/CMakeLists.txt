@@ -28,11 +28,14 @@ foreach(idl IN LISTS GRF_IDL_FILES)
     ${GRF_IDL_OUT_DIR}/${idl_name}TypeObject.h)
   # -replace: without it fastddsgen silently keeps existing (stale) files.
   # -typeobject: needed by ContentFilteredTopic. The output directory must exist first.
+  # register_once.cmake: the type objects are registered once, not in every constructor.
   add_custom_command(
     OUTPUT ${idl_sources} ${idl_headers}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${GRF_IDL_OUT_DIR}
     COMMAND ${FASTDDSGEN_EXECUTABLE} -replace -cs -typeobject -d ${GRF_IDL_OUT_DIR} ${idl_path}
-    DEPENDS ${idl_path}
+    COMMAND ${CMAKE_COMMAND} -DFILE=${GRF_IDL_OUT_DIR}/${idl_name}TypeObject.cxx -DNAME=${idl_name}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/register_once.cmake
+    DEPENDS ${idl_path} ${CMAKE_CURRENT_SOURCE_DIR}/register_once.cmake
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
     COMMENT "fastddsgen ${idl}"
     VERBATIM)

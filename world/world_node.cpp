@@ -22,6 +22,7 @@
 #include "grf/dds/process.hpp"
 #include "grf/dds/pubsub.hpp"
 #include "grf/dds/qos.hpp"
+#include "grf/dds/robot_writer.hpp"
 #include "grf/dds/topics.hpp"
 #include "grf/checkpoint.hpp"
 #include "grf/dds/validate.hpp"
@@ -131,12 +132,12 @@ class WorldNode {
     swarm_w_ = std::make_unique<dds::Writer<msg::SwarmStatePubSubType>>(
         p, dds::topics::kSwarm, dds::writerQos(dds::TopicKind::Swarm, qs), &notifier_);
     if (!sensing_source_) {
-      pose_w_ = std::make_unique<dds::Writer<msg::RobotStatePubSubType>>(
-          p, dds::topics::kPose, dds::writerQos(dds::TopicKind::Pose, qs), &notifier_);
+      pose_w_ = std::make_unique<dds::RobotWriter<msg::RobotStatePubSubType>>(
+          p, dds::topics::kPose, dds::writerQos(dds::TopicKind::Pose, qs), n_, &notifier_);
     }
     if (sensing_source_) {
-      sensing_w_ = std::make_unique<dds::Writer<msg::SensingPubSubType>>(
-          p, dds::topics::kSensing, dds::writerQos(dds::TopicKind::Sensing, qs), &notifier_);
+      sensing_w_ = std::make_unique<dds::RobotWriter<msg::SensingPubSubType>>(
+          p, dds::topics::kSensing, dds::writerQos(dds::TopicKind::Sensing, qs), n_, &notifier_);
     }
     cmd_r_ = std::make_unique<dds::Reader<msg::VelocityCommandPubSubType>>(
         p, dds::topics::kCmd, dds::readerQos(dds::TopicKind::Cmd, qs), &notifier_, [this] { onInput(); });
@@ -482,7 +483,7 @@ class WorldNode {
     if (!pose_w_) return;
     dds::toMsgs(state_, stamp, pose_out_);
     for (const auto& s : pose_out_) {
-      if (!pose_w_->write(s)) spdlog::warn("grf/pose: write of robot {} step {} failed", s.id(), s.step());
+      if (!pose_w_->write(s.id(), s)) spdlog::warn("grf/pose: write of robot {} step {} failed", s.id(), s.step());
     }
   }
 
@@ -493,7 +494,7 @@ class WorldNode {
       sensing_model_.sense(i, nb_);
       dds::toMsg(nb_, sensing_out_);  // throws when a bound of the IDL is exceeded
       sensing_out_.transmission(0);
-      if (!sensing_w_->write(sensing_out_)) spdlog::warn("grf/sensing: write of robot {} step {} failed", i, nb_.step);
+      if (!sensing_w_->write(i, sensing_out_)) spdlog::warn("grf/sensing: write of robot {} step {} failed", i, nb_.step);
     }
   }
 
@@ -544,9 +545,9 @@ class WorldNode {
         sensing_model_.sense(i, nb_);
         dds::toMsg(nb_, sensing_out_);
         sensing_out_.transmission(static_cast<std::uint8_t>(std::min(step_resends_ + 1, 255)));
-        for (int c = 0; c < kResendCopies; ++c) sensing_w_->write(sensing_out_);
+        for (int c = 0; c < kResendCopies; ++c) sensing_w_->write(i, sensing_out_);
       } else {
-        for (int c = 0; c < kResendCopies; ++c) pose_w_->write(pose_out_[i]);
+        for (int c = 0; c < kResendCopies; ++c) pose_w_->write(i, pose_out_[i]);
       }
     }
     if (!metricsDone(t)) {
@@ -797,9 +798,9 @@ class WorldNode {
   std::optional<std::uint64_t> waiting_step_;  // lock-step: the step whose inputs are awaited
   std::unique_ptr<dds::Participant> participant_;
   std::unique_ptr<dds::Writer<msg::WorldInfoPubSubType>> world_w_;
-  std::unique_ptr<dds::Writer<msg::RobotStatePubSubType>> pose_w_;
+  std::unique_ptr<dds::RobotWriter<msg::RobotStatePubSubType>> pose_w_;
   std::unique_ptr<dds::Writer<msg::SwarmStatePubSubType>> swarm_w_;
-  std::unique_ptr<dds::Writer<msg::SensingPubSubType>> sensing_w_;
+  std::unique_ptr<dds::RobotWriter<msg::SensingPubSubType>> sensing_w_;
   std::unique_ptr<dds::Reader<msg::VelocityCommandPubSubType>> cmd_r_;
   std::unique_ptr<dds::Reader<msg::AgentStatusPubSubType>> status_r_;
   std::unique_ptr<dds::Reader<msg::SwarmMetricsPubSubType>> metrics_r_;

@@ -1,11 +1,13 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!--
-  grf-swarm participant profile "grf_udp": a LAN, UDPv4 only, simple discovery over
-  multicast (239.255.0.1, the standard port mapping of the domain). Selected by
-  run.transport: udp. Builtin transports are off, so no shared memory is used even between
-  processes of the same host (shared-memory-only and UDP-only participants never meet:
-  every process of a run must use the same profile).
-  Past ~100 participants, or on networks without multicast, use discovery.xml instead.
+  grf-swarm participant profile "grf_star": the default transport (run.transport: star), for
+  any swarm size on one host or a LAN. UDPv4 only, simple discovery without multicast: the
+  metatraffic locator is unicast at the port of the participant's fixed id, and agents and
+  tools announce themselves to the world and the monitor only (at $GRF_WORLD_HOST, default
+  127.0.0.1; the initial peers are set in common/dds/src/participant.cpp, applyStarPeers), so
+  agents never discover each other and discovery grows with the swarm, not its square.
+  Builtin transports are off (no shared memory: deploy/fastdds/README.md says why). Every
+  process of a run must use the same profile. Not for peer mode, where agents must meet.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>

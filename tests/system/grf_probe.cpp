@@ -126,16 +126,18 @@ int inject(const Common& c, std::uint32_t id, const std::vector<std::string>& ki
   qs.realtime = sc.run.mode == grf::RunMode::RealTime;
   qs.command_deadline_s = sc.run.command_deadline_s;
   dds::Notifier n;
-  dds::Writer<msg::SensingPubSubType> sensing_w(p, dds::topics::kSensing, dds::writerQos(dds::TopicKind::Sensing, qs), &n);
+  // In robot `id`'s partition (topics.hpp), where its agent's Sensing reader is.
+  dds::Writer<msg::SensingPubSubType> sensing_w(p, dds::topics::kSensing, dds::writerQos(dds::TopicKind::Sensing, qs), &n,
+                                                dds::topics::robotPartition(id));
   dds::Writer<msg::VelocityCommandPubSubType> cmd_w(p, dds::topics::kCmd, dds::writerQos(dds::TopicKind::Cmd, qs), &n);
   dds::Writer<msg::SwarmStatePubSubType> swarm_w(p, dds::topics::kSwarm, dds::writerQos(dds::TopicKind::Swarm, qs), &n);
   dds::Reader<msg::AgentStatusPubSubType> status_r(p, dds::topics::kStatus, dds::readerQos(dds::TopicKind::Status, qs), &n);
 
   const auto deadline = Clock::now() + std::chrono::duration<double>(c.timeout_s);
-  // Matched to every agent's filtered Sensing reader (agent K's among them: which one is K's
-  // cannot be told apart, and a sample sent before K's reader is matched goes nowhere), the
-  // world's command reader, the monitor's pose reader.
-  const int agents = static_cast<int>(sc.robotCount());
+  // Matched to every filtered Sensing reader of K's partition (agent K's among them: which one
+  // is K's cannot be told apart, and a sample sent before K's reader is matched goes nowhere),
+  // the world's command reader, the monitor's pose reader.
+  const int agents = static_cast<int>(dds::topics::robotsInPartition(dds::topics::partitionIndex(id), sc.robotCount()));
   while ((sensing_w.matched() < agents || cmd_w.matched() < 1 || swarm_w.matched() < 1) && Clock::now() < deadline) {
     n.wait(n.generation(), std::chrono::milliseconds(50));
   }

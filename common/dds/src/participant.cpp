@@ -218,6 +218,30 @@ fdds::Topic* Participant::topic(const char* name, fdds::TypeSupport& type) {
   return t;
 }
 
+fdds::Publisher* Participant::publisher(const std::string& partition) {
+  if (partition.empty()) return publisher_;
+  auto it = partition_publishers_.find(partition);
+  if (it != partition_publishers_.end()) return it->second;
+  fdds::PublisherQos qos = fdds::PUBLISHER_QOS_DEFAULT;
+  qos.partition().push_back(partition.c_str());
+  fdds::Publisher* pub = participant_->create_publisher(qos);
+  if (pub == nullptr) throw DdsError("cannot create a DDS publisher for partition '" + partition + "'");
+  partition_publishers_.emplace(partition, pub);
+  return pub;
+}
+
+fdds::Subscriber* Participant::subscriber(const std::string& partition) {
+  if (partition.empty()) return subscriber_;
+  auto it = partition_subscribers_.find(partition);
+  if (it != partition_subscribers_.end()) return it->second;
+  fdds::SubscriberQos qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+  qos.partition().push_back(partition.c_str());
+  fdds::Subscriber* sub = participant_->create_subscriber(qos);
+  if (sub == nullptr) throw DdsError("cannot create a DDS subscriber for partition '" + partition + "'");
+  partition_subscribers_.emplace(partition, sub);
+  return sub;
+}
+
 fdds::ContentFilteredTopic* Participant::filteredTopic(fdds::Topic* topic, const std::string& name,
                                                        const std::string& expression,
                                                        const std::vector<std::string>& parameters) {

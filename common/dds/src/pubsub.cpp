@@ -67,30 +67,30 @@ void ReaderListener::on_liveliness_changed(fdds::DataReader*, const eprosima::fa
 }
 
 fdds::DataWriter* createWriter(Participant& p, fdds::Topic* topic, const fdds::DataWriterQos& qos,
-                               WriterListener* listener) {
-  fdds::DataWriter* w = p.publisher()->create_datawriter(topic, qos, listener, fdds::StatusMask::all());
+                               WriterListener* listener, const std::string& partition) {
+  fdds::DataWriter* w = p.publisher(partition)->create_datawriter(topic, qos, listener, fdds::StatusMask::all());
   if (w == nullptr) throw DdsError("cannot create a DataWriter on " + topic->get_name() + " (inconsistent QoS?)");
   return w;
 }
 
 fdds::DataReader* createReader(Participant& p, fdds::TopicDescription* topic, const fdds::DataReaderQos& qos,
-                               ReaderListener* listener) {
-  fdds::DataReader* r = p.subscriber()->create_datareader(topic, qos, listener, fdds::StatusMask::all());
+                               ReaderListener* listener, const std::string& partition) {
+  fdds::DataReader* r = p.subscriber(partition)->create_datareader(topic, qos, listener, fdds::StatusMask::all());
   if (r == nullptr) throw DdsError("cannot create a DataReader on " + topic->get_name() + " (inconsistent QoS?)");
   return r;
 }
 
-void deleteWriter(Participant& p, fdds::DataWriter* w) {
+void deleteWriter(Participant& p, fdds::DataWriter* w, const std::string& partition) {
   if (w == nullptr) return;
   w->set_listener(nullptr);
-  p.publisher()->delete_datawriter(w);
+  p.publisher(partition)->delete_datawriter(w);
 }
 
-void deleteReader(Participant& p, fdds::DataReader* r) {
+void deleteReader(Participant& p, fdds::DataReader* r, const std::string& partition) {
   if (r == nullptr) return;
   r->set_listener(nullptr);
   // A reader holds no loans here (take copies), so delete cannot fail for outstanding loans.
-  p.subscriber()->delete_datareader(r);
+  p.subscriber(partition)->delete_datareader(r);
 }
 
 }  // namespace grf::dds::detail

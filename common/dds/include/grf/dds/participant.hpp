@@ -87,8 +87,10 @@ class Participant {
   Participant& operator=(const Participant&) = delete;
 
   eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
-  eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
-  eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
+  /// The publisher (subscriber) of the DDS partition `partition`, made on first use; the
+  /// default partition for "". Endpoints of different partitions never match.
+  eprosima::fastdds::dds::Publisher* publisher(const std::string& partition = {});
+  eprosima::fastdds::dds::Subscriber* subscriber(const std::string& partition = {});
   const ParticipantOptions& options() const { return options_; }
 
   /// The topic `name` of type T (its PubSubType registered on first use); one per name.
@@ -111,6 +113,8 @@ class Participant {
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Publisher*> partition_publishers_;
+  std::map<std::string, eprosima::fastdds::dds::Subscriber*> partition_subscribers_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
 };
 

@@ -123,14 +123,15 @@ class ReaderListener final : public eprosima::fastdds::dds::DataReaderListener {
   std::function<void()> on_data_;
 };
 
+// `partition`: the DDS partition of the endpoint ("" the default one), see Participant::publisher.
 eprosima::fastdds::dds::DataWriter* createWriter(Participant& p, eprosima::fastdds::dds::Topic* topic,
                                                  const eprosima::fastdds::dds::DataWriterQos& qos,
-                                                 WriterListener* listener);
+                                                 WriterListener* listener, const std::string& partition);
 eprosima::fastdds::dds::DataReader* createReader(Participant& p, eprosima::fastdds::dds::TopicDescription* topic,
                                                  const eprosima::fastdds::dds::DataReaderQos& qos,
-                                                 ReaderListener* listener);
-void deleteWriter(Participant& p, eprosima::fastdds::dds::DataWriter* w);
-void deleteReader(Participant& p, eprosima::fastdds::dds::DataReader* r);
+                                                 ReaderListener* listener, const std::string& partition);
+void deleteWriter(Participant& p, eprosima::fastdds::dds::DataWriter* w, const std::string& partition);
+void deleteReader(Participant& p, eprosima::fastdds::dds::DataReader* r, const std::string& partition);
 
 }  // namespace detail
 
@@ -140,12 +141,13 @@ class Writer {
  public:
   using Sample = typename PubSubType::type;
 
+  /// In the DDS partition `partition` ("" the default one; see topics::robotPartition).
   Writer(Participant& p, const char* topic_name, const eprosima::fastdds::dds::DataWriterQos& qos,
-         Notifier* notifier = nullptr)
-      : participant_(p), listener_(topic_name, notifier) {
-    writer_ = detail::createWriter(p, p.topic<PubSubType>(topic_name), qos, &listener_);
+         Notifier* notifier = nullptr, std::string partition = {})
+      : participant_(p), partition_(std::move(partition)), listener_(topic_name, notifier) {
+    writer_ = detail::createWriter(p, p.topic<PubSubType>(topic_name), qos, &listener_, partition_);
   }
-  ~Writer() { detail::deleteWriter(participant_, writer_); }
+  ~Writer() { detail::deleteWriter(participant_, writer_, partition_); }
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
 
@@ -170,6 +172,7 @@ class Writer {
 
  private:
   Participant& participant_;
+  std::string partition_;
   detail::WriterListener listener_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
 };
@@ -185,17 +188,18 @@ class Reader {
   Reader(Participant& p, const char* topic_name, const eprosima::fastdds::dds::DataReaderQos& qos,
          Notifier* notifier = nullptr, std::function<void()> on_data = {})
       : participant_(p), listener_(topic_name, notifier, std::move(on_data)) {
-    reader_ = detail::createReader(p, p.topic<PubSubType>(topic_name), qos, &listener_);
+    reader_ = detail::createReader(p, p.topic<PubSubType>(topic_name), qos, &listener_, partition_);
   }
-  /// On a ContentFilteredTopic (made with Participant::filteredTopic).
+  /// On a ContentFilteredTopic (made with Participant::filteredTopic), in the DDS partition
+  /// `partition` ("" the default one; see topics::robotPartition).
   Reader(Participant& p, eprosima::fastdds::dds::ContentFilteredTopic* filtered,
          const eprosima::fastdds::dds::DataReaderQos& qos, Notifier* notifier = nullptr,
-         std::function<void()> on_data = {})
-      : participant_(p), listener_(filtered->get_name(), notifier, std::move(on_data)) {
-    reader_ = detail::createReader(p, filtered, qos, &listener_);
+         std::function<void()> on_data = {}, std::string partition = {})
+      : participant_(p), partition_(std::move(partition)), listener_(filtered->get_name(), notifier, std::move(on_data)) {
+    reader_ = detail::createReader(p, filtered, qos, &listener_, partition_);
   }
   /// Must not run while holding a lock that `on_data` takes (the callback may be running).
-  ~Reader() { detail::deleteReader(participant_, reader_); }
+  ~Reader() { detail::deleteReader(participant_, reader_, partition_); }
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
 
@@ -218,6 +222,7 @@ class Reader {
 
  private:
   Participant& participant_;
+  std::string partition_;
   detail::ReaderListener listener_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
 };

@@ -2,6 +2,8 @@
 // The DDS topic names of grf-swarm: a contract between every process (see the topic table in
 // shared/spec/architecture.md). Types come from idl/GrfTypes.idl (module grf_msgs).
 
+#include <cstdint>
+#include <string>
 #include <string_view>
 
 namespace grf::dds::topics {
@@ -22,6 +24,30 @@ inline constexpr const char* kState = "grf/state";
 inline constexpr const char* kMetrics = "grf/metrics";
 /// AgentStatus, keyed by robot id: health, timing, rejected-input counters. agent -> world, monitor.
 inline constexpr const char* kStatus = "grf/status";
+
+/// The per-robot topics written by the world (grf/sensing, grf/pose) are split into DDS
+/// partitions of kRobotsPerPartition consecutive robots, with one world writer per partition;
+/// an agent's reader sits in its robot's partition and keeps its own samples with a content
+/// filter on its id. Why: Fast DDS 2.9's writer-side filtering costs each sample O(readers^2)
+/// (ReaderFilterCollection::update_filter_info walks a std::map with std::advance for every
+/// reader) and 16 bytes of inline QoS per reader; one writer for 150 agents spent most of
+/// grf-world's CPU there (perf, issue 8). A partition bounds both, and the world's extra
+/// writers cost each agent only robots / 16 more endpoint announcements.
+inline constexpr std::uint32_t kRobotsPerPartition = 16;
+/// The partition of robot `robot`'s samples on grf/sensing and grf/pose.
+inline std::uint32_t partitionIndex(std::uint32_t robot) { return robot / kRobotsPerPartition; }
+inline std::string partitionName(std::uint32_t index) { return "grf.robots." + std::to_string(index); }
+inline std::string robotPartition(std::uint32_t robot) { return partitionName(partitionIndex(robot)); }
+/// How many partitions a swarm of `robots` robots uses.
+inline std::uint32_t partitionCount(std::uint32_t robots) {
+  return (robots + kRobotsPerPartition - 1) / kRobotsPerPartition;
+}
+/// How many robots of a swarm of `robots` share partition `index`.
+inline std::uint32_t robotsInPartition(std::uint32_t index, std::uint32_t robots) {
+  const std::uint32_t first = index * kRobotsPerPartition;
+  if (first >= robots) return 0;
+  return robots - first < kRobotsPerPartition ? robots - first : kRobotsPerPartition;
+}
 
 /// Every topic name, for checks and tooling.
 inline constexpr std::string_view kAll[] = {kWorld, kSensing, kCmd, kPose, kSwarm, kState, kMetrics, kStatus};

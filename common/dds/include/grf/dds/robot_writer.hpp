@@ -1,0 +1,48 @@
+#pragma once
+// RobotWriter: a per-robot topic (grf/sensing, grf/pose) written to a swarm, with one DDS writer
+// per robot partition (topics::robotPartition: why, there), so that each writer filters for at
+// most topics::kRobotsPerPartition readers.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "grf/dds/pubsub.hpp"
+#include "grf/dds/topics.hpp"
+
+namespace grf::dds {
+
+template <class PubSubType>
+class RobotWriter {
+ public:
+  using Sample = typename PubSubType::type;
+
+  RobotWriter(Participant& p, const char* topic_name, const eprosima::fastdds::dds::DataWriterQos& qos,
+              std::uint32_t robots, Notifier* notifier = nullptr)
+      : robots_(robots) {
+    const std::uint32_t count = topics::partitionCount(robots);
+    writers_.reserve(count);
+    for (std::uint32_t k = 0; k < count; ++k) {
+      writers_.push_back(std::make_unique<Writer<PubSubType>>(p, topic_name, qos, notifier, topics::partitionName(k)));
+    }
+  }
+
+  /// Publishes robot `robot`'s sample in its partition; false when DDS refuses it or `robot` is
+  /// not a robot of the swarm.
+  bool write(std::uint32_t robot, const Sample& sample) {
+    return robot < robots_ && writers_[topics::partitionIndex(robot)]->write(sample);
+  }
+
+  /// Matched readers, over every partition.
+  int matched() const {
+    int n = 0;
+    for (const auto& w : writers_) n += w->matched();
+    return n;
+  }
+
+ private:
+  std::uint32_t robots_;
+  std::vector<std::unique_ptr<Writer<PubSubType>>> writers_;
+};
+
+}  // namespace grf::dds
