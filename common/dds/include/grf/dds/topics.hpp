@@ -30,10 +30,12 @@ inline constexpr const char* kStatus = "grf/status";
 /// an agent's reader sits in its robot's partition and keeps its own samples with a content
 /// filter on its id. Why: Fast DDS 2.9's writer-side filtering costs each sample O(readers^2)
 /// (ReaderFilterCollection::update_filter_info walks a std::map with std::advance for every
-/// reader) and 16 bytes of inline QoS per reader; one writer for 150 agents spent most of
-/// grf-world's CPU there (perf, issue 8). A partition bounds both, and the world's extra
-/// writers cost each agent only robots / 16 more endpoint announcements.
-inline constexpr std::uint32_t kRobotsPerPartition = 16;
+/// reader) and 16 bytes of inline QoS per reader. With one writer, 300 agents made 2.2 lock-step
+/// steps/s, with partitions of 64 10.6 (issue 8, measured in one session). Smaller partitions
+/// cost discovery instead: every world writer is announced to every agent, and Fast DDS's
+/// endpoint discovery heartbeats all readers while any is unacknowledged (150 agents: 12-15 s
+/// to all present with one writer, 16-17 s with 3, 17-22 s with 10 of 16).
+inline constexpr std::uint32_t kRobotsPerPartition = 64;
 /// The partition of robot `robot`'s samples on grf/sensing and grf/pose.
 inline std::uint32_t partitionIndex(std::uint32_t robot) { return robot / kRobotsPerPartition; }
 inline std::string partitionName(std::uint32_t index) { return "grf.robots." + std::to_string(index); }
