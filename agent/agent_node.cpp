@@ -351,8 +351,18 @@ class AgentNode {
     while (sensing_r_->take(sensing_in_, info)) {
       if (!info.valid_data) continue;
       Reject r = dds::checkSensing(sensing_in_, shape_, id_);
+      const int copies = 1 + sensing_in_.extra_copies();
       if (r == Reject::None && last_step_ && sensing_in_.step() == *last_step_) {
-        repeat(sensing_in_.step(), sensing_in_.transmission());  // the world did not get our answer: the same again
+        // A later transmission: the world did not get our answer, the same again. The same
+        // transmission again is one more copy of an input already answered (lossy links get
+        // several, world_node.cpp), except a saturated counter, which is always answered.
+        const std::uint8_t tx = sensing_in_.transmission();
+        if (tx > last_transmission_ || tx == 255) {
+          last_transmission_ = tx;
+          repeat(sensing_in_.step(), tx, copies);
+        } else {
+          ++copies_ignored_;
+        }
         continue;
       }
       if (r == Reject::None && last_step_ && sensing_in_.step() < *last_step_) r = Reject::StaleStep;
@@ -360,14 +370,16 @@ class AgentNode {
       noteInput();
       dds::fromMsg(sensing_in_, group_, nb_);
       last_step_ = nb_.step;
-      answer(sensing_in_.transmission());
+      last_transmission_ = sensing_in_.transmission();
+      answer(sensing_in_.transmission(), copies);
     }
   }
 
   // Runs the controller on nb_ and publishes the command for nb_.step.
   // `transmission`: of the input answered, echoed to the world (its resend timer learns from
   // the answers to first transmissions only).
-  void answer(std::uint8_t transmission = 0) {
+  // `copies`: how many times to send it (the world asks for more on a lossy link).
+  void answer(std::uint8_t transmission = 0, int copies = 1) {
     if (spdlog::should_log(spdlog::level::trace)) {
       std::string ids;
       for (const auto& n : nb_.neighbours) ids += fmt::format(" {}({:.17g},{:.17g})", n.id, n.rel_position.x, n.rel_position.y);
@@ -380,22 +392,21 @@ class AgentNode {
     sampler_total_us_ += us;
     sampler_max_us_ = std::max(sampler_max_us_, us);
     ++sampler_calls_;
-    publishCommand(nb_.step, v, transmission);
+    publishCommand(nb_.step, v, transmission, copies);
   }
 
   // A repeated input of a step already answered: the world lost the command (or the input
   // was duplicated); send the same command again, without recomputing it, twice: the link is
   // lossy (the world re-sends its inputs twice for the same reason, world_node.cpp).
-  void repeat(std::uint64_t step, std::uint8_t transmission = 0) {
+  void repeat(std::uint64_t step, std::uint8_t transmission = 0, int copies = 2) {
     ++repeats_;
     if (commands_published_ > 0 && cmd_out_.step() == step) {
       cmd_out_.transmission(transmission);
-      cmd_w_->write(cmd_out_);
-      cmd_w_->write(cmd_out_);
+      for (int c = 0; c < copies; ++c) cmd_w_->write(cmd_out_);
     }
   }
 
-  void publishCommand(std::uint64_t step, Vec2 v, std::uint8_t transmission = 0) {
+  void publishCommand(std::uint64_t step, Vec2 v, std::uint8_t transmission = 0, int copies = 1) {
     cmd_out_.robot_id(id_);
     cmd_out_.step(step);
     cmd_out_.transmission(transmission);
@@ -406,6 +417,7 @@ class AgentNode {
     } else {
       spdlog::warn("grf/cmd: write of step {} failed", step);
     }
+    for (int c = 1; c < copies; ++c) cmd_w_->write(cmd_out_);
   }
 
   // ---- peer mode --------------------------------------------------------------------------------
@@ -595,11 +607,12 @@ class AgentNode {
     spdlog::info(
         "summary: id {} last_step {} commands {} sampler_mean_us {:.1f} sampler_max_us {:.1f} received {} rejected {} "
         "non_finite {} unknown_id {} unknown_group {} oversize {} stale_step {} duplicate {} invalid {} "
-        "states_published {} peer_received {} peer_outside_box {} peer_in_range {} box_updates {} repeats {}",
+        "states_published {} peer_received {} peer_outside_box {} peer_in_range {} box_updates {} repeats {} copies_ignored {}",
         id_, last_step_ ? std::to_string(*last_step_) : std::string("none"), commands_published_,
         sampler_calls_ ? sampler_total_us_ / static_cast<double>(sampler_calls_) : 0.0, sampler_max_us_, c.received,
         c.rejected, c.non_finite, c.unknown_id, c.unknown_group, c.oversize, c.stale_step, c.duplicate, c.invalid,
-        states_published_, peer_received_, peer_outside_box_, peer_in_range_, box_updates_, repeats_);
+        states_published_, peer_received_, peer_outside_box_, peer_in_range_, box_updates_, repeats_,
+        copies_ignored_);
     // Endpoints before the participant (a filtered topic's readers before the filter).
     state_w_.reset();
     // A whole swarm leaves at once when the run ends; each leaving participant locks the
@@ -647,6 +660,8 @@ class AgentNode {
   bool status_dirty_ = true;
   std::optional<Clock::time_point> last_input_;
   std::optional<std::uint64_t> last_step_;
+  std::uint8_t last_transmission_ = 0;  // of last_step_'s input answered last
+  std::uint64_t copies_ignored_ = 0;    // copies of inputs already answered
 
   // Peer mode.
   double half_ = 0.0;

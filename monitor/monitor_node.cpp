@@ -200,15 +200,22 @@ class MonitorNode {
     const Reject r = dds::checkSwarm(in, shape_);
     if (!swarm_guard_.check(r, [&] { return "step " + std::to_string(in.step()); })) return;
     const std::uint64_t step = in.step();
+    const int copies = 1 + in.extra_copies();
     if (last_emitted_ && step <= *last_emitted_) {
       // Sent again: the world is missing our metrics of that step (lock-step repair), or a
       // restarted world goes over steps already recorded. Our latest metrics answer both.
-      if (emitted_ > 0) {
-        metrics_w_->write(metrics_out_);
+      // The same transmission of our last step again is one more copy of a sample already
+      // answered (the world sends several on a lossy link): not answered again.
+      const bool copy = step == *last_emitted_ && in.transmission() <= last_transmission_ && in.transmission() != 255;
+      if (emitted_ > 0 && !copy) {
+        for (int c = 0; c < copies; ++c) metrics_w_->write(metrics_out_);
         ++republished_;
       }
+      if (step == *last_emitted_) last_transmission_ = std::max(last_transmission_, in.transmission());
       return;
     }
+    last_transmission_ = in.transmission();
+    answer_copies_ = copies;
     dds::fromMsg(in, incoming_, &incoming_stale_);
     if (last_emitted_ && step > *last_emitted_ + 1) {
       // Steps the world published but we never got (real time, loss): each is recorded with
@@ -242,6 +249,7 @@ class MonitorNode {
     if (trajectory_csv_) trajectory_csv_->write(state_, &stale_);
     dds::toMsg(metrics_, metrics_out_);
     if (!metrics_w_->write(metrics_out_)) spdlog::warn("grf/metrics: write of step {} failed", state_.step);
+    for (int c = 1; c < answer_copies_; ++c) metrics_w_->write(metrics_out_);
     last_emitted_ = state_.step;
     ++emitted_;
     liveLine(false);
@@ -378,6 +386,8 @@ class MonitorNode {
   std::unique_ptr<TrajectoryCsvWriter> trajectory_csv_;
 
   std::optional<std::uint64_t> last_emitted_;
+  std::uint8_t last_transmission_ = 0;  // of the grf/swarm sample of last_emitted_ answered last
+  int answer_copies_ = 1;              // copies of the metrics the world asked for
   std::uint64_t emitted_ = 0;
   bool realtime_ = false;
   RunSummary::Recording recording_;

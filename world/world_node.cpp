@@ -21,6 +21,7 @@
 #include "grf/dds/participant.hpp"
 #include "grf/dds/process.hpp"
 #include "grf/dds/pubsub.hpp"
+#include "grf/copy_policy.hpp"
 #include "grf/dds/qos.hpp"
 #include "grf/dds/robot_writer.hpp"
 #include "grf/dds/topics.hpp"
@@ -63,6 +64,8 @@ struct Robot {
   // The command timeout stops a robot whose agent has been silent that long; a live agent whose
   // samples were lost is waited for (and sent its input again), so loss never changes the run.
   Clock::time_point last_heard{};
+  // Lock-step: a copy of its answer to the step's first transmission came (CopyPolicy).
+  bool first_answered = false;
 };
 
 // The resend timer of a swarm of this size. Its floor and its start grow with the robots: a step's
@@ -213,6 +216,10 @@ class WorldNode {
                  report_.monitor_timeouts, report_.resent_samples, report_.resend_rounds,
                  1e3 * resend_timer_.silenceTimeout(), 1e3 * resend_timer_.roundTripTimeout(),
                  1e3 * resend_timer_.smoothedRoundTrip());
+    if (lockstep_ && sensing_source_) {
+      spdlog::info("copies of each input and answer at the end: {} (one-way loss learnt {:.1f} %)", copy_policy_.copies(),
+                   100.0 * copy_policy_.loss());
+    }
     if (report_.duplicate_agents > 0) {
       spdlog::error("{} robot(s) were commanded by two agents at once", report_.duplicate_agents);
     }
@@ -356,6 +363,7 @@ class WorldNode {
       cmd_guard_.accept(Reject::None);
       rb.last_cmd_step = c.step();
       if (c.step() == t) {
+        if (c.transmission() == 0) rb.first_answered = true;
         if (rb.have_cmd) return;  // a repeat for the same step: the first one counts
         rb.have_cmd = true;
         step_last_answer_ = Clock::now();
@@ -479,7 +487,12 @@ class WorldNode {
   void publishPoses() {
     const std::int64_t stamp = dds::nowNs();
     dds::toMsg(state_, stamp, nullptr, swarm_out_);
-    if (!swarm_w_->write(swarm_out_)) spdlog::warn("grf/swarm: write of step {} failed", state_.step);
+    const int copies = inputCopies();
+    swarm_out_.transmission(0);
+    swarm_out_.extra_copies(static_cast<std::uint8_t>(copies - 1));
+    for (int c = 0; c < copies; ++c) {
+      if (!swarm_w_->write(swarm_out_)) spdlog::warn("grf/swarm: write of step {} failed", state_.step);
+    }
     if (!pose_w_) return;
     dds::toMsgs(state_, stamp, pose_out_);
     for (const auto& s : pose_out_) {
@@ -490,12 +503,29 @@ class WorldNode {
   void publishSensing() {
     if (!sensing_source_) return;
     sensing_model_.update(state_);
+    const int copies = inputCopies();
     for (std::uint32_t i = 0; i < n_; ++i) {
       sensing_model_.sense(i, nb_);
       dds::toMsg(nb_, sensing_out_);  // throws when a bound of the IDL is exceeded
       sensing_out_.transmission(0);
-      if (!sensing_w_->write(i, sensing_out_)) spdlog::warn("grf/sensing: write of robot {} step {} failed", i, nb_.step);
+      sensing_out_.extra_copies(static_cast<std::uint8_t>(copies - 1));
+      for (int c = 0; c < copies; ++c) {
+        if (!sensing_w_->write(i, sensing_out_)) spdlog::warn("grf/sensing: write of robot {} step {} failed", i, nb_.step);
+      }
     }
+  }
+
+  // The step's outcome for CopyPolicy: of the robots that were sent their input, how many
+  // answered its first transmission. (An original answer that comes after the step is over
+  // counts as lost: the estimate errs towards more copies.)
+  void learnCopies() {
+    std::uint32_t sent = 0, answered = 0;
+    for (const Robot& rb : robots_) {
+      if (rb.presence != Presence::Active) continue;
+      ++sent;
+      answered += rb.first_answered ? 1 : 0;
+    }
+    copy_policy_.addStep(sent, answered);
   }
 
   void integrateStep() {
@@ -537,24 +567,34 @@ class WorldNode {
 
   void resend(std::uint64_t t) {
     ++report_.resend_rounds;
+    const int copies = std::max(kResendCopies, inputCopies());
+    const auto transmission = static_cast<std::uint8_t>(std::min(step_resends_ + 1, 255));
     for (std::uint32_t i = 0; i < n_; ++i) {
       const Robot& rb = robots_[i];
       if (rb.presence != Presence::Active || rb.have_cmd) continue;
-      report_.resent_samples += kResendCopies;
+      report_.resent_samples += static_cast<std::uint64_t>(copies);
       if (sensing_source_) {
         sensing_model_.sense(i, nb_);
         dds::toMsg(nb_, sensing_out_);
-        sensing_out_.transmission(static_cast<std::uint8_t>(std::min(step_resends_ + 1, 255)));
-        for (int c = 0; c < kResendCopies; ++c) sensing_w_->write(i, sensing_out_);
+        sensing_out_.transmission(transmission);
+        sensing_out_.extra_copies(static_cast<std::uint8_t>(copies - 1));
+        for (int c = 0; c < copies; ++c) sensing_w_->write(i, sensing_out_);
       } else {
-        for (int c = 0; c < kResendCopies; ++c) pose_w_->write(i, pose_out_[i]);
+        for (int c = 0; c < copies; ++c) pose_w_->write(i, pose_out_[i]);
       }
     }
     if (!metricsDone(t)) {
-      report_.resent_samples += kResendCopies;
-      for (int c = 0; c < kResendCopies; ++c) swarm_w_->write(swarm_out_);
+      report_.resent_samples += static_cast<std::uint64_t>(copies);
+      swarm_out_.transmission(transmission);
+      swarm_out_.extra_copies(static_cast<std::uint8_t>(copies - 1));
+      for (int c = 0; c < copies; ++c) swarm_w_->write(swarm_out_);
     }
   }
+
+  // Copies of each first transmission of a step's inputs (and of each answer, asked for in the
+  // sample): learnt from the link in lock-step with sensing (peer-mode poses carry no such
+  // field); one in real time, where the next tick replaces a lost sample anyway.
+  int inputCopies() const { return lockstep_ && sensing_source_ ? copy_policy_.copies() : 1; }
 
   // An awaited answer of the current step arrived (with mu_ held), to the step's first sending
   // of the robot's input (the command echoes which transmission it answers). Those answers are
@@ -669,6 +709,7 @@ class WorldNode {
       const std::uint64_t t = state_.step;
       for (Robot& rb : robots_) {
         rb.have_cmd = false;
+        rb.first_answered = false;
         if (rb.join_next_step) {
           rb.join_next_step = false;
           if (rb.presence != Presence::Active) {
@@ -684,6 +725,7 @@ class WorldNode {
         report_.interrupted = true;
         return;
       }
+      learnCopies();
       integrateStep();
       saveCheckpoint();
       publishPoses();
@@ -786,6 +828,7 @@ class WorldNode {
   std::optional<std::uint64_t> last_metrics_step_;
   Clock::time_point monitor_heard_{};  // the monitor's last metrics sample
   ResendTimer resend_timer_;
+  CopyPolicy copy_policy_;  // lock-step: copies of each input and answer (lossy links)
   // The step being waited for (lock-step): when its inputs went out, its last awaited answer,
   // the longest silence before its first resend, and how many resends it took.
   Clock::time_point step_sent_{}, step_last_answer_{}, step_last_original_{};

@@ -263,6 +263,20 @@ class DdsValidate : public ::testing::Test {
 
 TEST_F(DdsValidate, GoodSensingPasses) { EXPECT_EQ(checkSensing(good, shape, 1), Reject::None); }
 
+// The copies of an answer a lock-step world may ask for (CopyPolicy): more is a bad sample.
+TEST_F(DdsValidate, ExtraCopiesBounded) {
+  auto s = good;
+  s.extra_copies(msg::MAX_EXTRA_COPIES);
+  EXPECT_EQ(checkSensing(s, shape, 1), Reject::None);
+  s.extra_copies(msg::MAX_EXTRA_COPIES + 1);
+  EXPECT_EQ(checkSensing(s, shape, 1), Reject::Invalid);
+  msg::SwarmState swarm;
+  toMsg(initialState(scenario), 0, nullptr, swarm);
+  EXPECT_EQ(checkSwarm(swarm, shape), Reject::None);
+  swarm.extra_copies(msg::MAX_EXTRA_COPIES + 1);
+  EXPECT_EQ(checkSwarm(swarm, shape), Reject::Invalid);
+}
+
 TEST_F(DdsValidate, SensingNonFinite) {
   auto s = good;
   s.neighbours()[1].rx(std::nan(""));

@@ -107,6 +107,7 @@ Reject checkSensing(const grf_msgs::Sensing& s, const SwarmShape& shape, std::ui
     return Reject::Oversize;
   }
   if (s.robot_id() != self_id || !shape.knownId(s.robot_id())) return Reject::UnknownId;
+  if (s.extra_copies() > grf_msgs::MAX_EXTRA_COPIES) return Reject::Invalid;
   if (!finite(s.vx()) || !finite(s.vy())) return Reject::NonFinite;
   std::int64_t previous = -1;
   for (const auto& n : s.neighbours()) {
@@ -137,6 +138,7 @@ Reject checkSwarm(const grf_msgs::SwarmState& s, const SwarmShape& shape) {
   const auto& rs = s.robots();
   if (rs.size() > grf_msgs::MAX_ROBOTS) return Reject::Oversize;  // fastcdr does not enforce bounds
   if (rs.size() != shape.robots) return Reject::UnknownId;
+  if (s.extra_copies() > grf_msgs::MAX_EXTRA_COPIES) return Reject::Invalid;
   for (std::size_t i = 0; i < rs.size(); ++i) {
     if (!groupOk(shape, static_cast<std::uint32_t>(i), rs[i].group())) return Reject::UnknownGroup;
     if (!finite(rs[i].x()) || !finite(rs[i].y()) || !finite(rs[i].vx()) || !finite(rs[i].vy())) return Reject::NonFinite;
