@@ -64,8 +64,11 @@ struct Robot {
   // The command timeout stops a robot whose agent has been silent that long; a live agent whose
   // samples were lost is waited for (and sent its input again), so loss never changes the run.
   Clock::time_point last_heard{};
-  // Lock-step: a copy of its answer to the step's first transmission came (CopyPolicy).
+  // Lock-step: a copy of its answer to the first transmission of the current (previous) step
+  // came (CopyPolicy; the previous step's answers may still come, late, during this one).
   bool first_answered = false;
+  bool previous_first_answered = false;
+  bool previous_sent = false;  // it was Active in the previous step
 };
 
 // The resend timer of a swarm of this size. Its floor and its start grow with the robots: a step's
@@ -347,6 +350,9 @@ class WorldNode {
     Robot& rb = robots_[c.robot_id()];
     noteWriter(rb, c.robot_id(), writer);
     rb.last_heard = Clock::now();
+    // The answer to the previous step's first transmission, late (its resend was answered
+    // first): the link did not lose it. Before the stale check, which drops the sample.
+    if (lockstep_ && c.transmission() == 0 && c.step() + 1 == state_.step) rb.previous_first_answered = true;
     if (rb.last_cmd_step && c.step() < *rb.last_cmd_step) {
       cmd_guard_.accept(Reject::StaleStep, "robot " + std::to_string(c.robot_id()) + " step " + std::to_string(c.step()) +
                                                " after step " + std::to_string(*rb.last_cmd_step));
@@ -515,17 +521,19 @@ class WorldNode {
     }
   }
 
-  // The step's outcome for CopyPolicy: of the robots that were sent their input, how many
-  // answered its first transmission. (An original answer that comes after the step is over
-  // counts as lost: the estimate errs towards more copies.)
+  // The outcome of the previous step for CopyPolicy, once the current one is over (answers to
+  // a first transmission that come after their step are late, not lost: on a loaded machine
+  // that is common, and counting them lost made 300 agents on loopback send 2 copies of
+  // everything): of the robots sent their input then, how many answered its first transmission.
   void learnCopies() {
     std::uint32_t sent = 0, answered = 0;
     for (const Robot& rb : robots_) {
-      if (rb.presence != Presence::Active) continue;
+      if (!rb.previous_sent) continue;
       ++sent;
-      answered += rb.first_answered ? 1 : 0;
+      answered += rb.previous_first_answered ? 1 : 0;
     }
     copy_policy_.addStep(sent, answered);
+    for (Robot& rb : robots_) rb.previous_sent = rb.presence == Presence::Active;
   }
 
   void integrateStep() {
@@ -709,6 +717,7 @@ class WorldNode {
       const std::uint64_t t = state_.step;
       for (Robot& rb : robots_) {
         rb.have_cmd = false;
+        rb.previous_first_answered = rb.first_answered;
         rb.first_answered = false;
         if (rb.join_next_step) {
           rb.join_next_step = false;

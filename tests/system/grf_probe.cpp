@@ -245,6 +245,35 @@ int status(const Common& c) {
   return 0;
 }
 
+// Prints every VelocityCommand sample as a JSON line until --timeout-s or a stop signal, the
+// world's end included (what agents command once their world is gone is the point). The run
+// must let agents meet a tool (multicast discovery: run.transport=udp or shm), not star.
+int commands(const Common& c) {
+  Session session;
+  if (!session.join(c)) return 2;
+  dds::QosSettings qs;
+  qs.robots = session.scenario.robotCount();
+  qs.realtime = session.scenario.run.mode == grf::RunMode::RealTime;
+  qs.command_deadline_s = session.scenario.run.command_deadline_s;
+  dds::Notifier n;
+  dds::Reader<msg::VelocityCommandPubSubType> cmd_r(*session.participant, dds::topics::kCmd,
+                                                    dds::readerQos(dds::TopicKind::Cmd, qs), &n);
+  msg::VelocityCommand cmd;
+  fdds::SampleInfo si;
+  const auto deadline = Clock::now() + std::chrono::duration<double>(c.timeout_s);
+  while (Clock::now() < deadline && !dds::stopRequested()) {
+    const auto seen = n.generation();
+    while (cmd_r.take(cmd, si)) {
+      if (!si.valid_data) continue;
+      std::printf("{\"robot_id\": %u, \"step\": %llu, \"vx\": %.17g, \"vy\": %.17g}\n", cmd.robot_id(),
+                  static_cast<unsigned long long>(cmd.step()), cmd.vx(), cmd.vy());
+    }
+    std::fflush(stdout);
+    n.wait(seen, std::chrono::milliseconds(100));
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -261,6 +290,7 @@ int main(int argc, char** argv) {
   inj->add_option("--kinds", kinds, "Comma-separated: nan,group,oversize,duplicate,unknown-id");
   grf::cli::addCount(*inj, "--rounds", rounds, "How many samples of each kind", 1);
   auto* st = app.add_subcommand("status", "Print AgentStatus samples as JSON lines");
+  auto* cm = app.add_subcommand("commands", "Print VelocityCommand samples as JSON lines (not over star)");
   if (const auto rc = grf::cli::parse(app, argc, argv, "grf-probe")) return *rc;
   grf::dds::setupLogging("grf-probe");
   grf::dds::installStopSignals();
@@ -272,6 +302,7 @@ int main(int argc, char** argv) {
       return inject(c, id, list, rounds);
     }
     if (*st) return status(c);
+    if (*cm) return commands(c);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 2;

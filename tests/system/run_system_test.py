@@ -557,6 +557,50 @@ def test_world_killed(run):
     check(s["interrupted"] and s["steps"] > 0, f"the monitor's summary has the {s['steps']} steps it saw, interrupted")
 
 
+def test_world_killed_realtime(run):
+    """kill -9 of a real-time world: every agent commands zero velocity (a robot must not run on
+    its last command without a world), waits --world-wait-s, then exits 3 saying so. A probe
+    listens to grf/cmd (over udp: agents over star never meet a tool) and sees each robot's last
+    command be zero, after moving ones."""
+    scenario = run.src / "tests/system/scenarios/realtime-2x4.yaml"
+    world = run.world(scenario, "--set", "run.transport=udp", "--steps", "100000")
+    run.common = [*run.common, "--set", "run.transport=udp"]
+    monitor = run.monitor("--world-wait-s", "3")
+    agents = [run.agent(i, "--world-wait-s", "3") for i in range(8)]
+    run.wait_for(lambda: "present after" in world.text(), 60, "every agent present")
+    probe = run.start("probe", [run.bin / "tests/system/grf-probe", *run.common, "--timeout-s", "60", "commands"])
+    def moving():
+        return {c["robot_id"] for c in probe_commands(probe) if c["vx"] != 0.0 or c["vy"] != 0.0}
+    run.wait_for(lambda: len(moving()) == 8, 60, "the probe seeing every robot commanded to move")
+    run.kill9(world)
+    for a in agents:
+        check(run.wait_exit(a, 60) == 3, f"{a.name} exits 3 after the world was killed")
+    check(run.wait_exit(monitor, 60) == 3, "grf-monitor exits 3 after the world was killed")
+    time.sleep(0.5)
+    probe.p.send_signal(signal.SIGINT)
+    check(run.wait_exit(probe, 30) == 0, "the probe ends on SIGINT")
+    last = {}
+    for c in probe_commands(probe):
+        last[c["robot_id"]] = c
+    for i in range(8):
+        check(i in last and last[i]["vx"] == 0.0 and last[i]["vy"] == 0.0,
+              f"robot {i}'s last command is zero ({last.get(i)})")
+    for a in agents:
+        t = a.text()
+        check("is no longer alive and did not end the run" in t and "commanding zero velocity" in t,
+              f"{a.name} noticed the lost world and commanded zero")
+        check("did not come back within 3 s: giving up" in t, f"{a.name} says why it gives up")
+
+
+def probe_commands(probe):
+    """The VelocityCommand JSON lines grf-probe commands printed so far (whole lines only)."""
+    out = []
+    for line in probe.text().split("\n")[:-1]:
+        if line.startswith("{"):
+            out.append(json.loads(line))
+    return out
+
+
 def test_monitor_restart(run):
     """kill -9 of the monitor: the lock-step run goes on without it; a new monitor joins, records
     from the step it joins at (summary: recorded.first_step) and the world waits for it again.
