@@ -627,8 +627,13 @@ def test_monitor_restart(run):
     sim = run.sim(scenario, "--steps", str(new_steps[-1]))
     sim_lines = (sim / "trajectory.csv").read_text().splitlines()[1:]
     for d in ("dist", "dist2"):
-        lines = (run.dir / d / "trajectory.csv").read_text().splitlines()[1:]
-        lines = lines[:len(lines) - len(lines) % 8]  # a monitor killed mid-write may leave a partial step
+        text = (run.dir / d / "trajectory.csv").read_text()
+        lines = text.splitlines()[1:]
+        # A monitor killed mid-write may leave a partial line (no newline yet) and a partial step;
+        # the line first: 7 whole lines and a cut one look like a whole step of 8 (failed once).
+        if not text.endswith("\n"):
+            lines = lines[:-1]
+        lines = lines[:len(lines) - len(lines) % 8]
         start = sim_lines.index(lines[0])
         check(sim_lines[start:start + len(lines)] == lines, f"{d}: {len(lines) // 8} steps byte-identical to grf-sim's")
 
