@@ -483,7 +483,10 @@ class WorldNode {
     }
     started_ = true;
     const auto now = Clock::now();
-    for (Robot& rb : robots_) rb.last_heard = std::max(rb.last_heard, now - toDuration(0.5 * scenario_.run.command_timeout_s));
+    // Every agent has a whole command timeout from the start of the run: the first step is the
+    // slowest (every agent wakes at once, discovery's last traffic still going). With half of
+    // it, 67 of 300 agents on 2 cores, all alive, were stopped at step 0 (measured).
+    for (Robot& rb : robots_) rb.last_heard = std::max(rb.last_heard, now);
     monitor_heard_ = now;
     return true;
   }
