@@ -21,11 +21,11 @@
 #include "grf/dds/participant.hpp"
 #include "grf/dds/process.hpp"
 #include "grf/dds/pubsub.hpp"
-#include "grf/copy_policy.hpp"
 #include "grf/dds/qos.hpp"
 #include "grf/dds/robot_writer.hpp"
 #include "grf/dds/topics.hpp"
 #include "grf/checkpoint.hpp"
+#include "grf/copy_policy.hpp"
 #include "grf/dds/validate.hpp"
 #include "grf/resend_timer.hpp"
 #include "grf/sensing.hpp"
@@ -496,12 +496,9 @@ class WorldNode {
   void publishPoses() {
     const std::int64_t stamp = dds::nowNs();
     dds::toMsg(state_, stamp, nullptr, swarm_out_);
-    const int copies = inputCopies();
-    swarm_out_.transmission(0);
-    swarm_out_.extra_copies(static_cast<std::uint8_t>(copies - 1));
-    for (int c = 0; c < copies; ++c) {
-      if (!swarm_w_->write(swarm_out_)) spdlog::warn("grf/swarm: write of step {} failed", state_.step);
-    }
+    sendCopies(swarm_out_, 0, inputCopies(), [&](const msg::SwarmState& s) {
+      if (!swarm_w_->write(s)) spdlog::warn("grf/swarm: write of step {} failed", state_.step);
+    });
     if (!pose_w_) return;
     dds::toMsgs(state_, stamp, pose_out_);
     for (const auto& s : pose_out_) {
@@ -516,11 +513,9 @@ class WorldNode {
     for (std::uint32_t i = 0; i < n_; ++i) {
       sensing_model_.sense(i, nb_);
       dds::toMsg(nb_, sensing_out_);  // throws when a bound of the IDL is exceeded
-      sensing_out_.transmission(0);
-      sensing_out_.extra_copies(static_cast<std::uint8_t>(copies - 1));
-      for (int c = 0; c < copies; ++c) {
-        if (!sensing_w_->write(i, sensing_out_)) spdlog::warn("grf/sensing: write of robot {} step {} failed", i, nb_.step);
-      }
+      sendCopies(sensing_out_, 0, copies, [&](const msg::Sensing& s) {
+        if (!sensing_w_->write(i, s)) spdlog::warn("grf/sensing: write of robot {} step {} failed", i, nb_.step);
+      });
     }
   }
 
@@ -587,18 +582,14 @@ class WorldNode {
       if (sensing_source_) {
         sensing_model_.sense(i, nb_);
         dds::toMsg(nb_, sensing_out_);
-        sensing_out_.transmission(transmission);
-        sensing_out_.extra_copies(static_cast<std::uint8_t>(copies - 1));
-        for (int c = 0; c < copies; ++c) sensing_w_->write(i, sensing_out_);
+        sendCopies(sensing_out_, transmission, copies, [&](const msg::Sensing& s) { sensing_w_->write(i, s); });
       } else {
         for (int c = 0; c < copies; ++c) pose_w_->write(i, pose_out_[i]);
       }
     }
     if (!metricsDone(t)) {
       report_.resent_samples += static_cast<std::uint64_t>(copies);
-      swarm_out_.transmission(transmission);
-      swarm_out_.extra_copies(static_cast<std::uint8_t>(copies - 1));
-      for (int c = 0; c < copies; ++c) swarm_w_->write(swarm_out_);
+      sendCopies(swarm_out_, transmission, copies, [&](const msg::SwarmState& s) { swarm_w_->write(s); });
     }
   }
 
@@ -606,6 +597,15 @@ class WorldNode {
   // sample): learnt from the link in lock-step with sensing (peer-mode poses carry no such
   // field); one in real time, where the next tick replaces a lost sample anyway.
   int inputCopies() const { return lockstep_ && sensing_source_ ? copy_policy_.copies() : 1; }
+
+  // Stamps a lock-step input (Sensing or SwarmState) with its transmission and the copies of
+  // the answer asked for, and sends it `copies` times.
+  template <class Sample, class Send>
+  static void sendCopies(Sample& sample, std::uint8_t transmission, int copies, Send send) {
+    sample.transmission(transmission);
+    sample.extra_copies(static_cast<std::uint8_t>(copies - 1));
+    for (int c = 0; c < copies; ++c) send(sample);
+  }
 
   // An awaited answer of the current step arrived (with mu_ held), to the step's first sending
   // of the robot's input (the command echoes which transmission it answers). Those answers are

@@ -223,50 +223,33 @@ int inject(const Common& c, std::uint32_t id, const std::vector<std::string>& ki
   return 1;
 }
 
-int status(const Common& c) {
-  Session session;
-  if (!session.join(c)) return 2;
-  dds::QosSettings qs;
-  qs.robots = session.scenario.robotCount();
-  dds::Notifier n;
-  dds::Reader<msg::AgentStatusPubSubType> status_r(*session.participant, dds::topics::kStatus,
-                                                   dds::readerQos(dds::TopicKind::Status, qs), &n);
-  msg::AgentStatus a;
-  fdds::SampleInfo si;
-  const auto deadline = Clock::now() + std::chrono::duration<double>(c.timeout_s);
-  while (Clock::now() < deadline && !dds::stopRequested() && !session.worldGone()) {
-    const auto seen = n.generation();
-    while (status_r.take(a, si)) {
-      if (si.valid_data) std::printf("%s\n", json(a).c_str());
-    }
-    std::fflush(stdout);
-    n.wait(seen, std::chrono::milliseconds(100));
-  }
-  return 0;
+std::string json(const msg::VelocityCommand& c) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "{\"robot_id\": %u, \"step\": %llu, \"vx\": %.17g, \"vy\": %.17g}", c.robot_id(),
+                static_cast<unsigned long long>(c.step()), c.vx(), c.vy());
+  return buf;
 }
 
-// Prints every VelocityCommand sample as a JSON line until --timeout-s or a stop signal, the
-// world's end included (what agents command once their world is gone is the point). The run
-// must let agents meet a tool (multicast discovery: run.transport=udp or shm), not star.
-int commands(const Common& c) {
+// Prints every sample of `topic` as a JSON line until --timeout-s or a stop signal, and with
+// `until_world_gone` until the world is gone too.
+template <class PubSubType>
+int printSamples(const Common& c, const char* topic, dds::TopicKind kind, bool until_world_gone) {
   Session session;
   if (!session.join(c)) return 2;
+  const grf::Scenario& sc = session.scenario;
   dds::QosSettings qs;
-  qs.robots = session.scenario.robotCount();
-  qs.realtime = session.scenario.run.mode == grf::RunMode::RealTime;
-  qs.command_deadline_s = session.scenario.run.command_deadline_s;
+  qs.robots = sc.robotCount();
+  qs.realtime = sc.run.mode == grf::RunMode::RealTime;
+  qs.command_deadline_s = sc.run.command_deadline_s;
   dds::Notifier n;
-  dds::Reader<msg::VelocityCommandPubSubType> cmd_r(*session.participant, dds::topics::kCmd,
-                                                    dds::readerQos(dds::TopicKind::Cmd, qs), &n);
-  msg::VelocityCommand cmd;
+  dds::Reader<PubSubType> reader(*session.participant, topic, dds::readerQos(kind, qs), &n);
+  typename PubSubType::type sample;
   fdds::SampleInfo si;
   const auto deadline = Clock::now() + std::chrono::duration<double>(c.timeout_s);
-  while (Clock::now() < deadline && !dds::stopRequested()) {
+  while (Clock::now() < deadline && !dds::stopRequested() && !(until_world_gone && session.worldGone())) {
     const auto seen = n.generation();
-    while (cmd_r.take(cmd, si)) {
-      if (!si.valid_data) continue;
-      std::printf("{\"robot_id\": %u, \"step\": %llu, \"vx\": %.17g, \"vy\": %.17g}\n", cmd.robot_id(),
-                  static_cast<unsigned long long>(cmd.step()), cmd.vx(), cmd.vy());
+    while (reader.take(sample, si)) {
+      if (si.valid_data) std::printf("%s\n", json(sample).c_str());
     }
     std::fflush(stdout);
     n.wait(seen, std::chrono::milliseconds(100));
@@ -301,8 +284,10 @@ int main(int argc, char** argv) {
       for (std::string k; std::getline(ss, k, ',');) list.push_back(k);
       return inject(c, id, list, rounds);
     }
-    if (*st) return status(c);
-    if (*cm) return commands(c);
+    if (*st) return printSamples<msg::AgentStatusPubSubType>(c, grf::dds::topics::kStatus, grf::dds::TopicKind::Status, true);
+    // What agents command once their world is gone is the point: on past the world's end. The
+    // run must let agents meet a tool (multicast discovery: run.transport=udp or shm), not star.
+    if (*cm) return printSamples<msg::VelocityCommandPubSubType>(c, grf::dds::topics::kCmd, grf::dds::TopicKind::Cmd, false);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 2;
