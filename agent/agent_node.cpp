@@ -69,7 +69,7 @@ class AgentNode {
                                                    : loadScenario(o_.scenario_file, o_.overrides);
     participant_ = std::make_unique<dds::Participant>(
         dds::ParticipantOptions{boot.run.transport, boot.run.domain, "grf-agent-" + std::to_string(id_),
-                                dds::participantIdFor(dds::Role::Agent, id_, boot.run.domain), dds::Role::Agent});
+                                dds::participantIdFor(dds::Role::Agent, id_, boot.run.domain), dds::Role::Agent, id_});
     dds::QosSettings boot_qs;
     world_r_ = std::make_unique<dds::Reader<msg::WorldInfoPubSubType>>(
         *participant_, dds::topics::kWorld, dds::readerQos(dds::TopicKind::World, boot_qs), &notifier_);
@@ -585,6 +585,20 @@ class AgentNode {
     status_dirty_ = false;
   }
 
+  // At the end of a run the agents leave after the world and the monitor. A Fast DDS 2.9
+  // participant that removes a leaving participant while that one's lease check fires aborts
+  // (an assertion in PDP::check_remote_participant_liveliness: the proxy was cleared under it;
+  // seen in grf-world as 300 agents left at once). A participant being deleted stops its event
+  // and receive threads before anything else, so by the time the world and the monitor have
+  // left, the agents' departures can no longer race with their lease checks. Bounded: a world
+  // or monitor that lingers only delays this exit.
+  void leaveLast() {
+    const auto limit = Clock::now() + std::chrono::seconds(5);
+    auto others = [this] { return participant_->peersNamed("grf-world") + participant_->peersNamed("grf-monitor"); };
+    while (others() > 0 && Clock::now() < limit) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (others() > 0) spdlog::debug("the world or the monitor still there after 5 s: leaving anyway");
+  }
+
   int finish(int code) {
     // Inputs first. ready_ is cleared under the lock, so no callback is inside processInputs()
     // when the readers go (and none enters it after); the readers are deleted without the lock,
@@ -613,6 +627,7 @@ class AgentNode {
         c.rejected, c.non_finite, c.unknown_id, c.unknown_group, c.oversize, c.stale_step, c.duplicate, c.invalid,
         states_published_, peer_received_, peer_outside_box_, peer_in_range_, box_updates_, repeats_,
         copies_ignored_);
+    if (watch_.ended()) leaveLast();
     // Endpoints before the participant (a filtered topic's readers before the filter).
     state_w_.reset();
     // A whole swarm leaves at once when the run ends; each leaving participant locks the

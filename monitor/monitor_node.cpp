@@ -18,6 +18,7 @@
 
 #include "GrfTypesPubSubTypes.h"
 #include "grf/dds/convert.hpp"
+#include "grf/dds/hubs.hpp"
 #include "grf/dds/participant.hpp"
 #include "grf/dds/process.hpp"
 #include "grf/dds/pubsub.hpp"
@@ -45,11 +46,10 @@ class MonitorNode {
   int run() {
     const Scenario boot = o_.scenario_file.empty() ? parseScenario("", "--set", o_.overrides)
                                                    : loadScenario(o_.scenario_file, o_.overrides);
-    participant_ = std::make_unique<dds::Participant>(
-        dds::ParticipantOptions{boot.run.transport, boot.run.domain, "grf-monitor",
-                                dds::participantIdFor(dds::Role::Monitor, 0, boot.run.domain), dds::Role::Monitor});
+    hubs_ = std::make_unique<dds::ParticipantHubs>(
+        dds::ParticipantOptions{boot.run.transport, boot.run.domain, "grf-monitor", -1, dds::Role::Monitor}, 0);
     world_r_ = std::make_unique<dds::Reader<msg::WorldInfoPubSubType>>(
-        *participant_, dds::topics::kWorld, dds::readerQos(dds::TopicKind::World, dds::QosSettings{}), &notifier_);
+        hubs_->main(), dds::topics::kWorld, dds::readerQos(dds::TopicKind::World, dds::QosSettings{}), &notifier_);
     if (o_.scenario_file.empty()) {
       if (!waitForWorld()) return 0;
       scenario_ = dds::scenarioFromWorldInfo(*world_info_, o_.overrides);
@@ -68,7 +68,7 @@ class MonitorNode {
       const auto seen = notifier_.generation();
       if (takeWorldInfo()) return true;
       if (Clock::now() >= next_log) {
-        spdlog::info("waiting for a world on domain {} (grf/world)", participant_->options().domain);
+        spdlog::info("waiting for a world on domain {} (grf/world)", hubs_->main().options().domain);
         next_log = Clock::now() + std::chrono::seconds(5);
       }
       notifier_.wait(seen, std::chrono::milliseconds(100));
@@ -117,7 +117,8 @@ class MonitorNode {
     dds::QosSettings qs;
     qs.robots = n_;
     qs.status_lease_s = o_.status_lease_s;
-    auto& p = *participant_;
+    hubs_->extendTo(n_);  // each block's agents report their status to its own participant
+    auto& p = hubs_->main();
     // A step's metrics are computed and published in the DDS thread that receives its
     // grf/swarm sample (no hand-over).
     swarm_r_ = std::make_unique<dds::Reader<msg::SwarmStatePubSubType>>(
@@ -128,8 +129,8 @@ class MonitorNode {
         });
     metrics_w_ = std::make_unique<dds::Writer<msg::SwarmMetricsPubSubType>>(
         p, dds::topics::kMetrics, dds::writerQos(dds::TopicKind::Metrics, qs), &notifier_);
-    status_r_ = std::make_unique<dds::Reader<msg::AgentStatusPubSubType>>(
-        p, dds::topics::kStatus, dds::readerQos(dds::TopicKind::Status, qs), &notifier_);
+    status_r_ = std::make_unique<dds::HubReader<msg::AgentStatusPubSubType>>(
+        *hubs_, dds::topics::kStatus, dds::readerQos(dds::TopicKind::Status, qs), &notifier_);
 
     if (!o_.out_dir.empty()) {
       dir_ = o_.out_dir;
@@ -347,7 +348,7 @@ class MonitorNode {
     metrics_w_.reset();
     swarm_r_.reset();
     world_r_.reset();
-    participant_.reset();
+    hubs_.reset();
     if (code == 0 && world_gone_) code = 3;
     if (code == 0 && emitted_ == 0 && !dds::stopRequested()) {
       spdlog::error("no step was received");
@@ -368,12 +369,12 @@ class MonitorNode {
   dds::Notifier notifier_;
   std::mutex mu_;                   // the run's state, between the main loop and the grf/swarm callback
   std::atomic<bool> ready_{false};  // the grf/swarm callback may run
-  std::unique_ptr<dds::Participant> participant_;
+  std::unique_ptr<dds::ParticipantHubs> hubs_;
   std::unique_ptr<dds::Reader<msg::WorldInfoPubSubType>> world_r_;
   std::unique_ptr<msg::WorldInfo> world_info_, world_in_;
   std::unique_ptr<dds::Reader<msg::SwarmStatePubSubType>> swarm_r_;
   std::unique_ptr<dds::Writer<msg::SwarmMetricsPubSubType>> metrics_w_;
-  std::unique_ptr<dds::Reader<msg::AgentStatusPubSubType>> status_r_;
+  std::unique_ptr<dds::HubReader<msg::AgentStatusPubSubType>> status_r_;
   std::map<eprosima::fastrtps::rtps::InstanceHandle_t, std::uint32_t> status_instances_;
   std::vector<msg::AgentState> agents_;
   std::vector<bool> agent_seen_;

@@ -18,6 +18,7 @@
 
 #include "GrfTypesPubSubTypes.h"
 #include "grf/dds/convert.hpp"
+#include "grf/dds/hubs.hpp"
 #include "grf/dds/participant.hpp"
 #include "grf/dds/process.hpp"
 #include "grf/dds/pubsub.hpp"
@@ -128,30 +129,31 @@ class WorldNode {
     qs.realtime = !lockstep_;
     qs.command_deadline_s = scenario.run.command_deadline_s;
     qs.status_lease_s = options.status_lease_s;
-    participant_ = std::make_unique<dds::Participant>(
-        dds::ParticipantOptions{scenario.run.transport, scenario.run.domain, "grf-world",
-                                dds::participantIdFor(dds::Role::World, 0, scenario.run.domain), dds::Role::World});
-    auto& p = *participant_;
-    world_w_ = std::make_unique<dds::Writer<msg::WorldInfoPubSubType>>(
-        p, dds::topics::kWorld, dds::writerQos(dds::TopicKind::World, qs), &notifier_);
+    hubs_ = std::make_unique<dds::ParticipantHubs>(
+        dds::ParticipantOptions{scenario.run.transport, scenario.run.domain, "grf-world", -1, dds::Role::World}, n_);
+    auto& p = hubs_->main();
+    world_w_ = std::make_unique<dds::HubWriter<msg::WorldInfoPubSubType>>(
+        *hubs_, dds::topics::kWorld, dds::writerQos(dds::TopicKind::World, qs), &notifier_);
     // The monitor reads the whole swarm in one sample; agents in peer mode read their own pose.
     swarm_w_ = std::make_unique<dds::Writer<msg::SwarmStatePubSubType>>(
         p, dds::topics::kSwarm, dds::writerQos(dds::TopicKind::Swarm, qs), &notifier_);
     if (!sensing_source_) {
       pose_w_ = std::make_unique<dds::RobotWriter<msg::RobotStatePubSubType>>(
-          p, dds::topics::kPose, dds::writerQos(dds::TopicKind::Pose, qs), n_, &notifier_);
+          *hubs_, dds::topics::kPose, dds::writerQos(dds::TopicKind::Pose, qs), n_, &notifier_);
     }
     if (sensing_source_) {
       sensing_w_ = std::make_unique<dds::RobotWriter<msg::SensingPubSubType>>(
-          p, dds::topics::kSensing, dds::writerQos(dds::TopicKind::Sensing, qs), n_, &notifier_);
+          *hubs_, dds::topics::kSensing, dds::writerQos(dds::TopicKind::Sensing, qs), n_, &notifier_);
     }
-    cmd_r_ = std::make_unique<dds::Reader<msg::VelocityCommandPubSubType>>(
-        p, dds::topics::kCmd, dds::readerQos(dds::TopicKind::Cmd, qs), &notifier_, [this] { onInput(); });
-    status_r_ = std::make_unique<dds::Reader<msg::AgentStatusPubSubType>>(
-        p, dds::topics::kStatus, dds::readerQos(dds::TopicKind::Status, qs), &notifier_);
+    cmd_r_ = std::make_unique<dds::HubReader<msg::VelocityCommandPubSubType>>(
+        *hubs_, dds::topics::kCmd, dds::readerQos(dds::TopicKind::Cmd, qs), &notifier_,
+        [this](std::size_t hub) { onInput([&] { takeCommands(hub); }); });
+    status_r_ = std::make_unique<dds::HubReader<msg::AgentStatusPubSubType>>(
+        *hubs_, dds::topics::kStatus, dds::readerQos(dds::TopicKind::Status, qs), &notifier_);
     if (options.monitor) {
       metrics_r_ = std::make_unique<dds::Reader<msg::SwarmMetricsPubSubType>>(
-          p, dds::topics::kMetrics, dds::readerQos(dds::TopicKind::Metrics, qs), &notifier_, [this] { onInput(); });
+          p, dds::topics::kMetrics, dds::readerQos(dds::TopicKind::Metrics, qs), &notifier_,
+          [this] { onInput([&] { takeMetrics(); }); });
     }
     if (options.monitor && !lockstep_) spdlog::info("--monitor only synchronises lock-step runs; ignored in real time");
   }
@@ -183,7 +185,7 @@ class WorldNode {
     sensing_w_.reset();
     pose_w_.reset();
     swarm_w_.reset();
-    participant_.reset();
+    hubs_.reset();
   }
 
   WorldReport run() {
@@ -274,17 +276,19 @@ class WorldNode {
 
   // Commands and metrics are taken in the DDS thread that receives them; the main thread is
   // woken only when the step it waits for is complete (one wake-up per step, not per robot).
-  void onInput() {
+  // Each callback takes from its own reader only: the hub participants receive in threads of
+  // their own, each holding its reader's lock in the callback (see HubReader).
+  template <class Take>
+  void onInput(Take take) {
     std::lock_guard<std::mutex> lock(mu_);
     if (!ready_.load()) return;  // checked under the lock: the destructor clears it so before deleting readers
-    takeCommands();
-    takeMetrics();
+    take();
     if (waiting_step_ && stepDone(*waiting_step_)) notifier_.notify();
   }
 
-  void takeCommands() {
+  void takeCommands(std::size_t hub) {
     fdds::SampleInfo info;
-    while (cmd_r_->take(cmd_in_, info)) {
+    while (cmd_r_->take(hub, cmd_in_, info)) {
       if (!info.valid_data) continue;
       handleCommand(cmd_in_, info.publication_handle);
     }
@@ -851,13 +855,13 @@ class WorldNode {
   std::mutex mu_;                   // the run's state, between the main thread and input callbacks
   std::atomic<bool> ready_{false};  // input callbacks may run
   std::optional<std::uint64_t> waiting_step_;  // lock-step: the step whose inputs are awaited
-  std::unique_ptr<dds::Participant> participant_;
-  std::unique_ptr<dds::Writer<msg::WorldInfoPubSubType>> world_w_;
+  std::unique_ptr<dds::ParticipantHubs> hubs_;
+  std::unique_ptr<dds::HubWriter<msg::WorldInfoPubSubType>> world_w_;
   std::unique_ptr<dds::RobotWriter<msg::RobotStatePubSubType>> pose_w_;
   std::unique_ptr<dds::Writer<msg::SwarmStatePubSubType>> swarm_w_;
   std::unique_ptr<dds::RobotWriter<msg::SensingPubSubType>> sensing_w_;
-  std::unique_ptr<dds::Reader<msg::VelocityCommandPubSubType>> cmd_r_;
-  std::unique_ptr<dds::Reader<msg::AgentStatusPubSubType>> status_r_;
+  std::unique_ptr<dds::HubReader<msg::VelocityCommandPubSubType>> cmd_r_;
+  std::unique_ptr<dds::HubReader<msg::AgentStatusPubSubType>> status_r_;
   std::unique_ptr<dds::Reader<msg::SwarmMetricsPubSubType>> metrics_r_;
   std::map<eprosima::fastrtps::rtps::InstanceHandle_t, std::uint32_t> status_instances_;
 

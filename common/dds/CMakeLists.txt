@@ -4,6 +4,7 @@
 add_library(grf_dds STATIC
   src/content_filter.cpp
   src/convert.cpp
+  src/hubs.cpp
   src/participant.cpp
   src/process.cpp
   src/pubsub.cpp

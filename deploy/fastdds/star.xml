@@ -2,10 +2,11 @@
 <!--
   grf-swarm participant profile "grf_star": the default transport (run.transport: star), for
   any swarm size on one host or a LAN. UDPv4 only, simple discovery without multicast: the
-  metatraffic locator is unicast at the port of the participant's fixed id, and agents and
-  tools announce themselves to the world and the monitor only (at $GRF_WORLD_HOST, default
-  127.0.0.1; the initial peers are set in common/dds/src/participant.cpp, applyStarPeers), so
-  agents never discover each other and discovery grows with the swarm, not its square.
+  metatraffic locator is unicast at the port of the participant's fixed id. The world and the
+  monitor have one participant per block of 64 robots, and an agent announces itself to its
+  block's two only (at $GRF_WORLD_HOST, default 127.0.0.1; the initial peers are set in
+  common/dds/src/participant.cpp, applyStarPeers; the participants in hubs.hpp), so agents
+  never discover each other and discovery grows with the swarm, not its square.
   Builtin transports are off (no shared memory: deploy/fastdds/README.md says why). Every
   process of a run must use the same profile. Not for peer mode, where agents must meet.
 -->

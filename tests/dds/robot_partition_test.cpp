@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "GrfTypesPubSubTypes.h"
+#include "grf/dds/hubs.hpp"
 #include "grf/dds/participant.hpp"
 #include "grf/dds/pubsub.hpp"
 #include "grf/dds/qos.hpp"
@@ -70,8 +71,10 @@ struct SensingReader {
 };
 
 TEST(RobotWriter, EachRobotsSampleReachesItsPartitionOnly) {
-  Participant p({"udp", 231, "grf-robot-partition-test"});
   const std::uint32_t robots = 2 * kRobotsPerPartition + 5;  // three partitions, the last one short
+  ParticipantHubs hubs({"udp", 231, "grf-robot-partition-test", -1, Role::World}, robots);  // udp: one participant
+  ASSERT_EQ(hubs.size(), 1u);
+  Participant& p = hubs.main();
   QosSettings qs;
   qs.robots = robots;
   Notifier n;
@@ -80,7 +83,7 @@ TEST(RobotWriter, EachRobotsSampleReachesItsPartitionOnly) {
   SensingReader rb(p, b, topics::robotPartition(b), qs, n);
   SensingReader rc(p, c, topics::robotPartition(c), qs, n);
   SensingReader wrong(p, b, topics::robotPartition(a), qs, n);  // robot b's filter, robot a's partition
-  RobotWriter<msg::SensingPubSubType> writer(p, topics::kSensing, writerQos(TopicKind::Sensing, qs), robots, &n);
+  RobotWriter<msg::SensingPubSubType> writer(hubs, topics::kSensing, writerQos(TopicKind::Sensing, qs), robots, &n);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
   while (writer.matched() < 4 && std::chrono::steady_clock::now() < deadline) n.wait(n.generation(), std::chrono::milliseconds(20));
   ASSERT_EQ(writer.matched(), 4) << "one reader per partition, and the misplaced one in a's";

@@ -35,7 +35,7 @@ set_tests_properties(launch.lan-netns PROPERTIES
 
 # The paper's swarm sizes and lossy links (scale_test.sh): 150 agents on this host; the default
 # scenario at 5 % and 30 % UDP loss in a network namespace; 150 agents on four namespaces with
-# 10 % loss on one. Every run byte-identical to grf-sim. A swarm of more than 117 robots uses the
+# 10 % loss on one. Every run byte-identical to grf-sim. A swarm of more than 114 robots uses the
 # ports of the next domain too (participant.hpp): 100-101 and 106-107 are theirs.
 set(GRF_SCALE_TEST ${CMAKE_CURRENT_SOURCE_DIR}/scale_test.sh)
 add_test(NAME launch.swarm150 COMMAND bash ${GRF_SCALE_TEST} swarm)

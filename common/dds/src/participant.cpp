@@ -64,23 +64,45 @@ bool applyDiscoveryServerEnv(fdds::DomainParticipantQos& qos, const char* value)
   return true;
 }
 
-std::int32_t participantIdFor(Role role, std::uint32_t robot, std::uint32_t domain) {
+namespace {
+
+// World, monitor, (tool), then the block's agents.
+constexpr std::uint64_t kIdsPerBlock = 3 + topics::kRobotsPerPartition;
+
+std::uint64_t rawParticipantId(Role role, std::uint32_t index) {
+  switch (role) {
+    case Role::World: return kIdsPerBlock * index;
+    case Role::Monitor: return kIdsPerBlock * index + 1;
+    case Role::Tool: return 2;
+    case Role::Agent: break;
+  }
+  return kIdsPerBlock * topics::partitionIndex(index) + 3 + index % topics::kRobotsPerPartition;
+}
+
+}  // namespace
+
+std::int32_t participantIdFor(Role role, std::uint32_t index, std::uint32_t domain) {
   // RTPS well-known ports (the default PortParameters): user unicast of participant id p in
-  // domain d is 7400 + 250 d + 11 + 2 p, which must be a port number. Ids past 119 use ports of
+  // domain d is 7400 + 250 d + 11 + 2 p, which must be a port number. Large ids use ports of
   // the next domains' ranges: see participant.hpp.
   const std::uint64_t base = 7400ull + 250ull * domain + 11ull;
-  const std::uint64_t id = role == Role::World ? 0 : role == Role::Monitor ? 1 : role == Role::Tool ? 2 : 3ull + robot;
+  const std::uint64_t id = rawParticipantId(role, index);
   if (base + 2 * id > 65535) {
-    throw DdsError("no RTPS participant id for " + std::string(role == Role::Agent ? "robot " + std::to_string(robot) : "this process") +
-                   " in domain " + std::to_string(domain) + ": its ports would pass 65535 (use a smaller run.domain)");
+    const std::string who = role == Role::Agent     ? "robot " + std::to_string(index)
+                            : role == Role::World   ? "the world (block " + std::to_string(index) + ")"
+                            : role == Role::Monitor ? "the monitor (block " + std::to_string(index) + ")"
+                                                    : "this process";
+    throw DdsError("no RTPS participant id for " + who + " in domain " + std::to_string(domain) +
+                   ": its ports would pass 65535 (use a smaller run.domain)");
   }
   return static_cast<std::int32_t>(id);
 }
 
 std::uint32_t domainSpan(std::uint32_t robots) {
-  // The highest id is 3 + (robots - 1); its user port offset is 11 + 2 id, within 250 per domain.
-  const std::uint64_t last_offset = 11ull + 2ull * (2ull + robots);
-  return static_cast<std::uint32_t>(last_offset / 250 + 1);
+  // The highest id is the last robot's agent (or, with no robot, the tool's); its user port
+  // offset is 11 + 2 id, within 250 per domain.
+  const std::uint64_t last = robots == 0 ? 2 : rawParticipantId(Role::Agent, robots - 1);
+  return static_cast<std::uint32_t>((11ull + 2ull * last) / 250 + 1);
 }
 
 namespace {
@@ -89,10 +111,9 @@ std::uint32_t metatrafficUnicastPort(std::uint32_t domain, std::int32_t particip
   return 7400u + 250u * domain + 10u + 2u * static_cast<std::uint32_t>(participant_id);
 }
 
-// run.transport "star": whom this participant sends its participant announcements to. The
-// world keeps the default (the domain's multicast group, and everyone who announced to it);
-// the monitor tells the world; agents and tools tell the world and the monitor. An agent thus
-// discovers only those two: discovery costs O(N), not O(N^2), and no server is needed.
+// run.transport "star": whom this participant sends its participant announcements to (see
+// ParticipantOptions::role). Agents thus discover only their block's world and monitor
+// participants: discovery costs O(N), not O(N^2), and no server is needed.
 void applyStarPeers(fdds::DomainParticipantQos& qos, const ParticipantOptions& options) {
   using eprosima::fastrtps::rtps::IPLocator;
   using eprosima::fastrtps::rtps::Locator_t;
@@ -108,30 +129,45 @@ void applyStarPeers(fdds::DomainParticipantQos& qos, const ParticipantOptions& o
   builtin.metatrafficMulticastLocatorList.clear();
   builtin.metatrafficUnicastLocatorList.clear();
   builtin.metatrafficUnicastLocatorList.push_back(own);
-  if (options.role == Role::World) {
-    // Nobody to call: the others call the world, which answers each of them.
-    builtin.initialPeersList.clear();
+  auto& peers = builtin.initialPeersList;
+  peers.clear();
+  const bool called = options.role == Role::World || (options.role == Role::Monitor && options.index > 0);
+  if (called) {
+    // Nobody to call: the others call this participant, which answers each of them. (Its own
+    // address as the only peer: an empty list would mean the default multicast group.)
     Locator_t self = own;
     IPLocator::setIPv4(self, "127.0.0.1");
-    builtin.initialPeersList.push_back(self);
+    peers.push_back(self);
     return;
   }
   const char* env = std::getenv("GRF_WORLD_HOST");
   const std::string host = env != nullptr && *env != '\0' ? env : "127.0.0.1";
-  eprosima::fastrtps::rtps::Locator_t probe;
-  if (!eprosima::fastrtps::rtps::IPLocator::setIPv4(probe, host) || eprosima::fastrtps::rtps::IPLocator::isAny(probe)) {
+  Locator_t probe;
+  if (!IPLocator::setIPv4(probe, host) || IPLocator::isAny(probe)) {
     throw DdsError("GRF_WORLD_HOST='" + host + "' is not an IPv4 address of the world's host");
   }
-  auto& peers = qos.wire_protocol().builtin.initialPeersList;
-  peers.clear();
-  const std::vector<Role> targets =
-      options.role == Role::Monitor ? std::vector<Role>{Role::World} : std::vector<Role>{Role::World, Role::Monitor};
-  for (Role r : targets) {
-    eprosima::fastrtps::rtps::Locator_t loc;
+  auto call = [&](Role role, std::uint32_t block) {
+    Locator_t loc;
     loc.kind = LOCATOR_KIND_UDPv4;
-    eprosima::fastrtps::rtps::IPLocator::setIPv4(loc, host);
-    loc.port = metatrafficUnicastPort(options.domain, participantIdFor(r, 0, options.domain));
+    IPLocator::setIPv4(loc, host);
+    loc.port = metatrafficUnicastPort(options.domain, participantIdFor(role, block, options.domain));
     peers.push_back(loc);
+  };
+  switch (options.role) {
+    case Role::Monitor: call(Role::World, 0); break;
+    case Role::Agent:
+      call(Role::World, topics::partitionIndex(options.index));
+      call(Role::Monitor, topics::partitionIndex(options.index));
+      break;
+    default:
+      for (std::uint32_t k = 0; k < kToolBlocks; ++k) {
+        try {
+          call(Role::World, k);
+          call(Role::Monitor, k);
+        } catch (const DdsError&) {
+          break;  // the block's ports would pass 65535: no such block in this domain
+        }
+      }
   }
 }
 
@@ -169,7 +205,9 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
       spdlog::debug("discovery servers from ROS_DISCOVERY_SERVER={}", env);
     }
   }
-  participant_ = factory->create_participant(options.domain, qos);
+  // The listener hears of participants only (no status: every reader's and writer's events stay
+  // with their own listeners).
+  participant_ = factory->create_participant(options.domain, qos, peers_.get(), fdds::StatusMask::none());
   if (participant_ == nullptr) {
     throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.domain) + " with profile '" +
                    profile + "' of " + file.string());
@@ -188,6 +226,25 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
     factory->delete_participant(participant_);
     throw DdsError("cannot create the DDS publisher and subscriber");
   }
+}
+
+void PeerRegistry::on_participant_discovery(fdds::DomainParticipant*,
+                                            eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) {
+  using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DISCOVERY_STATUS;
+  std::lock_guard<std::mutex> lock(mu_);
+  switch (info.status) {
+    case Status::DISCOVERED_PARTICIPANT:
+    case Status::CHANGED_QOS_PARTICIPANT: peers_[info.info.m_guid] = info.info.m_participantName.to_string(); break;
+    case Status::REMOVED_PARTICIPANT:
+    case Status::DROPPED_PARTICIPANT: peers_.erase(info.info.m_guid); break;
+  }
+}
+
+std::size_t PeerRegistry::countNamed(const std::string& prefix) const {
+  std::lock_guard<std::mutex> lock(mu_);
+  std::size_t n = 0;
+  for (const auto& [guid, name] : peers_) n += name.compare(0, prefix.size(), prefix) == 0;
+  return n;
 }
 
 Participant::~Participant() {

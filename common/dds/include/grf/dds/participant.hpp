@@ -17,9 +17,15 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "grf/dds/topics.hpp"
+
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -47,7 +53,7 @@ void registerTypes();
 enum class Role { World, Monitor, Tool, Agent };
 
 struct ParticipantOptions {
-  std::string transport = "shm";  ///< profile: shm | udp | discovery | secure
+  std::string transport = "shm";  ///< profile: shm | udp | discovery | secure | star
   std::uint32_t domain = 0;
   std::string name = "grf";       ///< participant name, as discovery tools show it
   /// RTPS participant id (selects the ports; unique per host and domain), or -1: the first
@@ -56,28 +62,60 @@ struct ParticipantOptions {
   /// up with the metatraffic port of one id and the user port of another, and never complete
   /// discovery with some peer (seen with 20 agents started together).
   std::int32_t participant_id = -1;
-  /// With run.transport "star": the monitor announces itself to the world only, agents and
-  /// tools to the world and the monitor only (at $GRF_WORLD_HOST, default 127.0.0.1), so agents
-  /// never discover each other (see deploy/fastdds/star.xml). Ignored by the other transports.
+  /// With run.transport "star", whom the participant announces itself to (see
+  /// deploy/fastdds/star.xml; hosts at $GRF_WORLD_HOST, default 127.0.0.1): the agent of robot r
+  /// to the world's and the monitor's participants of r's block (topics::partitionIndex), the monitor's main
+  /// participant to the world's, a tool to both of every block up to kToolBlocks; the world's
+  /// participants and the monitor's block participants wait to be called. Agents never
+  /// discover each other. Ignored by the other transports.
   Role role = Role::Tool;
+  /// Agent: its robot id. World or monitor: the block this participant serves (0: the main one).
+  std::uint32_t index = 0;
 };
 
+/// Robots come in blocks: the robot partitions of topics.hpp (topics::partitionIndex). With
+/// run.transport "star", the world and the monitor give every block a participant of its own
+/// (ParticipantHubs, hubs.hpp), and an agent discovers only its block's two: one more agent then
+/// costs the same whatever the swarm size. Fast DDS 2.9 makes a participant re-send its
+/// announcement to every participant it knows whenever it discovers a new one, and heartbeat
+/// every endpoint-discovery reader whenever a new one joins: one world participant for all
+/// agents makes discovery O(N^2) (150 agents: ~1 000 discovery packets received by each agent,
+/// 17-18 s until all were present, against 9-11 s for three 50-agent swarms at once).
+/// A tool (grf-probe) announces itself to the world and monitor participants of the first
+/// kToolBlocks blocks (swarms up to kToolBlocks * topics::kRobotsPerPartition robots).
+inline constexpr std::uint32_t kToolBlocks = 16;
+
 /// Fixed participant ids, so that participants started in the same instant never race for
-/// ports: world 0, monitor 1, a tool (grf-probe) 2, the agent of robot r 3 + r, for any swarm
-/// size. Fast DDS derives the ports from the id (7400 + 250 domain + 10 + 2 id, +1 for user
-/// data), so a swarm of more than 117 robots also uses port numbers of the next domains' ranges:
-/// two runs on one host must have domains at least domainSpan(robots) apart. Throws DdsError
-/// when a port would pass 65535.
-std::int32_t participantIdFor(Role role, std::uint32_t robot, std::uint32_t domain);
+/// ports, for any swarm size. Block k owns the ids 67 k .. 67 k + 66: its world participant 67 k,
+/// its monitor participant 67 k + 1, and its robots' agents from 67 k + 3 (robot r: 67 (r / 64)
+/// + 3 + r % 64); id 2 is a tool's (grf-probe). For world and monitor `index` is the block, for
+/// an agent the robot. Fast DDS derives the ports from the id (7400 + 250 domain + 10 + 2 id,
+/// +1 for user data), so a swarm of more than 114 robots also uses port numbers of the next
+/// domains' ranges: two runs on one host must have domains at least domainSpan(robots) apart.
+/// Throws DdsError when a port would pass 65535.
+std::int32_t participantIdFor(Role role, std::uint32_t index, std::uint32_t domain);
 
 /// How many consecutive domains' port ranges a run of `robots` agents occupies on one host
-/// (1 up to 117 robots, 2 up to 242, ...).
+/// (1 up to 114 robots, 2 up to 233, 3 up to 352, ...).
 std::uint32_t domainSpan(std::uint32_t robots);
 
 /// The Discovery Server list of $ROS_DISCOVERY_SERVER ("host:port;host:port", position = id),
 /// applied to a CLIENT participant's QoS. Returns false (QoS untouched) when the variable is
 /// unset or empty; throws DdsError when it cannot be parsed.
 bool applyDiscoveryServerEnv(eprosima::fastdds::dds::DomainParticipantQos& qos, const char* value);
+
+/// The remote participants a participant knows, by name (its DomainParticipantListener).
+class PeerRegistry final : public eprosima::fastdds::dds::DomainParticipantListener {
+ public:
+  void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+  /// How many known remote participants have a name starting with `prefix`.
+  std::size_t countNamed(const std::string& prefix) const;
+
+ private:
+  mutable std::mutex mu_;
+  std::map<eprosima::fastrtps::rtps::GUID_t, std::string> peers_;
+};
 
 class Participant {
  public:
@@ -92,6 +130,8 @@ class Participant {
   eprosima::fastdds::dds::Publisher* publisher(const std::string& partition = {});
   eprosima::fastdds::dds::Subscriber* subscriber(const std::string& partition = {});
   const ParticipantOptions& options() const { return options_; }
+  /// Known remote participants whose name starts with `prefix` ("grf-world": the world's).
+  std::size_t peersNamed(const std::string& prefix) const { return peers_->countNamed(prefix); }
 
   /// The topic `name` of type T (its PubSubType registered on first use); one per name.
   template <class PubSubType>
@@ -110,6 +150,7 @@ class Participant {
   eprosima::fastdds::dds::Topic* topic(const char* name, eprosima::fastdds::dds::TypeSupport& type);
 
   ParticipantOptions options_;
+  std::unique_ptr<PeerRegistry> peers_ = std::make_unique<PeerRegistry>();
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

@@ -1,12 +1,13 @@
 #pragma once
 // RobotWriter: a per-robot topic (grf/sensing, grf/pose) written to a swarm, with one DDS writer
 // per robot partition (topics::robotPartition: why, there), so that each writer filters for at
-// most topics::kRobotsPerPartition readers.
+// most topics::kRobotsPerPartition readers; each on its block's hub participant (hubs.hpp).
 
 #include <cstdint>
 #include <memory>
 #include <vector>
 
+#include "grf/dds/hubs.hpp"
 #include "grf/dds/pubsub.hpp"
 #include "grf/dds/topics.hpp"
 
@@ -17,13 +18,13 @@ class RobotWriter {
  public:
   using Sample = typename PubSubType::type;
 
-  RobotWriter(Participant& p, const char* topic_name, const eprosima::fastdds::dds::DataWriterQos& qos,
+  RobotWriter(ParticipantHubs& hubs, const char* topic_name, const eprosima::fastdds::dds::DataWriterQos& qos,
               std::uint32_t robots, Notifier* notifier = nullptr)
       : robots_(robots) {
     const std::uint32_t count = topics::partitionCount(robots);
     writers_.reserve(count);
     for (std::uint32_t k = 0; k < count; ++k) {
-      writers_.push_back(std::make_unique<Writer<PubSubType>>(p, topic_name, qos, notifier, topics::partitionName(k)));
+      writers_.push_back(std::make_unique<Writer<PubSubType>>(hubs.forBlock(k), topic_name, qos, notifier, topics::partitionName(k)));
     }
   }
 
