@@ -286,12 +286,30 @@ class AgentNode {
         publishStatus();
         next_status = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o_.status_period_s));
       }
-      auto wait = std::chrono::duration_cast<Clock::duration>(next_status - Clock::now());
-      if (pending_step_) wait = std::min<Clock::duration>(wait, std::chrono::milliseconds(1));
+      const auto wait = untilNextDuty(next_status);
       lock.unlock();
       if (source_ == NeighbourSource::Peer) applyBox();
-      notifier_.wait(seen, std::clamp<Clock::duration>(wait, Clock::duration::zero(), std::chrono::milliseconds(100)));
+      notifier_.wait(seen, wait);
     }
+  }
+
+  // How long the main loop may sleep (called with mu_ held): until the next status sample or
+  // the moment the inputs would turn stale, unless something needs polling (a lost world's
+  // wait, peer mode's box, a pending peer step). Everything else wakes it through the notifier.
+  // Waking only for its duties matters at scale: hundreds of idle agents polling at 10 Hz kept
+  // 2 cores busy while a large swarm was still starting.
+  Clock::duration untilNextDuty(Clock::time_point next_status) const {
+    const auto now = Clock::now();
+    auto until = next_status;
+    if (state_ == msg::Running && last_input_) {
+      until = std::min(until, *last_input_ + std::chrono::duration_cast<Clock::duration>(
+                                                 std::chrono::duration<double>(stale_after_s_)) +
+                                  std::chrono::milliseconds(1));
+    }
+    auto wait = std::max<Clock::duration>(until - now, Clock::duration::zero());
+    if (watch_.lost() || source_ == NeighbourSource::Peer) wait = std::min<Clock::duration>(wait, std::chrono::milliseconds(100));
+    if (pending_step_) wait = std::min<Clock::duration>(wait, std::chrono::milliseconds(1));
+    return wait;
   }
 
   // What the world's comings and goings mean here (called with mu_ held, or before the loop).
