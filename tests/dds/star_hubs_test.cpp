@@ -23,12 +23,12 @@ namespace {
 
 namespace msg = grf_msgs;
 using Clock = std::chrono::steady_clock;
-using topics::kRobotsPerPartition;
+using grf::dds::kRobotsPerBlock;
 
 TEST(ParticipantIds, UniqueForEveryProcessOfA300RobotRun) {
   const std::uint32_t robots = 300;
   std::set<std::int32_t> ids;
-  for (std::uint32_t k = 0; k < topics::partitionCount(robots); ++k) {
+  for (std::uint32_t k = 0; k < blockCount(robots); ++k) {
     EXPECT_TRUE(ids.insert(participantIdFor(Role::World, k, 0)).second) << "world block " << k;
     EXPECT_TRUE(ids.insert(participantIdFor(Role::Monitor, k, 0)).second) << "monitor block " << k;
   }
@@ -38,7 +38,7 @@ TEST(ParticipantIds, UniqueForEveryProcessOfA300RobotRun) {
   EXPECT_EQ(participantIdFor(Role::World, 0, 0), 0);
   EXPECT_EQ(participantIdFor(Role::Monitor, 0, 0), 1);
   EXPECT_EQ(participantIdFor(Role::Agent, 0, 0), 3);
-  EXPECT_EQ(participantIdFor(Role::Agent, kRobotsPerPartition - 1, 0), 2 + static_cast<std::int32_t>(kRobotsPerPartition));
+  EXPECT_EQ(participantIdFor(Role::Agent, kRobotsPerBlock - 1, 0), 2 + static_cast<std::int32_t>(kRobotsPerBlock));
 }
 
 TEST(ParticipantIds, DomainSpanCoversTheLastAgentsPorts) {
@@ -59,12 +59,12 @@ TEST(ParticipantIds, PortsPastTheRangeAreAnError) {
 }
 
 TEST(ParticipantHubs, OneParticipantPerBlockWithStarOnly) {
-  ParticipantHubs udp({"udp", 226, "grf-hubs-test-udp", -1, Role::World}, 2 * kRobotsPerPartition + 1);
+  ParticipantHubs udp({"udp", 226, "grf-hubs-test-udp", -1, Role::World}, 2 * kRobotsPerBlock + 1);
   EXPECT_EQ(udp.size(), 1u);
   EXPECT_EQ(&udp.forBlock(2), &udp.main());
   ParticipantHubs star({"star", 226, "grf-hubs-test-star", -1, Role::Monitor}, 0);
   EXPECT_EQ(star.size(), 1u);
-  star.extendTo(2 * kRobotsPerPartition + 1);
+  star.extendTo(2 * kRobotsPerBlock + 1);
   ASSERT_EQ(star.size(), 3u);
   EXPECT_EQ(star.forBlock(2).options().participant_id, participantIdFor(Role::Monitor, 2, 226));
   EXPECT_EQ(star.forBlock(2).options().name, "grf-hubs-test-star/2");
@@ -90,7 +90,7 @@ bool waitFor(Notifier& n, Pred done, std::chrono::seconds limit = std::chrono::s
 
 TEST(ParticipantHubs, StarAgentsMeetOnlyTheirBlocksWorldParticipant) {
   const std::uint32_t domain = 225;
-  const std::uint32_t robots = 2 * kRobotsPerPartition + 2;  // blocks 0, 1, 2
+  const std::uint32_t robots = 2 * kRobotsPerBlock + 2;  // blocks 0, 1, 2
   QosSettings qs;
   qs.robots = robots;
   Notifier n;
@@ -100,7 +100,7 @@ TEST(ParticipantHubs, StarAgentsMeetOnlyTheirBlocksWorldParticipant) {
   RobotWriter<msg::SensingPubSubType> sensing_w(world, topics::kSensing, writerQos(TopicKind::Sensing, qs), robots, &n);
   HubReader<msg::VelocityCommandPubSubType> cmd_r(world, topics::kCmd, readerQos(TopicKind::Cmd, qs), &n);
 
-  const std::uint32_t a = 5, b = kRobotsPerPartition + 7;  // blocks 0 and 1
+  const std::uint32_t a = 5, b = kRobotsPerBlock + 7;  // blocks 0 and 1
   Participant pa = agentParticipant(a, domain);
   Participant pb = agentParticipant(b, domain);
   Reader<msg::WorldInfoPubSubType> info_a(pa, topics::kWorld, readerQos(TopicKind::World, qs), &n);

@@ -67,7 +67,7 @@ bool applyDiscoveryServerEnv(fdds::DomainParticipantQos& qos, const char* value)
 namespace {
 
 // World, monitor, (tool), then the block's agents.
-constexpr std::uint64_t kIdsPerBlock = 3 + topics::kRobotsPerPartition;
+constexpr std::uint64_t kIdsPerBlock = 3 + kRobotsPerBlock;
 
 std::uint64_t rawParticipantId(Role role, std::uint32_t index) {
   switch (role) {
@@ -76,7 +76,7 @@ std::uint64_t rawParticipantId(Role role, std::uint32_t index) {
     case Role::Tool: return 2;
     case Role::Agent: break;
   }
-  return kIdsPerBlock * topics::partitionIndex(index) + 3 + index % topics::kRobotsPerPartition;
+  return kIdsPerBlock * blockOf(index) + 3 + index % kRobotsPerBlock;
 }
 
 }  // namespace
@@ -156,8 +156,8 @@ void applyStarPeers(fdds::DomainParticipantQos& qos, const ParticipantOptions& o
   switch (options.role) {
     case Role::Monitor: call(Role::World, 0); break;
     case Role::Agent:
-      call(Role::World, topics::partitionIndex(options.index));
-      call(Role::Monitor, topics::partitionIndex(options.index));
+      call(Role::World, blockOf(options.index));
+      call(Role::Monitor, blockOf(options.index));
       break;
     default:
       for (std::uint32_t k = 0; k < kToolBlocks; ++k) {

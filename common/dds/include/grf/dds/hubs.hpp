@@ -28,7 +28,7 @@ class ParticipantHubs {
   void extendTo(std::uint32_t robots);
 
   Participant& main() { return *participants_.front(); }
-  /// The participant serving robot partition `block` (the main one for a block past the last).
+  /// The participant serving robot block `block` (blockOf; the main one for a block past the last).
   Participant& forBlock(std::uint32_t block) {
     return *participants_[block < participants_.size() ? block : 0];
   }

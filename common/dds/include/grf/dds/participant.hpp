@@ -64,7 +64,7 @@ struct ParticipantOptions {
   std::int32_t participant_id = -1;
   /// With run.transport "star", whom the participant announces itself to (see
   /// deploy/fastdds/star.xml; hosts at $GRF_WORLD_HOST, default 127.0.0.1): the agent of robot r
-  /// to the world's and the monitor's participants of r's block (topics::partitionIndex), the monitor's main
+  /// to the world's and the monitor's participants of r's block (blockOf), the monitor's main
   /// participant to the world's, a tool to both of every block up to kToolBlocks; the world's
   /// participants and the monitor's block participants wait to be called. Agents never
   /// discover each other. Ignored by the other transports.
@@ -73,16 +73,24 @@ struct ParticipantOptions {
   std::uint32_t index = 0;
 };
 
-/// Robots come in blocks: the robot partitions of topics.hpp (topics::partitionIndex). With
-/// run.transport "star", the world and the monitor give every block a participant of its own
-/// (ParticipantHubs, hubs.hpp), and an agent discovers only its block's two: one more agent then
-/// costs the same whatever the swarm size. Fast DDS 2.9 makes a participant re-send its
-/// announcement to every participant it knows whenever it discovers a new one, and heartbeat
-/// every endpoint-discovery reader whenever a new one joins: one world participant for all
-/// agents makes discovery O(N^2) (150 agents: ~1 000 discovery packets received by each agent,
-/// 17-18 s until all were present, against 9-11 s for three 50-agent swarms at once).
+/// Robots come in blocks of kRobotsPerBlock consecutive ids. With run.transport "star", the
+/// world and the monitor give every block a participant of its own (ParticipantHubs, hubs.hpp),
+/// and an agent discovers only its block's two: one more agent then costs the same whatever the
+/// swarm size. Fast DDS 2.9 makes a participant re-send its announcement to every participant it
+/// knows whenever it discovers a new one, and heartbeat every endpoint-discovery reader whenever
+/// a new one joins: one world participant for all agents makes discovery O(N^2) (150 agents:
+/// ~1 000 discovery packets received by each agent, 17-18 s until all were present, against
+/// 9-11 s for three 50-agent swarms at once). A block holds whole robot partitions (topics.hpp).
+inline constexpr std::uint32_t kRobotsPerBlock = 64;
+static_assert(kRobotsPerBlock % topics::kRobotsPerPartition == 0, "a block holds whole robot partitions");
+/// The block of robot `robot`.
+inline std::uint32_t blockOf(std::uint32_t robot) { return robot / kRobotsPerBlock; }
+/// How many blocks a swarm of `robots` robots has (at least 1).
+inline std::uint32_t blockCount(std::uint32_t robots) {
+  return robots <= kRobotsPerBlock ? 1u : (robots + kRobotsPerBlock - 1) / kRobotsPerBlock;
+}
 /// A tool (grf-probe) announces itself to the world and monitor participants of the first
-/// kToolBlocks blocks (swarms up to kToolBlocks * topics::kRobotsPerPartition robots).
+/// kToolBlocks blocks (swarms up to kToolBlocks * kRobotsPerBlock robots).
 inline constexpr std::uint32_t kToolBlocks = 16;
 
 /// Fixed participant ids, so that participants started in the same instant never race for

@@ -24,7 +24,8 @@ class RobotWriter {
     const std::uint32_t count = topics::partitionCount(robots);
     writers_.reserve(count);
     for (std::uint32_t k = 0; k < count; ++k) {
-      writers_.push_back(std::make_unique<Writer<PubSubType>>(hubs.forBlock(k), topic_name, qos, notifier, topics::partitionName(k)));
+      const std::uint32_t block = blockOf(k * topics::kRobotsPerPartition);
+      writers_.push_back(std::make_unique<Writer<PubSubType>>(hubs.forBlock(block), topic_name, qos, notifier, topics::partitionName(k)));
     }
   }
 

@@ -31,11 +31,12 @@ inline constexpr const char* kStatus = "grf/status";
 /// filter on its id. Why: Fast DDS 2.9's writer-side filtering costs each sample O(readers^2)
 /// (ReaderFilterCollection::update_filter_info walks a std::map with std::advance for every
 /// reader) and 16 bytes of inline QoS per reader. With one writer, 300 agents made 2.2 lock-step
-/// steps/s, with partitions of 64 10.6 (issue 8, measured in one session). Smaller partitions
-/// cost discovery instead: every world writer is announced to every agent, and Fast DDS's
-/// endpoint discovery heartbeats all readers while any is unacknowledged (150 agents: 12-15 s
-/// to all present with one writer, 16-17 s with 3, 17-22 s with 10 of 16).
-inline constexpr std::uint32_t kRobotsPerPartition = 64;
+/// steps/s, with partitions of 64 10.6-17 (issue 8). Since an agent discovers only its block's
+/// world participant (participant.hpp, kRobotsPerBlock), smaller partitions no longer cost
+/// discovery much: partitions of 16 against 64, same session, lock-step steps/s 395-474 against
+/// 258-337 with 50 agents, 72-95 against 41-50 with 150, 23-29 against 15-17 with 300; partitions
+/// of 8 or 32 were no better than 16 (50 agents 480 and 384, 150 agents 88 and 83 steps/s).
+inline constexpr std::uint32_t kRobotsPerPartition = 16;
 /// The partition of robot `robot`'s samples on grf/sensing and grf/pose.
 inline std::uint32_t partitionIndex(std::uint32_t robot) { return robot / kRobotsPerPartition; }
 inline std::string partitionName(std::uint32_t index) { return "grf.robots." + std::to_string(index); }
