@@ -50,7 +50,7 @@ discovery() { python3 -c 'import json,sys; print("%.1f" % json.load(open(sys.arg
 sim_steps_per_s() { python3 -c 'import json,sys; s=json.load(open(sys.argv[1])); print("%.0f" % (s["steps"]/s["wall_s"]))' "$1/summary.json"; }
 
 say "== 1. lock-step, one process per robot (grf-launch, transport star), against grf-sim, $(date -u +%F)"
-say "agents | steps | distributed steps/s | grf-sim steps/s (2 threads) | ratio | all present after (s) | identical"
+say "agents | steps | distributed steps/s | grf-sim steps/s (2 threads) | ratio | all present after (s) | per agent (ms) | identical"
 for n in $sizes; do
   read -r -a sc <<<"$(scenario_for "$n")"
   steps=$((n <= 50 ? 2000 : 300))
@@ -62,7 +62,8 @@ for n in $sizes; do
   cmp -s "$out/trajectory.csv" "$work/sim-$n/trajectory.csv" && same=yes
   d=$(world_steps_per_s "$out")
   s=$(sim_steps_per_s "$work/sim-$n")
-  say "$n | $steps | $d | $s | $(python3 -c "print('%.4f' % ($d / $s))") | $(discovery "$out") | $same"
+  t=$(discovery "$out")
+  say "$n | $steps | $d | $s | $(python3 -c "print('%.4f' % ($d / $s))") | $t | $(python3 -c "print('%.0f' % (1000 * $t / $n))") | $same"
 done
 
 say ""
