@@ -114,8 +114,10 @@ TEST(ParticipantHubs, StarAgentsMeetOnlyTheirBlocksWorldParticipant) {
   Reader<msg::RobotStatePubSubType> state_b(pb, topics::kState, readerQos(TopicKind::State, qs), &n);
 
   ASSERT_TRUE(waitFor(n, [&] {
+    // Both sides of every match: a best-effort sample written before its writer knows the
+    // reader goes nowhere.
     return info_w.matched() == 2 && sensing_w.matched() == 1 && cmd_r.matched() == 1 && info_a.matched() >= 1 &&
-           info_b.matched() >= 1;
+           info_b.matched() >= 1 && sensing_b.matched() == 1 && cmd_b.matched() == 1;
   })) << "world info " << info_w.matched() << ", sensing " << sensing_w.matched() << ", cmd " << cmd_r.matched();
   // Each agent reads grf/world from one world participant: its block's.
   EXPECT_EQ(info_a.matched(), 1);
@@ -123,20 +125,27 @@ TEST(ParticipantHubs, StarAgentsMeetOnlyTheirBlocksWorldParticipant) {
   EXPECT_EQ(state_a.matched(), 0) << "agents of a star run must not discover each other";
   EXPECT_EQ(state_b.matched(), 0);
 
-  // Data flows through block 1's participant both ways.
+  // Data flows through block 1's participant both ways (best-effort: written again until it
+  // arrives, as the lock-step protocol would).
   msg::Sensing s;
   s.robot_id(b);
   s.step(3);
-  ASSERT_TRUE(sensing_w.write(b, s));
   msg::VelocityCommand c;
   c.robot_id(b);
   c.step(3);
-  ASSERT_TRUE(cmd_b.write(c));
   msg::Sensing got;
   msg::VelocityCommand got_c;
   eprosima::fastdds::dds::SampleInfo si;
   bool have_s = false, have_c = false;
   for (int i = 0; i < 500 && !(have_s && have_c); ++i) {
+    if (i % 10 == 0) {
+      if (!have_s) {
+        ASSERT_TRUE(sensing_w.write(b, s));
+      }
+      if (!have_c) {
+        ASSERT_TRUE(cmd_b.write(c));
+      }
+    }
     while (!have_s && sensing_b.take(got, si)) have_s = si.valid_data && got.robot_id() == b && got.step() == 3;
     while (!have_c && cmd_r.take(got_c, si)) have_c = si.valid_data && got_c.robot_id() == b && got_c.step() == 3;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
