@@ -4,6 +4,13 @@
 
 fail() {
   echo "FAIL: $*" >&2
+  # Keep the failed run's files: a rerun (deploy/test.sh retries multi-process tests) starts by
+  # deleting $work, and a failure seen once must stay diagnosable.
+  if [ -n "${work:-}" ] && [ -d "$work" ]; then
+    local keep
+    keep="$work.failed-$(date +%Y%m%dT%H%M%S)"
+    cp -a "$work" "$keep" 2>/dev/null && echo "FAIL: this run's files are kept in $keep" >&2
+  fi
   exit 1
 }
 note() { echo "-- $*"; }
