@@ -51,6 +51,8 @@ add_subdirectory(monitor)
 add_subdirectory(deploy/launcher)
 add_subdirectory(experiments)
 
+include(deploy/install.cmake)
+
 if(GRF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

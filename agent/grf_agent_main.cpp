@@ -7,12 +7,14 @@
 
 #include <spdlog/spdlog.h>
 
+#include "grf/install_paths.hpp"
 #include "agent_node.hpp"
 #include "grf/cli_counts.hpp"
 #include "grf/dds/process.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"grf-agent: the GRF controller of one robot over DDS"};
+  app.set_version_flag("--version", grf::versionLine("grf-agent"));
   grf::agent::AgentOptions o;
   std::string source, log_level;
   grf::cli::addCount(app, "--id", o.id, "Robot id (0 .. robots-1)")->required();

@@ -6,6 +6,13 @@ target_include_directories(grf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/incl
 target_link_libraries(grf_core
   PUBLIC Threads::Threads
   PRIVATE grf_build_flags yaml-cpp nlohmann_json::nlohmann_json Eigen3::Eigen)
+# The version and where an installed tree keeps its data (install_paths.cpp).
+include(GNUInstallDirs)
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/core/src/install_paths.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  GRF_VERSION="${PROJECT_VERSION}"
+  GRF_SOURCE_PROFILES_DIR="${PROJECT_SOURCE_DIR}/deploy/fastdds"
+  GRF_INSTALL_BINDIR="${CMAKE_INSTALL_BINDIR}"
+  GRF_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}")
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dds/CMakeLists.txt)
   add_subdirectory(dds)

@@ -7,11 +7,13 @@
 
 #include <spdlog/spdlog.h>
 
+#include "grf/install_paths.hpp"
 #include "grf/dds/process.hpp"
 #include "monitor_node.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"grf-monitor: swarm metrics of a distributed run, live, published and written as grf-sim does"};
+  app.set_version_flag("--version", grf::versionLine("grf-monitor"));
   grf::monitor::MonitorOptions o;
   std::string log_level;
   app.add_option("--out", o.out_dir, "Output directory (metrics.csv, summary.json, ...; default out)");

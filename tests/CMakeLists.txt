@@ -30,3 +30,9 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/experiments/CMakeLists.txt)
   add_subdirectory(experiments)
 endif()
+
+# The Debian package: cpack builds it, its programs run from an unpacked tree (install/).
+add_test(NAME install.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh)
+set_tests_properties(install.deb PROPERTIES
+  ENVIRONMENT "GRF_BUILD_DIR=${PROJECT_BINARY_DIR};GRF_TEST_WORK=${CMAKE_CURRENT_BINARY_DIR}/work;GRF_TEST_DOMAIN=178"
+  LABELS "system;install" TIMEOUT 300)

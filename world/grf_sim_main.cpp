@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "grf/install_paths.hpp"
 #include "grf/cli_counts.hpp"
 #include "grf/scenario.hpp"
 #include "grf/sim_run.hpp"
@@ -52,6 +53,7 @@ class Progress {
 
 int main(int argc, char** argv) {
   CLI::App app{"grf-sim: run a GRF swarm scenario in one process (no DDS)"};
+  app.set_version_flag("--version", grf::versionLine("grf-sim"));
   std::string scenario_path;
   std::vector<std::string> overrides;
   std::uint64_t seed = 0, steps = 0;

@@ -8,6 +8,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "grf/install_paths.hpp"
 #include "grf/cli_counts.hpp"
 #include "grf/dds/process.hpp"
 #include "grf/scenario.hpp"
@@ -15,6 +16,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"grf-world: integrates the swarm and emulates its sensing over DDS (lock-step or real time)"};
+  app.set_version_flag("--version", grf::versionLine("grf-world"));
   std::string scenario_path, mode, log_level;
   std::vector<std::string> overrides;
   std::uint64_t seed = 0, steps = 0;

@@ -14,5 +14,3 @@ target_include_directories(grf_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(grf_dds
   PUBLIC grf_core grf_idl spdlog::spdlog fmt::fmt
   PRIVATE grf_build_flags)
-# Where the profiles are when GRF_FASTDDS_PROFILES is not set: the source tree's deploy/fastdds.
-target_compile_definitions(grf_dds PRIVATE GRF_FASTDDS_PROFILES_DIR="${PROJECT_SOURCE_DIR}/deploy/fastdds")

@@ -5,8 +5,6 @@ target_include_directories(grf_launch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grf_launch
   PUBLIC grf_core
   PRIVATE grf_build_flags nlohmann_json::nlohmann_json)
-# Where the Discovery Server's profile is when neither --profiles nor GRF_FASTDDS_PROFILES says.
-target_compile_definitions(grf_launch PRIVATE GRF_FASTDDS_PROFILES_DIR="${PROJECT_SOURCE_DIR}/deploy/fastdds")
 
 add_executable(grf-launch grf_launch_main.cpp)
 target_link_libraries(grf-launch PRIVATE grf_launch grf_build_flags CLI11::CLI11)

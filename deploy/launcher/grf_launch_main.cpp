@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "grf/install_paths.hpp"
 #include "grf/cli_counts.hpp"
 #include "launcher.hpp"
 
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
       "grf-world and one grf-agent process per robot, talking over Fast DDS. Outputs (metrics.csv,\n"
       "summary.json, trajectory.csv) go to --out, each process's output to OUT/logs/<name>.log.\n"
       "Exit code: 0 all went well, 1 a process failed, 2 bad arguments or scenario, 130 on SIGINT."};
+  app.set_version_flag("--version", grf::versionLine("grf-launch"));
   grf::launch::LaunchOptions o;
   std::uint64_t seed = 0, steps = 0;
   std::string mode, agents;

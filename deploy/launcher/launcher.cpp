@@ -1,5 +1,7 @@
 #include "launcher.hpp"
 
+#include "grf/install_paths.hpp"
+
 #include <poll.h>
 #include <signal.h>
 #include <sys/signalfd.h>
@@ -732,7 +734,13 @@ std::vector<PlannedChild> buildPlan(const LaunchOptions& o, const Scenario& sc, 
     std::string profiles = o.profiles_dir;
     for (const auto& e : env)
       if (profiles.empty() && e.rfind("GRF_FASTDDS_PROFILES=", 0) == 0) profiles = e.substr(std::strlen("GRF_FASTDDS_PROFILES="));
-    if (profiles.empty()) profiles = GRF_FASTDDS_PROFILES_DIR;
+    if (profiles.empty()) {
+      try {
+        profiles = grf::fastddsProfileDirectory().string();
+      } catch (const grf::InstallPathError&) {
+        // Without it the server runs on its defaults (smaller socket buffers).
+      }
+    }
     const fs::path server_xml = fs::path(profiles) / "discovery-server.xml";
     std::error_code ec;
     if (fs::is_regular_file(server_xml, ec)) {

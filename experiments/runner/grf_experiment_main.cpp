@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "grf/install_paths.hpp"
 #include "experiment.hpp"
 #include "grf/cli_counts.hpp"
 
@@ -19,6 +20,7 @@ extern "C" void onSignal(int) { g_stop.store(true); }
 
 int main(int argc, char** argv) {
   CLI::App app{"grf-experiment: run an experiment (configurations x methods x seeds) with grf-sim's core"};
+  app.set_version_flag("--version", grf::versionLine("grf-experiment"));
   std::string path, out;
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
   bool aggregate_only = false, quiet = false;

@@ -24,6 +24,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "grf/install_paths.hpp"
 #include "GrfTypesPubSubTypes.h"
 #include "grf/cli_counts.hpp"
 #include "grf/dds/convert.hpp"
@@ -261,6 +262,7 @@ int printSamples(const Common& c, const char* topic, dds::TopicKind kind, bool u
 
 int main(int argc, char** argv) {
   CLI::App app{"grf-probe: malformed-sample injector and status reader for the fault tests"};
+  app.set_version_flag("--version", grf::versionLine("grf-probe"));
   Common c;
   app.add_option("--set", c.overrides, "Scenario key override (run.domain, run.transport)");
   app.add_option("--timeout-s", c.timeout_s, "How long to wait for the run and for the reports");

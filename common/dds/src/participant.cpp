@@ -2,6 +2,7 @@
 
 #include "GrfTypesTypeObject.h"
 #include "grf/dds/content_filter.hpp"
+#include "grf/install_paths.hpp"
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
@@ -15,9 +16,6 @@
 #include <set>
 #include <system_error>
 
-#ifndef GRF_FASTDDS_PROFILES_DIR
-#error "GRF_FASTDDS_PROFILES_DIR must be defined by the build (common/dds/CMakeLists.txt)"
-#endif
 
 namespace grf::dds {
 
@@ -25,16 +23,11 @@ namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 std::filesystem::path profileDirectory() {
-  const char* env = std::getenv("GRF_FASTDDS_PROFILES");
-  const bool from_env = env != nullptr && *env != '\0';
-  const std::filesystem::path dir = from_env ? std::filesystem::path(env) : std::filesystem::path(GRF_FASTDDS_PROFILES_DIR);
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) {
-    throw DdsError("Fast DDS profile directory '" + dir.string() + "' does not exist (" +
-                   (from_env ? "from GRF_FASTDDS_PROFILES" : "compiled in; set GRF_FASTDDS_PROFILES to the deploy/fastdds directory") +
-                   ")");
+  try {
+    return fastddsProfileDirectory();
+  } catch (const InstallPathError& e) {
+    throw DdsError(e.what());
   }
-  return dir;
 }
 
 std::filesystem::path profileFile(const std::string& transport) {

@@ -2,9 +2,10 @@
 // A DomainParticipant created from one of the XML profiles of deploy/fastdds/, with its one
 // publisher and one subscriber, and the topics it uses.
 //
-// The profile file is `<transport>.xml` (run.transport: shm | udp | discovery | secure) and
-// defines the participant profile `grf_<transport>`. The profile directory is $GRF_FASTDDS_PROFILES
-// when set, else the deploy/fastdds directory of the source tree this was built from.
+// The profile file is `<transport>.xml` (run.transport: star | shm | udp | discovery | secure)
+// and defines the participant profile `grf_<transport>`. The profile directory is
+// $GRF_FASTDDS_PROFILES when set, else an installed tree's share/grf-swarm/fastdds, else the
+// deploy/fastdds directory of the source tree this was built from (grf/install_paths.hpp).
 // The file is loaded with DomainParticipantFactory::load_XML_profiles_file and the QoS read
 // from the profile by name before the participant is created (a default-profile file given by
 // FASTRTPS_DEFAULT_PROFILES_FILE would be silently ignored otherwise, shared/notes/fastdds-2.9.md).
@@ -37,8 +38,9 @@ class DdsError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// The directory of the XML profiles ($GRF_FASTDDS_PROFILES, else the compiled-in path).
-/// Throws DdsError naming both when it does not exist.
+/// The directory of the XML profiles (grf::fastddsProfileDirectory: $GRF_FASTDDS_PROFILES, an
+/// installed tree's share/grf-swarm/fastdds, or the source tree's deploy/fastdds).
+/// Throws DdsError naming every place looked at when none exists.
 std::filesystem::path profileDirectory();
 
 /// The XML file of a transport profile; throws DdsError when it is missing.
