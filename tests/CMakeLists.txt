@@ -36,3 +36,7 @@ add_test(NAME install.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/insta
 set_tests_properties(install.deb PROPERTIES
   ENVIRONMENT "GRF_BUILD_DIR=${PROJECT_BINARY_DIR};GRF_TEST_WORK=${CMAKE_CURRENT_BINARY_DIR}/work;GRF_TEST_DOMAIN=178"
   LABELS "system;install" TIMEOUT 300)
+add_test(NAME install.fresh-root COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/fresh_root_test.sh)
+set_tests_properties(install.fresh-root PROPERTIES
+  ENVIRONMENT "GRF_BUILD_DIR=${PROJECT_BINARY_DIR};GRF_TEST_WORK=${CMAKE_CURRENT_BINARY_DIR}/work;GRF_TEST_DOMAIN=179"
+  LABELS "system;install" TIMEOUT 900 SKIP_RETURN_CODE 77)
