@@ -9,6 +9,6 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 scenario=${1:-$root/deploy/scenarios/default.yaml}
 shift || true
 out=$root/runs/$(basename "$scenario" .yaml)
-"$root/build/deploy/launcher/grf-launch" "$scenario" --out "$out" "$@"
+"$root/build/launcher/grf-launch" "$scenario" --out "$out" "$@"
 echo "Look at: $out/snapshot.svg (the swarm at the end, coloured by group), $out/metrics.csv (clusters,"
 echo "cohesion, velocity error per step), $out/summary.json, and each process's log in $out/logs/."

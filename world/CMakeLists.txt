@@ -1,7 +1,3 @@
-# grf-sim: the world core and the agent core in one process, no DDS (for experiments).
-add_executable(grf-sim grf_sim_main.cpp)
-target_link_libraries(grf-sim PRIVATE grf_core grf_build_flags CLI11::CLI11)
-
 # grf-world: the world of a distributed run over DDS (grf_dds).
 add_executable(grf-world grf_world_main.cpp world_node.cpp)
 target_link_libraries(grf-world PRIVATE grf_dds grf_build_flags CLI11::CLI11)

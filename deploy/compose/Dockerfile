@@ -17,7 +17,7 @@ RUN BUILD_DIR=/opt/grf-swarm/build JOBS="$(nproc)" ./deploy/build.sh \
       -DGRF_BUILD_TESTS=OFF -DGRF_BUILD_BENCHMARKS=OFF \
  && find build -name '*.o' -delete
 
-ENV PATH=/opt/grf-swarm/build/world:/opt/grf-swarm/build/agent:/opt/grf-swarm/build/monitor:/opt/grf-swarm/build/deploy/launcher:$PATH \
+ENV PATH=/opt/grf-swarm/build/world:/opt/grf-swarm/build/sim:/opt/grf-swarm/build/agent:/opt/grf-swarm/build/monitor:/opt/grf-swarm/build/launcher:$PATH \
     GRF_FASTDDS_PROFILES=/opt/grf-swarm/deploy/fastdds
 
 # A one-container run by default (shared memory inside it); compose runs one process per container.

@@ -258,7 +258,7 @@ def main():
              "every number below comes from those files. "
              "`experiments/report/regenerate.sh` rebuilds this page and its figures from the committed results; "
              "each section says how to rerun its batch, and any single run is "
-             "`build/world/grf-sim SCENARIO --seed N --set controller=METHOD` (plus the configuration's and "
+             "`build/sim/grf-sim SCENARIO --seed N --set controller=METHOD` (plus the configuration's and "
              "method's `--set` overrides listed).\n"]
     for folder in a.segregation:
         segregation_section(folder, figures, lines)

@@ -131,9 +131,9 @@ say "1. lock-step, world + monitor (--monitor: every step's metrics) + N agent p
 say "   N   dist steps/s   grf-sim 1 thread   grf-sim 2 threads   ratio dist/sim(2t)   all present after launch"
 for n in 10 25 50; do
   g=$((n / 5))
-  sim1=$("$build/world/grf-sim" "$scenario" --set "groups.size=$g" --steps "$steps" --threads 1 --out "" -q |
+  sim1=$("$build/sim/grf-sim" "$scenario" --set "groups.size=$g" --steps "$steps" --threads 1 --out "" -q |
     grep -o '[0-9.e+]* robot-steps/s' | awk '{print $1}')
-  sim2=$("$build/world/grf-sim" "$scenario" --set "groups.size=$g" --steps "$steps" --threads 2 --out "" -q |
+  sim2=$("$build/sim/grf-sim" "$scenario" --set "groups.size=$g" --steps "$steps" --threads 2 --out "" -q |
     grep -o '[0-9.e+]* robot-steps/s' | awk '{print $1}')
   dir=$work/lock$n
   start_run "$n" lockstep "$dir" --steps "$steps"
@@ -175,7 +175,7 @@ present=$(awk -v a="$t_launch" -v b="$t_present" 'BEGIN {printf "%.2f", b - a}')
 # growing with the square of the participants).
 say "3b. the same with a Discovery Server (grf-launch, run.transport=discovery, UDP on loopback)"
 ds_out=$work/rt50-discovery
-"$build/deploy/launcher/grf-launch" "$scenario" --mode realtime --set run.rate_hz=10 \
+"$build/launcher/grf-launch" "$scenario" --mode realtime --set run.rate_hz=10 \
   --set "run.domain=$domain" --set run.transport=discovery --steps 100000 --out "$ds_out" -q \
   --bin-dir "$build" >"$work/rt50-discovery.log" 2>&1 &
 launch_pid=$!

@@ -21,8 +21,8 @@ rt_seconds=${RT_SECONDS:-20}
 domain=${DOMAIN:-120}
 work=$build/scale_bench_work
 report=$build/scale_bench.txt
-launch=$build/deploy/launcher/grf-launch
-sim=$build/world/grf-sim
+launch=$build/launcher/grf-launch
+sim=$build/sim/grf-sim
 rm -rf "$work"
 mkdir -p "$work"
 : >"$report"

@@ -19,7 +19,7 @@ for spec in 2x5 5x5 5x10; do
   n=$((count * size))
   times=()
   for ((i = 0; i < repeats; i++)); do
-    "$build/deploy/launcher/grf-launch" "$root/deploy/scenarios/segregation-5x10.yaml" --quiet --bin-dir "$build" \
+    "$build/launcher/grf-launch" "$root/deploy/scenarios/segregation-5x10.yaml" --quiet --bin-dir "$build" \
       --out "$work/$n-$i" --steps 20 --set groups.count="$count" --set groups.size="$size" \
       --set run.transport="$transport" --set run.domain="$domain" --timeout 300 ||
       { keep=1; echo "(run $i with $n agents failed: see $work/$n-$i/logs)" >&2; }

@@ -153,8 +153,8 @@ launch_test_cleanup() {
 
 launch_test_init() {
   : "${GRF_BUILD_DIR:?}" "${GRF_SOURCE_DIR:?}"
-  launch=$GRF_BUILD_DIR/deploy/launcher/grf-launch
-  sim=$GRF_BUILD_DIR/world/grf-sim
+  launch=$GRF_BUILD_DIR/launcher/grf-launch
+  sim=$GRF_BUILD_DIR/sim/grf-sim
   scenario=$GRF_SOURCE_DIR/tests/launch/launch-2x3.yaml
   local b
   for b in "$launch" "$sim" "$GRF_BUILD_DIR/world/grf-world" "$GRF_BUILD_DIR/agent/grf-agent" \

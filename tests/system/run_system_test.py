@@ -115,7 +115,7 @@ class Run:
         return p
 
     def sim(self, scenario, *extra, out="sim"):
-        r = subprocess.run([str(self.bin / "world/grf-sim"), str(scenario), "--out", str(self.dir / out),
+        r = subprocess.run([str(self.bin / "sim/grf-sim"), str(scenario), "--out", str(self.dir / out),
                             "--trajectory", "--quiet", *[str(e) for e in extra]],
                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=300)
         if r.returncode != 0:

@@ -14,11 +14,11 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 1
 
-sim=$build/world/grf-sim
+sim=$build/sim/grf-sim
 world=$build/world/grf-world
 agent=$build/agent/grf-agent
 monitor=$build/monitor/grf-monitor
-launch=$build/deploy/launcher/grf-launch
+launch=$build/launcher/grf-launch
 runner=$build/experiments/grf-experiment
 probe=$build/tests/system/grf-probe
 failures=0

@@ -53,7 +53,7 @@ constexpr unsigned discoveryServerPort(std::uint32_t domain) { return 11811 + do
 
 // Finds grf-world, grf-agent and grf-monitor: in `bin_dir` (or its world/, agent/, monitor/
 // subfolders, a build tree) when given; else next to `self_exe`, in the build tree it lies in
-// (BUILD/deploy/launcher/grf-launch), then on PATH. Throws std::runtime_error naming what is
+// (BUILD/launcher/grf-launch), then on PATH. Throws std::runtime_error naming what is
 // missing and where it looked. Only the binaries of `roles` are required; fast-discovery-server
 // (on PATH) only when `discovery_server`.
 Binaries findBinaries(const std::string& bin_dir, const std::string& self_exe, const LaunchOptions& roles,

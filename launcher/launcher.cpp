@@ -65,7 +65,7 @@ std::string findOne(const std::string& name, const std::string& sub, const std::
     candidates = {fs::path(bin_dir) / name, fs::path(bin_dir) / sub / name};
   } else {
     const fs::path self_dir = fs::path(self_exe).parent_path();
-    candidates = {self_dir / name, self_dir / ".." / ".." / sub / name};
+    candidates = {self_dir / name, self_dir / ".." / sub / name};
     if (const char* path = std::getenv("PATH")) {
       std::stringstream ss(path);
       for (std::string d; std::getline(ss, d, ':');)
