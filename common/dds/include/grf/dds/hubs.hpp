@@ -17,6 +17,14 @@
 
 namespace grf::dds {
 
+/// Matched remote endpoints over several endpoints of one topic (unique_ptrs to Writer/Reader).
+template <class Endpoints>
+int matchedOverAll(const Endpoints& endpoints) {
+  int n = 0;
+  for (const auto& e : endpoints) n += e->matched();
+  return n;
+}
+
 class ParticipantHubs {
  public:
   /// `main` describes block 0's participant (role World or Monitor; its id and index are set
@@ -63,11 +71,7 @@ class HubWriter {
     for (auto& w : writers_) ok = w->waitForAcknowledgments(timeout_s / static_cast<double>(writers_.size())) && ok;
     return ok;
   }
-  int matched() const {
-    int n = 0;
-    for (const auto& w : writers_) n += w->matched();
-    return n;
-  }
+  int matched() const { return matchedOverAll(writers_); }
 
  private:
   std::vector<std::unique_ptr<Writer<PubSubType>>> writers_;
@@ -103,11 +107,7 @@ class HubReader {
   bool take(std::size_t hub, Sample& sample, eprosima::fastdds::dds::SampleInfo& info) {
     return hub < readers_.size() && readers_[hub]->take(sample, info);
   }
-  int matched() const {
-    int n = 0;
-    for (const auto& r : readers_) n += r->matched();
-    return n;
-  }
+  int matched() const { return matchedOverAll(readers_); }
 
  private:
   std::vector<std::unique_ptr<Reader<PubSubType>>> readers_;

@@ -36,11 +36,7 @@ class RobotWriter {
   }
 
   /// Matched readers, over every partition.
-  int matched() const {
-    int n = 0;
-    for (const auto& w : writers_) n += w->matched();
-    return n;
-  }
+  int matched() const { return matchedOverAll(writers_); }
 
  private:
   std::uint32_t robots_;
