@@ -7,10 +7,11 @@
 
 #include <spdlog/spdlog.h>
 
-#include "grf/install_paths.hpp"
 #include "agent_node.hpp"
 #include "grf/cli_counts.hpp"
 #include "grf/dds/process.hpp"
+#include "grf/install_paths.hpp"
+#include "grf/scenario.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"grf-agent: the GRF controller of one robot over DDS"};
@@ -21,7 +22,7 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", o.scenario_file, "Scenario YAML file (default: the one the world publishes on grf/world)")
       ->check(CLI::ExistingFile);
   app.add_option("--source", source, "Where neighbours come from (default: the scenario's run.source)")
-      ->check(CLI::IsMember({"sensing", "peer"}));
+      ->check(CLI::IsMember(grf::neighbourSourceNames()));
   app.add_option("--set", o.overrides, "Override one scenario key: --set run.domain=7");
   app.add_option("--status-lease-s", o.status_lease_s, "Liveliness lease offered on grf/status")->check(CLI::PositiveNumber);
   app.add_option("--status-period-s", o.status_period_s, "AgentStatus period")->check(CLI::PositiveNumber);
@@ -35,8 +36,8 @@ int main(int argc, char** argv) {
 
   grf::dds::setupLogging("grf-agent " + std::to_string(o.id), log_level);
   grf::dds::installStopSignals();
-  if (source == "sensing") o.source = grf::NeighbourSource::Sensing;
-  if (source == "peer") o.source = grf::NeighbourSource::Peer;
+  grf::NeighbourSource chosen{};
+  if (grf::neighbourSourceFromName(source, chosen)) o.source = chosen;
   try {
     return grf::agent::runAgent(o);
   } catch (const std::exception& e) {

@@ -8,8 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "grf/install_paths.hpp"
 #include "grf/cli_counts.hpp"
+#include "grf/install_paths.hpp"
+#include "grf/scenario.hpp"
 #include "launcher.hpp"
 
 namespace {
@@ -41,7 +42,7 @@ int main(int argc, char** argv) {
   app.add_flag("--trajectory", o.trajectory, "Also write trajectory.csv");
   app.add_option("--set", o.overrides, "Override one scenario key, for every process: --set model.sensing_range=0.3");
   auto* mode_opt = app.add_option("--mode", mode, "Run mode (overrides the scenario's run.mode)")
-                       ->check(CLI::IsMember({"lockstep", "realtime"}));
+                       ->check(CLI::IsMember(grf::runModeNames()));
   app.add_option("--bin-dir", o.bin_dir,
                  "Where grf-world, grf-agent and grf-monitor are (or a build tree); default: next to grf-launch, "
                  "its build tree, then PATH");
@@ -61,7 +62,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory)
       ->group(adv);
   app.add_option("--source", o.source, "How agents learn their neighbourhood (default: the scenario's run.source)")
-      ->check(CLI::IsMember({"sensing", "peer"}))
+      ->check(CLI::IsMember(grf::neighbourSourceNames()))
       ->group(adv);
   app.add_option("--discovery-timeout", o.discovery_timeout_s, "Seconds the world waits for every agent (default 120)")
       ->check(CLI::Range(1.0, 86400.0))

@@ -1,6 +1,7 @@
 #include "launcher.hpp"
 
 #include "grf/install_paths.hpp"
+#include "grf/scenario.hpp"
 
 #include <poll.h>
 #include <signal.h>
@@ -594,7 +595,7 @@ void Run::writeLaunchJson(std::optional<int> exit_code) const {
   j["agents_here"] = agentCount();
   j["domain"] = sc_.run.domain;
   j["transport"] = sc_.run.transport;
-  j["mode"] = sc_.run.mode == RunMode::LockStep ? "lockstep" : "realtime";
+  j["mode"] = runModeName(sc_.run.mode);
   j["process_group"] = pgid_;
   j["launcher_pid"] = getpid();
   j["discovery_s"] = discovery_s_ ? Json(*discovery_s_) : Json(nullptr);

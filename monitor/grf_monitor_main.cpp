@@ -7,8 +7,8 @@
 
 #include <spdlog/spdlog.h>
 
-#include "grf/install_paths.hpp"
 #include "grf/dds/process.hpp"
+#include "grf/install_paths.hpp"
 #include "monitor_node.hpp"
 
 int main(int argc, char** argv) {

@@ -12,8 +12,8 @@
 #include <thread>
 #include <vector>
 
-#include "grf/install_paths.hpp"
 #include "grf/cli_counts.hpp"
+#include "grf/install_paths.hpp"
 #include "grf/scenario.hpp"
 #include "grf/sim_run.hpp"
 

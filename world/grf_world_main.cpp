@@ -8,9 +8,9 @@
 
 #include <spdlog/spdlog.h>
 
-#include "grf/install_paths.hpp"
 #include "grf/cli_counts.hpp"
 #include "grf/dds/process.hpp"
+#include "grf/install_paths.hpp"
 #include "grf/scenario.hpp"
 #include "world_node.hpp"
 
@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   double rate = 0.0;
   grf::world::WorldOptions options;
   app.add_option("scenario", scenario_path, "Scenario YAML file")->required()->check(CLI::ExistingFile);
-  auto* mode_opt = app.add_option("--mode", mode, "Run mode (overrides run.mode)")->check(CLI::IsMember({"lockstep", "realtime"}));
+  auto* mode_opt = app.add_option("--mode", mode, "Run mode (overrides run.mode)")->check(CLI::IsMember(grf::runModeNames()));
   auto* rate_opt = app.add_option("--rate", rate, "Real-time tick rate in Hz (overrides run.rate_hz)")->check(CLI::PositiveNumber);
   auto* seed_opt = grf::cli::addCount(app, "--seed", seed, "Run seed (overrides the scenario's)");
   auto* steps_opt = grf::cli::addCount(app, "--steps", steps, "Number of steps (overrides the scenario's)");

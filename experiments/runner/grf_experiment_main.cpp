@@ -9,9 +9,9 @@
 #include <cstdio>
 #include <thread>
 
-#include "grf/install_paths.hpp"
 #include "experiment.hpp"
 #include "grf/cli_counts.hpp"
+#include "grf/install_paths.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};

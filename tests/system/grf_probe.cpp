@@ -24,7 +24,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include "grf/install_paths.hpp"
 #include "GrfTypesPubSubTypes.h"
 #include "grf/cli_counts.hpp"
 #include "grf/dds/convert.hpp"
@@ -34,6 +33,7 @@
 #include "grf/dds/qos.hpp"
 #include "grf/dds/topics.hpp"
 #include "grf/dds/validate.hpp"
+#include "grf/install_paths.hpp"
 
 namespace {
 

@@ -770,5 +770,24 @@ TEST(ScenarioFiles, PaperConfigurations) {
   EXPECT_LE(def.robotCount(), 30u);
 }
 
+// The names the command lines offer are the ones scenario files use, read and written.
+TEST(ScenarioEnumNames, CommandLineNamesAreTheFileNames) {
+  EXPECT_EQ(runModeNames(), (std::vector<std::string>{"lockstep", "realtime"}));
+  EXPECT_EQ(neighbourSourceNames(), (std::vector<std::string>{"sensing", "peer"}));
+  for (const std::string& m : runModeNames()) {
+    const Scenario s = parseScenario("run: {mode: " + m + "}\n", "<test>", {});
+    EXPECT_EQ(runModeName(s.run.mode), m);
+    EXPECT_NE(scenarioToYaml(s).find("mode: " + m), std::string::npos) << m;
+  }
+  for (const std::string& n : neighbourSourceNames()) {
+    NeighbourSource v{};
+    ASSERT_TRUE(neighbourSourceFromName(n, v)) << n;
+    EXPECT_EQ(neighbourSourceName(v), n);
+  }
+  NeighbourSource untouched = NeighbourSource::Peer;
+  EXPECT_FALSE(neighbourSourceFromName("peers", untouched));
+  EXPECT_EQ(untouched, NeighbourSource::Peer);
+}
+
 }  // namespace
 }  // namespace grf

@@ -977,4 +977,19 @@ std::string scenarioToYaml(const Scenario& s) {
   return o.str();
 }
 
+const char* runModeName(RunMode m) { return enumName(kRunModes, m); }
+const char* neighbourSourceName(NeighbourSource s) { return enumName(kSources, s); }
+std::vector<std::string> runModeNames() { return enumNames(kRunModes); }
+std::vector<std::string> neighbourSourceNames() { return enumNames(kSources); }
+
+bool neighbourSourceFromName(const std::string& name, NeighbourSource& out) {
+  for (const auto& e : kSources) {
+    if (name == e.name) {
+      out = e.value;
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace grf

@@ -78,4 +78,14 @@ const char* controllerName(Controller c);
 // The scenario as YAML with every key (what a run actually used), for run outputs.
 std::string scenarioToYaml(const Scenario& s);
 
+/// The scenario file's names of run.mode and run.source values ("lockstep", "realtime";
+/// "sensing", "peer"), from the one table the reader and the writer use: for command lines
+/// (CLI::IsMember) and reports.
+const char* runModeName(RunMode m);
+const char* neighbourSourceName(NeighbourSource s);
+std::vector<std::string> runModeNames();
+std::vector<std::string> neighbourSourceNames();
+/// The value named `name`, or false (the value untouched) when no value has that name.
+bool neighbourSourceFromName(const std::string& name, NeighbourSource& out);
+
 }  // namespace grf
