@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
       ->group(adv);
   app.add_option("--profiles", o.profiles_dir,
                  "Folder of the Fast DDS XML profiles, for every child (GRF_FASTDDS_PROFILES; default: inherited, "
-                 "else the one compiled into each program)")
+                 "else each program's own: an installed tree's share/grf-swarm/fastdds or the source tree's deploy/fastdds)")
       ->check(CLI::ExistingDirectory)
       ->group(adv);
   app.add_option("--source", o.source, "How agents learn their neighbourhood (default: the scenario's run.source)")

@@ -33,9 +33,9 @@ inline constexpr const char* kStatus = "grf/status";
 /// reader) and 16 bytes of inline QoS per reader. With one writer, 300 agents made 2.2 lock-step
 /// steps/s, with partitions of 64 10.6-17 (issue 8). Since an agent discovers only its block's
 /// world participant (participant.hpp, kRobotsPerBlock), smaller partitions no longer cost
-/// discovery much: partitions of 16 against 64, same session, lock-step steps/s 395-474 against
-/// 258-337 with 50 agents, 72-95 against 41-50 with 150, 23-29 against 15-17 with 300; partitions
-/// of 8 or 32 were no better than 16 (50 agents 480 and 384, 150 agents 88 and 83 steps/s).
+/// discovery much. Partitions of 16 against 64 (tests/bench/scale_bench.sh, same session), as
+/// lock-step steps/s over grf-sim's: 0.025 and 0.025 with 50 agents, 0.0126 and 0.0108 with 150,
+/// 0.0100 and 0.0087 with 300. Single runs with partitions of 8 and 32 were no faster than 16.
 inline constexpr std::uint32_t kRobotsPerPartition = 16;
 /// The partition of robot `robot`'s samples on grf/sensing and grf/pose.
 inline std::uint32_t partitionIndex(std::uint32_t robot) { return robot / kRobotsPerPartition; }
