@@ -31,6 +31,8 @@
 #include "grf/resend_timer.hpp"
 #include "grf/sensing.hpp"
 #include "grf/world.hpp"
+#include "grf/world/roster.hpp"
+#include "grf/world/step_resends.hpp"
 
 namespace grf::world {
 
@@ -40,37 +42,6 @@ namespace fdds = eprosima::fastdds::dds;
 namespace msg = grf_msgs;
 using Clock = std::chrono::steady_clock;
 using dds::Reject;
-
-// How a robot takes part in a lock-step run.
-enum class Presence {
-  Absent,  // no agent (never seen, exiting, or its liveliness lapsed): stopped, not waited for
-  Active,  // waited for every step, up to run.command_timeout_s
-  Silent,  // its agent is alive but missed the timeout: stopped, not waited for, until it answers
-};
-
-struct Robot {
-  Presence presence = Presence::Absent;
-  bool join_next_step = false;  // becomes Active at the start of the next step
-  // The command of the current step (lock-step) or the latest command (real-time).
-  bool have_cmd = false;
-  Vec2 cmd;
-  std::optional<std::uint64_t> last_cmd_step;
-  Clock::time_point cmd_time{};
-  bool stopped = false;  // real-time: currently stopped for want of a fresh command
-  // The command writers last seen for this robot. A restarted agent is a new writer once; two
-  // agents with the same id alternate, which is how they are told apart.
-  fdds::InstanceHandle_t writer, previous_writer;
-  bool duplicate_reported = false;
-  // Lock-step: the last sign of life of its agent (a command of any step, or a status sample).
-  // The command timeout stops a robot whose agent has been silent that long; a live agent whose
-  // samples were lost is waited for (and sent its input again), so loss never changes the run.
-  Clock::time_point last_heard{};
-  // Lock-step: a copy of its answer to the first transmission of the current (previous) step
-  // came (CopyPolicy; the previous step's answers may still come, late, during this one).
-  bool first_answered = false;
-  bool previous_first_answered = false;
-  bool previous_sent = false;  // it was Active in the previous step
-};
 
 // The resend timer of a swarm of this size. Its floor and its start grow with the robots: a step's
 // answers come one agent at a time, and with hundreds of agents on a few cores silences of a few
@@ -96,13 +67,6 @@ Clock::duration toDuration(double s) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
 }
 
-std::string idList(const std::vector<std::uint32_t>& ids, std::size_t max = 12) {
-  std::string s;
-  for (std::size_t k = 0; k < ids.size() && k < max; ++k) s += (k ? ", " : "") + std::to_string(ids[k]);
-  if (ids.size() > max) s += ", ... (" + std::to_string(ids.size()) + " in all)";
-  return s;
-}
-
 class WorldNode {
  public:
   WorldNode(const Scenario& scenario, const WorldOptions& options)
@@ -115,19 +79,16 @@ class WorldNode {
         monitor_sync_(options.monitor && lockstep_),
         state_(initialState(scenario)),
         sensing_model_(scenario.model, scenario.noise, scenario.worldObstacles(), scenario.seed),
-        robots_(n_),
+        roster_(RosterSettings{n_, lockstep_, scenario.run.command_timeout_s, scenario.run.command_deadline_s}),
         commands_(n_),
-        resend_timer_(resendSettings(scenario)),
+        resends_(resendSettings(scenario)),
         cmd_guard_(std::string(dds::topics::kCmd)),
         status_guard_(std::string(dds::topics::kStatus)),
         metrics_guard_(std::string(dds::topics::kMetrics)) {
     run_id_ = options.run_id.empty()
                   ? scenario.name + "-" + std::to_string(scenario.seed) + "-" + std::to_string(::getpid())
                   : options.run_id;
-    dds::QosSettings qs;
-    qs.robots = n_;
-    qs.realtime = !lockstep_;
-    qs.command_deadline_s = scenario.run.command_deadline_s;
+    auto qs = dds::QosSettings::of(scenario);
     qs.status_lease_s = options.status_lease_s;
     hubs_ = std::make_unique<dds::ParticipantHubs>(
         dds::ParticipantOptions{scenario.run.transport, scenario.run.domain, "grf-world", -1, dds::Role::World}, n_);
@@ -210,6 +171,13 @@ class WorldNode {
  private:
   WorldReport finish(Clock::time_point) {
     report_.steps = state_.step;
+    const RosterCounters& rc = roster_.counters();
+    report_.stopped_robot_steps = rc.stopped_robot_steps;
+    report_.timeouts = rc.timeouts;
+    report_.deadline_stops = rc.deadline_stops;
+    report_.rejoins = rc.rejoins;
+    report_.duplicate_agents = rc.duplicate_agents;
+    const ResendTimer& resend_timer = resends_.timer();
     report_.interrupted = report_.interrupted || dds::stopRequested();
     spdlog::info("run {}: {} steps ({}), {} robots, {:.2f} s, {:.1f} steps/s{}", run_id_, report_.steps,
                  lockstep_ ? "lock-step" : "real-time", n_, report_.wall_s,
@@ -219,8 +187,8 @@ class WorldNode {
                  "re-sent samples {} in {} rounds; resend after {:.2f} ms of silence or {:.2f} ms (smoothed step round trip {:.2f} ms)",
                  report_.stopped_robot_steps, report_.timeouts, report_.deadline_stops, report_.rejoins,
                  report_.monitor_timeouts, report_.resent_samples, report_.resend_rounds,
-                 1e3 * resend_timer_.silenceTimeout(), 1e3 * resend_timer_.roundTripTimeout(),
-                 1e3 * resend_timer_.smoothedRoundTrip());
+                 1e3 * resend_timer.silenceTimeout(), 1e3 * resend_timer.roundTripTimeout(),
+                 1e3 * resend_timer.smoothedRoundTrip());
     if (lockstep_ && sensing_source_) {
       spdlog::info("copies of each input and answer at the end: {} (one-way loss learnt {:.1f} %)", copy_policy_.copies(),
                    100.0 * copy_policy_.loss());
@@ -294,19 +262,6 @@ class WorldNode {
     }
   }
 
-  void noteWriter(Robot& rb, std::uint32_t id, const fdds::InstanceHandle_t& writer) {
-    if (writer == rb.writer) return;
-    if (rb.previous_writer.isDefined() && writer == rb.previous_writer && !rb.duplicate_reported) {
-      rb.duplicate_reported = true;
-      ++report_.duplicate_agents;
-      spdlog::error("robot {} is commanded by two agents at once (two grf-agent --id {} running?): its motion "
-                    "mixes both until one stops",
-                    id, id);
-    }
-    rb.previous_writer = rb.writer;
-    rb.writer = writer;
-  }
-
   // Called with mu_ held. Never takes from the readers with callbacks (commands, metrics):
   // Fast DDS runs a callback holding its reader's lock and the callback then takes mu_, so
   // taking such a reader with mu_ held would deadlock. They are only taken in their callbacks
@@ -317,13 +272,13 @@ class WorldNode {
     while (status_r_->take(status_in_, info)) {
       if (!info.valid_data) {
         auto it = status_instances_.find(info.instance_handle);
-        if (it != status_instances_.end()) agentGone(it->second, "its liveliness lapsed or it left");
+        if (it != status_instances_.end()) roster_.onAgentGone(it->second, "its liveliness lapsed or it left");
         continue;
       }
       const Reject r = dds::checkStatus(status_in_, shape_);
       if (!status_guard_.check(r, [&] { return "agent " + std::to_string(status_in_.id()); })) continue;
       status_instances_[info.instance_handle] = status_in_.id();
-      handleStatus(status_in_);
+      roster_.onStatus(status_in_.id(), dds::fromMsg(status_in_.state()), Clock::now());
     }
   }
 
@@ -351,93 +306,25 @@ class WorldNode {
       cmd_guard_.check(r, [&] { return "robot " + std::to_string(c.robot_id()) + " step " + std::to_string(c.step()); });
       return;
     }
-    Robot& rb = robots_[c.robot_id()];
-    noteWriter(rb, c.robot_id(), writer);
-    rb.last_heard = Clock::now();
-    // The answer to the previous step's first transmission, late (its resend was answered
-    // first): the link did not lose it. Before the stale check, which drops the sample.
-    if (lockstep_ && c.transmission() == 0 && c.step() + 1 == state_.step) rb.previous_first_answered = true;
-    if (rb.last_cmd_step && c.step() < *rb.last_cmd_step) {
-      cmd_guard_.accept(Reject::StaleStep, "robot " + std::to_string(c.robot_id()) + " step " + std::to_string(c.step()) +
-                                               " after step " + std::to_string(*rb.last_cmd_step));
+    CommandSample sample{c.robot_id(), c.step(), c.transmission(), {c.vx(), c.vy()}, {}};
+    if (writer.isDefined()) {
+      const eprosima::fastrtps::rtps::octet* bytes = writer.value;
+      std::copy(bytes, bytes + sample.writer.size(), sample.writer.begin());
+    }
+    const auto now = Clock::now();
+    const CommandVerdict v = roster_.onCommand(sample, state_.step, now);
+    if (v.kind != CommandVerdict::Kind::Accepted) {
+      cmd_guard_.accept(Reject::StaleStep, v.detail);
       return;
     }
-    if (lockstep_) {
-      const std::uint64_t t = state_.step;
-      if (c.step() > t) {
-        cmd_guard_.accept(Reject::StaleStep, "robot " + std::to_string(c.robot_id()) + " step " +
-                                                 std::to_string(c.step()) + " ahead of the world's step " +
-                                                 std::to_string(t));
-        return;
-      }
-      cmd_guard_.accept(Reject::None);
-      rb.last_cmd_step = c.step();
-      if (c.step() == t) {
-        if (c.transmission() == 0) rb.first_answered = true;
-        if (rb.have_cmd) return;  // a repeat for the same step: the first one counts
-        rb.have_cmd = true;
-        step_last_answer_ = Clock::now();
-        if (c.transmission() == 0) noteOriginalAnswer();
-        rb.cmd = {c.vx(), c.vy()};
-        if (rb.presence != Presence::Active) {
-          spdlog::info("robot {} answers again: robot {} rejoins at step {}", c.robot_id(), c.robot_id(), t);
-          rb.presence = Presence::Active;
-          rb.join_next_step = false;
-          ++report_.rejoins;
-        }
-      } else if (rb.presence != Presence::Active && !rb.join_next_step) {
-        // A late answer from a stopped robot: its agent is back, wait for it from the next step.
-        spdlog::info("robot {} answered step {} late (world at step {}): waited for again from the next step",
-                     c.robot_id(), c.step(), t);
-        rb.join_next_step = true;
-      }
-    } else {
-      cmd_guard_.accept(Reject::None);
-      rb.last_cmd_step = c.step();
-      rb.have_cmd = true;
-      rb.cmd = {c.vx(), c.vy()};
-      rb.cmd_time = Clock::now();
-    }
-  }
-
-  void handleStatus(const msg::AgentStatus& a) {
-    Robot& rb = robots_[a.id()];
-    rb.last_heard = Clock::now();
-    if (a.state() == msg::Stopping) {
-      agentGone(a.id(), "it is stopping");
-      return;
-    }
-    // Stale is alive too: an agent whose inputs stopped (its world was restarted, say) waits for
-    // them, and is in the run.
-    const bool up = a.state() == msg::Running || a.state() == msg::Stale;
-    if (up && rb.presence == Presence::Absent && !rb.join_next_step) {
-      if (!started_) {
-        rb.presence = Presence::Active;
-      } else {
-        spdlog::info("agent {} is present: its robot is waited for from the next step", a.id());
-        rb.join_next_step = true;
-      }
-    }
-  }
-
-  void agentGone(std::uint32_t id, const char* why) {
-    Robot& rb = robots_[id];
-    if (rb.presence == Presence::Absent && !rb.join_next_step) return;
-    if (started_) spdlog::warn("agent {} is gone ({}): robot {} is stopped until it returns", id, why, id);
-    rb.presence = Presence::Absent;
-    rb.join_next_step = false;
+    cmd_guard_.accept(Reject::None);
+    if (v.awaited) resends_.noteAnswer(now, v.first_transmission);
   }
 
   // ---- start ------------------------------------------------------------------------------------
 
   bool everyoneThere(std::vector<std::uint32_t>* missing) const {
-    bool all = true;
-    for (std::uint32_t i = 0; i < n_; ++i) {
-      if (robots_[i].presence != Presence::Active) {
-        all = false;
-        if (missing) missing->push_back(i);
-      }
-    }
+    bool all = roster_.allActive(missing);
     const int n = static_cast<int>(n_);
     if (cmd_r_->matched() < n) all = false;
     if (sensing_source_ && sensing_w_->matched() < n) all = false;
@@ -485,12 +372,8 @@ class WorldNode {
       lock.unlock();
       notifier_.wait(seen, std::chrono::milliseconds(50));
     }
-    started_ = true;
     const auto now = Clock::now();
-    // Every agent has a whole command timeout from the start of the run: the first step is the
-    // slowest (every agent wakes at once, discovery's last traffic still going). With half of
-    // it, 67 of 300 agents on 2 cores, all alive, were stopped at step 0 (measured).
-    for (Robot& rb : robots_) rb.last_heard = std::max(rb.last_heard, now);
+    roster_.start(now);
     monitor_heard_ = now;
     return true;
   }
@@ -528,26 +411,12 @@ class WorldNode {
   // that is common, and counting them lost made 300 agents on loopback send 2 copies of
   // everything): of the robots sent their input then, how many answered its first transmission.
   void learnCopies() {
-    std::uint32_t sent = 0, answered = 0;
-    for (const Robot& rb : robots_) {
-      if (!rb.previous_sent) continue;
-      ++sent;
-      answered += rb.previous_first_answered ? 1 : 0;
-    }
+    const auto [sent, answered] = roster_.firstAnswersOfPreviousStep();
     copy_policy_.addStep(sent, answered);
-    for (Robot& rb : robots_) rb.previous_sent = rb.presence == Presence::Active;
   }
 
   void integrateStep() {
-    for (std::uint32_t i = 0; i < n_; ++i) {
-      Robot& rb = robots_[i];
-      if (rb.have_cmd) {
-        commands_[i] = rb.cmd;
-      } else {
-        commands_[i] = Vec2{0.0, 0.0};
-        ++report_.stopped_robot_steps;
-      }
-    }
+    roster_.lockStepCommands(commands_);
     integrate(state_, commands_, scenario_);
   }
 
@@ -555,12 +424,7 @@ class WorldNode {
 
   // Waits for the commands of step t from every Active robot and, with --monitor, for the
   // metrics of step t. Returns false when interrupted.
-  bool commandsDone() const {
-    for (const Robot& rb : robots_) {
-      if (rb.presence == Presence::Active && !rb.have_cmd) return false;
-    }
-    return true;
-  }
+  bool commandsDone() const { return roster_.commandsDone(); }
   bool metricsDone(std::uint64_t t) const {
     return !monitor_sync_ || (last_metrics_step_ && *last_metrics_step_ >= t);
   }
@@ -569,7 +433,7 @@ class WorldNode {
   // The lock-step repair of lost samples (the per-step topics are best-effort, see qos.cpp):
   // whoever has not answered step t is sent its input of step t again (agents answer a repeated
   // step with the command they already computed; the monitor answers a repeated grf/swarm
-  // sample with the metrics it already published), on the schedule of resend_timer_.
+  // sample with the metrics it already published), on the schedule of resends_.
   // Every resend goes out kResendCopies times (and agents repeat a command as often): a round
   // trip then fails only when every copy is lost one way, 17 % instead of 51 % of the time at
   // 30 % loss, at the cost of one more small datagram per lost sample.
@@ -578,10 +442,8 @@ class WorldNode {
   void resend(std::uint64_t t) {
     ++report_.resend_rounds;
     const int copies = std::max(kResendCopies, inputCopies());
-    const auto transmission = static_cast<std::uint8_t>(std::min(step_resends_ + 1, 255));
-    for (std::uint32_t i = 0; i < n_; ++i) {
-      const Robot& rb = robots_[i];
-      if (rb.presence != Presence::Active || rb.have_cmd) continue;
+    const auto transmission = static_cast<std::uint8_t>(std::min(resends_.resends() + 1, 255));
+    roster_.forEachAwaited([&](std::uint32_t i) {
       report_.resent_samples += static_cast<std::uint64_t>(copies);
       if (sensing_source_) {
         sensing_model_.sense(i, nb_);
@@ -590,7 +452,7 @@ class WorldNode {
       } else {
         for (int c = 0; c < copies; ++c) pose_w_->write(i, pose_out_[i]);
       }
-    }
+    });
     if (!metricsDone(t)) {
       report_.resent_samples += static_cast<std::uint64_t>(copies);
       sendCopies(swarm_out_, transmission, copies, [&](const msg::SwarmState& s) { swarm_w_->write(s); });
@@ -611,40 +473,14 @@ class WorldNode {
     for (int c = 0; c < copies; ++c) send(sample);
   }
 
-  // An awaited answer of the current step arrived (with mu_ held), to the step's first sending
-  // of the robot's input (the command echoes which transmission it answers). Those answers are
-  // unambiguous round trips even in a step with resends (as TCP's timestamps are): the timer
-  // learns the flow of first answers from them, resends or not, so it never starves (Karn's
-  // rule alone left 150 agents on 2 cores without a single clean step to learn from).
-  void noteOriginalAnswer() {
-    const auto now = Clock::now();
-    step_longest_silence_ = std::max(step_longest_silence_, now - std::max(step_sent_, step_last_original_));
-    step_last_original_ = now;
-  }
-
   // Lock-step, at the command timeout: a robot still unanswered is stopped only when its agent
   // gave no sign of life for run.command_timeout_s (dead, hung or gone: a liveness fault); one
   // whose agent is alive is waited for. Returns when the next such check is due.
   Clock::time_point checkLiveness(std::uint64_t t, Clock::time_point now, Clock::time_point& next_warn) {
     const Clock::duration timeout = toDuration(scenario_.run.command_timeout_s);
-    Clock::time_point next = now + timeout;
-    std::vector<std::uint32_t> silent, alive;
-    for (std::uint32_t i = 0; i < n_; ++i) {
-      Robot& rb = robots_[i];
-      if (rb.presence != Presence::Active || rb.have_cmd) continue;
-      if (now - rb.last_heard >= timeout) {
-        rb.presence = Presence::Silent;
-        silent.push_back(i);
-        ++report_.timeouts;
-      } else {
-        alive.push_back(i);
-        next = std::min(next, rb.last_heard + timeout);
-      }
-    }
-    if (!silent.empty()) {
-      spdlog::warn("step {}: robot{} {} gave no sign of life within {} s: stopped until it answers again", t,
-                   silent.size() > 1 ? "s" : "", idList(silent), scenario_.run.command_timeout_s);
-    }
+    const LivenessCheck check = roster_.checkLiveness(t, now);
+    Clock::time_point next = check.next;
+    const std::vector<std::uint32_t>& alive = check.alive;
     if (!metricsDone(t)) {
       if (now - monitor_heard_ >= timeout) {
         ++report_.monitor_timeouts;
@@ -670,28 +506,17 @@ class WorldNode {
   bool waitStep(std::uint64_t t, std::unique_lock<std::mutex>& lock, Clock::time_point sent, bool learn = true) {
     Clock::time_point check = sent + toDuration(scenario_.run.command_timeout_s);
     Clock::time_point next_warn = sent;
-    Clock::time_point previous_send = sent;
-    step_sent_ = sent;
-    step_last_answer_ = sent;
-    step_last_original_ = sent;
-    step_longest_silence_ = Clock::duration::zero();
-    step_resends_ = 0;
+    resends_.begin(sent);
     waiting_step_ = t;
     struct Clear {
       std::optional<std::uint64_t>& w;
       ~Clear() { w.reset(); }
     } clear{waiting_step_};
-    const auto seconds = [](Clock::duration d) { return std::chrono::duration<double>(d).count(); };
     for (;;) {
       const auto seen = notifier_.generation();
       pollInputs();
       if (stepDone(t)) {
-        // The first answers' flow (noteOriginalAnswer). Answers that came before a first resend
-        // alone (without the echo) made a feedback loop: an early resend cut the sample short,
-        // which made the next resend earlier, down to the floor (measured).
-        if (learn && step_last_original_ > sent) {
-          resend_timer_.addStep(seconds(step_last_original_ - sent), seconds(step_longest_silence_));
-        }
+        if (learn) resends_.learn();
         return true;
       }
       if (dds::stopRequested()) return false;
@@ -700,13 +525,11 @@ class WorldNode {
         check = checkLiveness(t, now, next_warn);
         if (stepDone(t)) return true;
       }
-      const Clock::time_point reference = std::max(previous_send, step_last_answer_);
-      Clock::time_point due = reference + toDuration(resend_timer_.dueAfter(step_resends_, seconds(reference - previous_send)));
+      Clock::time_point due = resends_.due();
       if (now >= due) {
         resend(t);
-        ++step_resends_;
-        previous_send = Clock::now();
-        due = previous_send + toDuration(resend_timer_.dueAfter(step_resends_, 0.0));
+        resends_.resent(Clock::now());
+        due = resends_.due();
       }
       lock.unlock();
       notifier_.wait(seen, std::max(Clock::duration::zero(), std::min(check, due) - Clock::now()));
@@ -722,19 +545,7 @@ class WorldNode {
     std::uint64_t last_log_step = 0;
     while (state_.step < scenario_.steps) {
       const std::uint64_t t = state_.step;
-      for (Robot& rb : robots_) {
-        rb.have_cmd = false;
-        rb.previous_first_answered = rb.first_answered;
-        rb.first_answered = false;
-        if (rb.join_next_step) {
-          rb.join_next_step = false;
-          if (rb.presence != Presence::Active) {
-            ++report_.rejoins;
-            spdlog::info("robot {} rejoins at step {}", static_cast<std::size_t>(&rb - robots_.data()), t);
-          }
-          rb.presence = Presence::Active;
-        }
-      }
+      roster_.beginStep(t);
       const auto sent = Clock::now();
       publishSensing();
       if (!waitStep(t, lock, sent)) {
@@ -755,7 +566,7 @@ class WorldNode {
     }
     // The monitor's metrics of the final poses.
     if (monitor_sync_) {
-      for (Robot& rb : robots_) rb.have_cmd = true;  // no commands are awaited for the final step
+      roster_.awaitNothing();  // no commands are awaited for the final step
       waitStep(state_.step, lock, Clock::now(), false);  // the monitor alone: no step round trip
     }
   }
@@ -764,7 +575,6 @@ class WorldNode {
 
   void runRealTime() {
     const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / scenario_.run.rate_hz));
-    const double deadline_s = scenario_.run.command_deadline_s;
     std::unique_lock<std::mutex> lock(mu_);
     publishPoses();
     publishSensing();
@@ -783,28 +593,7 @@ class WorldNode {
         lock.lock();
       }
       if (dds::stopRequested()) break;
-      const auto now = Clock::now();
-      for (std::uint32_t i = 0; i < n_; ++i) {
-        Robot& rb = robots_[i];
-        const bool fresh = rb.have_cmd && std::chrono::duration<double>(now - rb.cmd_time).count() <= deadline_s;
-        if (!fresh && !rb.stopped) {
-          rb.stopped = true;
-          if (rb.have_cmd) {
-            ++report_.deadline_stops;
-            spdlog::warn("step {}: robot {} has no command newer than {} s: stopped until commands return", state_.step,
-                         i, deadline_s);
-          }
-        } else if (fresh && rb.stopped) {
-          rb.stopped = false;
-          if (rb.last_cmd_step && started_moving_once_[i]) {
-            ++report_.rejoins;
-            spdlog::info("step {}: robot {} has fresh commands again: moves", state_.step, i);
-          }
-        }
-        if (fresh) started_moving_once_[i] = true;
-        commands_[i] = fresh ? rb.cmd : Vec2{0.0, 0.0};
-        if (!fresh) ++report_.stopped_robot_steps;
-      }
+      roster_.realTimeCommands(state_.step, Clock::now(), commands_);
       integrate(state_, commands_, scenario_);
       saveCheckpoint();
       publishPoses();
@@ -815,10 +604,9 @@ class WorldNode {
         next = Clock::now() + period;
       }
       if (!options_.quiet && Clock::now() - last_log >= std::chrono::seconds(5)) {
-        std::uint32_t moving = 0;
-        for (const Robot& rb : robots_) moving += rb.stopped ? 0 : 1;
         spdlog::info("tick {}/{}: {:.1f} Hz, {}/{} robots moving, {} overruns", state_.step, scenario_.steps,
-                     static_cast<double>(state_.step - last_log_step) / secondsSince(last_log), moving, n_, overruns);
+                     static_cast<double>(state_.step - last_log_step) / secondsSince(last_log), roster_.moving(), n_,
+                     overruns);
         last_log = Clock::now();
         last_log_step = state_.step;
       }
@@ -832,24 +620,17 @@ class WorldNode {
   bool lockstep_;
   bool sensing_source_;
   bool monitor_sync_;
-  bool started_ = false;
   std::string run_id_;
   Scenario published_;  // the scenario as grf/world carries it
   SwarmState state_;
   SensingModel sensing_model_;
-  std::vector<Robot> robots_;
+  Roster roster_;
   std::vector<Vec2> commands_;
-  std::vector<bool> started_moving_once_ = std::vector<bool>(n_, false);
   WorldReport report_;
   std::optional<std::uint64_t> last_metrics_step_;
   Clock::time_point monitor_heard_{};  // the monitor's last metrics sample
-  ResendTimer resend_timer_;
+  StepResends resends_;
   CopyPolicy copy_policy_;  // lock-step: copies of each input and answer (lossy links)
-  // The step being waited for (lock-step): when its inputs went out, its last awaited answer,
-  // the longest silence before its first resend, and how many resends it took.
-  Clock::time_point step_sent_{}, step_last_answer_{}, step_last_original_{};
-  Clock::duration step_longest_silence_{};
-  int step_resends_ = 0;
 
   dds::Notifier notifier_;
   std::mutex mu_;                   // the run's state, between the main thread and input callbacks

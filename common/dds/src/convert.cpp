@@ -214,4 +214,24 @@ std::int64_t nowNs() {
       .count();
 }
 
+grf_msgs::AgentState toMsg(AgentState s) {
+  switch (s) {
+    case AgentState::Starting: return grf_msgs::Starting;
+    case AgentState::Running: return grf_msgs::Running;
+    case AgentState::Stale: return grf_msgs::Stale;
+    case AgentState::Stopping: return grf_msgs::Stopping;
+  }
+  return grf_msgs::Stopping;
+}
+
+AgentState fromMsg(grf_msgs::AgentState s) {
+  switch (s) {
+    case grf_msgs::Starting: return AgentState::Starting;
+    case grf_msgs::Running: return AgentState::Running;
+    case grf_msgs::Stale: return AgentState::Stale;
+    case grf_msgs::Stopping: return AgentState::Stopping;
+  }
+  return AgentState::Stopping;  // checkStatus rejects values outside the enum before this
+}
+
 }  // namespace grf::dds

@@ -79,6 +79,14 @@ bool transientLocal(TopicKind t) { return t == TopicKind::World || t == TopicKin
 
 }  // namespace
 
+QosSettings QosSettings::of(const Scenario& scenario) {
+  QosSettings s;
+  s.robots = scenario.robotCount();
+  s.realtime = scenario.run.mode == RunMode::RealTime;
+  s.command_deadline_s = scenario.run.command_deadline_s;
+  return s;
+}
+
 bool isKeyed(TopicKind t) { return !(t == TopicKind::World || t == TopicKind::Metrics || t == TopicKind::Swarm); }
 
 fdds::DataWriterQos writerQos(TopicKind t, const QosSettings& s) {

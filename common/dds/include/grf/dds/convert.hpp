@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "GrfTypes.h"
+#include "grf/agent_state.hpp"
 #include "grf/metrics.hpp"
 #include "grf/neighbourhood.hpp"
 #include "grf/obstacles.hpp"
@@ -48,6 +49,10 @@ void fromMsgs(const std::vector<grf_msgs::RobotState>& samples, std::uint64_t st
 // ---- SwarmMetrics ------------------------------------------------------------------------------
 void toMsg(const SwarmMetrics& in, grf_msgs::SwarmMetrics& out);
 void fromMsg(const grf_msgs::SwarmMetrics& in, SwarmMetrics& out);
+
+// ---- AgentState (grf/status) --------------------------------------------------------------------
+grf_msgs::AgentState toMsg(AgentState s);
+AgentState fromMsg(grf_msgs::AgentState s);
 
 // ---- WorldInfo ---------------------------------------------------------------------------------
 /// Everything a late joiner needs: the arena's obstacles (walls as lines), the scenario as YAML

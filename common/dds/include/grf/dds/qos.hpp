@@ -9,6 +9,8 @@
 
 #include <cstdint>
 
+#include "grf/scenario.hpp"
+
 namespace grf::dds {
 
 /// One entry per row of the topic table.
@@ -22,6 +24,9 @@ struct QosSettings {
   double status_lease_s = 1.5;      ///< liveliness lease of grf/status (writers offer, readers request)
   bool state_reliable = false;      ///< grf/state writers RELIABLE (readers are BEST_EFFORT: they match both)
   double world_lease_s = 2.0;       ///< liveliness lease of grf/world: a killed world is noticed this fast
+
+  /// What the scenario decides (robots, mode, command deadline); the rest keeps its default.
+  static QosSettings of(const Scenario& scenario);
 };
 
 /// Instances a keyed reader or writer may hold beyond the robots (room for samples from unknown
