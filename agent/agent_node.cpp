@@ -14,6 +14,9 @@
 #include <spdlog/spdlog.h>
 
 #include "GrfTypesPubSubTypes.h"
+#include "grf/agent/lifecycle.hpp"
+#include "grf/agent/peer_neighbourhood.hpp"
+#include "grf/agent/step_inputs.hpp"
 #include "grf/controller.hpp"
 #include "grf/dds/convert.hpp"
 #include "grf/dds/participant.hpp"
@@ -35,29 +38,6 @@ namespace msg = grf_msgs;
 using Clock = std::chrono::steady_clock;
 using dds::Reject;
 
-double secondsBetween(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
-
-const char* stateName(msg::AgentState s) {
-  switch (s) {
-    case msg::Starting: return "starting";
-    case msg::Running: return "running";
-    case msg::Stale: return "stale";
-    case msg::Stopping: return "stopping";
-  }
-  return "?";
-}
-
-struct Box {
-  double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
-  bool contains(double x, double y) const { return x > x0 && x < x1 && y > y0 && y < y1; }
-};
-
-// A peer's latest state (peer mode).
-struct Peer {
-  bool known = false;
-  RobotState state;
-  std::uint64_t step = 0;
-};
 
 class AgentNode {
  public:
@@ -97,7 +77,7 @@ class AgentNode {
     }
     realtime_ = scenario_.run.mode == RunMode::RealTime;
     controller_ = makeController(scenario_);
-    stale_after_s_ = realtime_ ? scenario_.run.command_deadline_s : scenario_.run.command_timeout_s;
+    lifecycle_ = Lifecycle(realtime_ ? scenario_.run.command_deadline_s : scenario_.run.command_timeout_s);
     createEndpoints();
     spdlog::info("robot {} (group {}) of '{}': {} robots, {}, neighbours from {}", id_, group_, scenario_.name,
                  scenario_.robotCount(), realtime_ ? "real-time" : "lock-step",
@@ -152,7 +132,7 @@ class AgentNode {
         // Another writer of the same run: a restarted world (maybe back before our lease of the
         // old one lapsed). It may resume from an earlier step: answer every step again.
         spdlog::info("a restarted world took over run {}: resuming", watch_.runId());
-        last_step_.reset();
+        inputs_.forget();
       }
       world_writer_ = info.publication_handle;
       if (!world_info_) {
@@ -171,10 +151,7 @@ class AgentNode {
 
   void createEndpoints() {
     auto& p = *participant_;
-    dds::QosSettings qs;
-    qs.robots = scenario_.robotCount();
-    qs.realtime = realtime_;
-    qs.command_deadline_s = scenario_.run.command_deadline_s;
+    auto qs = dds::QosSettings::of(scenario_);
     qs.status_lease_s = o_.status_lease_s;
     qs.state_reliable = o_.state_reliable;
     status_w_ = std::make_unique<dds::Writer<msg::AgentStatusPubSubType>>(
@@ -200,24 +177,19 @@ class AgentNode {
           p, dds::topics::kState, dds::writerQos(dds::TopicKind::State, qs), &notifier_);
       // The range-limited neighbourhood, filtered by the middleware: a box of half side
       // lambda + margin around the pose (first guess: the scenario's initial pose).
-      half_ = scenario_.model.sensing_range + o_.box_margin;
-      const RobotState guess = initialState(scenario_).robots[id_];
-      box_ = boxAround(guess.position);
+      peers_ = std::make_unique<PeerNeighbourhood>(
+          scenario_.model, world_obstacles_,
+          PeerSettings{id_, group_, scenario_.robotCount(), o_.box_margin, o_.peer_wait_s, realtime_,
+                       scenario_.run.rate_hz},
+          initialState(scenario_).robots[id_].position);
       state_cft_ = p.filteredTopic(p.topic<msg::RobotStatePubSubType>(dds::topics::kState), "grf/state/near" + me,
-                                   "x > %0 AND x < %1 AND y > %2 AND y < %3", boxParameters(box_));
+                                   "x > %0 AND x < %1 AND y > %2 AND y < %3", boxParameters(peers_->box()));
       state_r_ = std::make_unique<dds::Reader<msg::RobotStatePubSubType>>(
           p, state_cft_, dds::readerQos(dds::TopicKind::State, qs), &notifier_, [this] { onInput(); });
-      previous_box_ = box_;
-      peers_.resize(scenario_.robotCount());
-      // Same reach as the world's SensingModel: r_obs plus the farthest a candidate moves in one
-      // step (box limit: sqrt 2 vmax dt).
-      obstacle_reach_ = scenario_.model.obstacle_range + std::sqrt(2.0) * scenario_.model.max_speed * scenario_.model.dt + 1e-6;
     }
     nb_.self_id = id_;
     nb_.self_group = group_;
   }
-
-  Box boxAround(Vec2 c) const { return {c.x - half_, c.x + half_, c.y - half_, c.y + half_}; }
 
   static std::vector<std::string> boxParameters(const Box& b) {
     return {fmt::format("{:.6f}", b.x0), fmt::format("{:.6f}", b.x1), fmt::format("{:.6f}", b.y0),
@@ -272,8 +244,8 @@ class AgentNode {
       onWorldChange(watch_.onAlive(world_r_->writersAlive(), Clock::now()));
       onWorldChange(watch_.poll(Clock::now()));
       if (run_over_) break;
-      if (state_ == msg::Starting && endpointsMatched()) {
-        setState(msg::Running);
+      if (lifecycle_.state() == AgentState::Starting && endpointsMatched()) {
+        lifecycle_.endpointsMatched();
         next_status = Clock::now();
       }
       // Inputs are taken in their callbacks only: Fast DDS runs a callback holding its reader's
@@ -282,7 +254,7 @@ class AgentNode {
       if (source_ == NeighbourSource::Peer) answerPeerStep();
       const auto now = Clock::now();
       checkStale(now);
-      if (now >= next_status || status_dirty_) {
+      if (now >= next_status || lifecycle_.changed()) {
         publishStatus();
         next_status = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o_.status_period_s));
       }
@@ -301,14 +273,10 @@ class AgentNode {
   Clock::duration untilNextDuty(Clock::time_point next_status) const {
     const auto now = Clock::now();
     auto until = next_status;
-    if (state_ == msg::Running && last_input_) {
-      until = std::min(until, *last_input_ + std::chrono::duration_cast<Clock::duration>(
-                                                 std::chrono::duration<double>(stale_after_s_)) +
-                                  std::chrono::milliseconds(1));
-    }
+    if (const auto stale_at = lifecycle_.staleAt()) until = std::min(until, *stale_at + std::chrono::milliseconds(1));
     auto wait = std::max<Clock::duration>(until - now, Clock::duration::zero());
     if (watch_.lost() || source_ == NeighbourSource::Peer) wait = std::min<Clock::duration>(wait, std::chrono::milliseconds(100));
-    if (pending_step_) wait = std::min<Clock::duration>(wait, std::chrono::milliseconds(1));
+    if (peers_ && peers_->pending()) wait = std::min<Clock::duration>(wait, std::chrono::milliseconds(1));
     return wait;
   }
 
@@ -322,7 +290,7 @@ class AgentNode {
       // without the world, and a zero command could answer a step whose real answer was lost
       // (a world that only looked lost, at 30 % loss: the run diverged, measured).
       spdlog::warn("{}; {}", what, realtime_ ? "commanding zero velocity" : "lock-step, so nothing moves");
-      if (cmd_w_ && realtime_) publishCommand(last_step_.value_or(0), {0.0, 0.0});
+      if (cmd_w_ && realtime_) publishCommand(inputs_.lastStep().value_or(0), {0.0, 0.0});
     } else if (c == C::GaveUp) {
       spdlog::error("{}", what);
       exit_code_ = 3;
@@ -331,35 +299,16 @@ class AgentNode {
     }
     // A restarted world may resume from an earlier step: every step is answered again (the
     // controller is a function of the step's inputs, so the answers are the same).
-    if (c == C::Back) last_step_.reset();
+    if (c == C::Back) inputs_.forget();
     if (watch_.over()) run_over_ = true;
   }
 
-  void setState(msg::AgentState s) {
-    if (s == state_) return;
-    spdlog::debug("state {} -> {}", stateName(state_), stateName(s));
-    state_ = s;
-    status_dirty_ = true;
-  }
-
   void checkStale(Clock::time_point now) {
-    if (state_ == msg::Starting || !last_input_) return;
-    const bool stale = secondsBetween(*last_input_, now) > stale_after_s_;
-    if (stale && state_ == msg::Running) {
-      setState(msg::Stale);
-      if (realtime_) {
-        // No fresh input: command a stop rather than let the last velocity run on.
-        publishCommand(last_step_.value_or(0), {0.0, 0.0});
-        spdlog::warn("no input for {} s: commanding zero velocity", stale_after_s_);
-      }
-    } else if (!stale && state_ == msg::Stale) {
-      setState(msg::Running);
+    if (lifecycle_.check(now) == Lifecycle::Change::BecameStale && realtime_) {
+      // No fresh input: command a stop rather than let the last velocity run on.
+      publishCommand(inputs_.lastStep().value_or(0), {0.0, 0.0});
+      spdlog::warn("no input for {} s: commanding zero velocity", lifecycle_.staleAfterSeconds());
     }
-  }
-
-  void noteInput() {
-    last_input_ = Clock::now();
-    if (state_ == msg::Stale) setState(msg::Running);
   }
 
   // ---- sensing mode -----------------------------------------------------------------------------
@@ -370,25 +319,18 @@ class AgentNode {
       if (!info.valid_data) continue;
       Reject r = dds::checkSensing(sensing_in_, shape_, id_);
       const int copies = 1 + sensing_in_.extra_copies();
-      if (r == Reject::None && last_step_ && sensing_in_.step() == *last_step_) {
-        // A later transmission: the world did not get our answer, the same again. The same
-        // transmission again is one more copy of an input already answered (lossy links get
-        // several, world_node.cpp), except a saturated counter, which is always answered.
-        const std::uint8_t tx = sensing_in_.transmission();
-        if (tx > last_transmission_ || tx == 255) {
-          last_transmission_ = tx;
-          repeat(sensing_in_.step(), tx, copies);
-        } else {
-          ++copies_ignored_;
-        }
-        continue;
+      if (r == Reject::None) {
+        // A later transmission of the step answered last: the world did not get our answer,
+        // the same again. The same transmission again is one more copy of an input already
+        // answered (lossy links get several, world_node.cpp).
+        const InputAction action = inputs_.onSensing(sensing_in_.step(), sensing_in_.transmission());
+        if (action == InputAction::Repeat) repeat(sensing_in_.step(), sensing_in_.transmission(), copies);
+        if (action == InputAction::Repeat || action == InputAction::IgnoreCopy) continue;
+        if (action == InputAction::Stale) r = Reject::StaleStep;
       }
-      if (r == Reject::None && last_step_ && sensing_in_.step() < *last_step_) r = Reject::StaleStep;
       if (!sensing_guard_.check(r, [&] { return "step " + std::to_string(sensing_in_.step()); })) continue;
-      noteInput();
+      lifecycle_.noteInput(Clock::now());
       dds::fromMsg(sensing_in_, group_, nb_);
-      last_step_ = nb_.step;
-      last_transmission_ = sensing_in_.transmission();
       answer(sensing_in_.transmission(), copies);
     }
   }
@@ -446,60 +388,40 @@ class AgentNode {
       if (!info.valid_data) continue;
       Reject r = dds::checkRobotState(pose_in_, shape_);
       if (r == Reject::None && pose_in_.id() != id_) r = Reject::UnknownId;
-      if (r == Reject::None && last_step_ && pose_in_.step() == *last_step_) {
-        if (state_w_->write(state_out_)) ++states_published_;  // peers may have missed it too
-        repeat(pose_in_.step());
-        continue;
+      if (r == Reject::None) {
+        const InputAction action = inputs_.onPose(pose_in_.step());
+        if (action == InputAction::Repeat) {
+          if (state_w_->write(state_out_)) ++states_published_;  // peers may have missed it too
+          repeat(pose_in_.step());
+          continue;
+        }
+        if (action == InputAction::Stale) r = Reject::StaleStep;
       }
-      if (r == Reject::None && last_step_ && pose_in_.step() < *last_step_) r = Reject::StaleStep;
       if (!pose_guard_.check(r, [&] { return "step " + std::to_string(pose_in_.step()); })) continue;
-      noteInput();
+      lifecycle_.noteInput(Clock::now());
       spdlog::trace("own pose step {} ({:.17g},{:.17g})", pose_in_.step(), pose_in_.x(), pose_in_.y());
-      own_ = dds::fromMsg(pose_in_);
-      last_step_ = pose_in_.step();
-      pending_step_ = true;
-      pending_since_ = Clock::now();
+      const RobotState own = dds::fromMsg(pose_in_);
+      const bool box_moved = peers_->onOwnPose(own, pose_in_.step(), Clock::now());
       // Tell the peers first, so that their answers for this step can use it.
-      dds::toMsg(own_, pose_in_.step(), dds::nowNs(), state_out_);
+      dds::toMsg(own, pose_in_.step(), dds::nowNs(), state_out_);
       if (state_w_->write(state_out_)) ++states_published_;
-      moveBox();
+      if (box_moved) {
+        box_pending_ = true;  // applied by the main loop: see applyBox()
+        notifier_.notify();
+      }
     }
     while (state_r_->take(state_in_, info)) {
       if (!info.valid_data) continue;
       if (state_in_.id() == id_) continue;  // our own state comes back through our own box
       Reject r = dds::checkRobotState(state_in_, shape_);
-      if (r == Reject::None && peers_[state_in_.id()].known && state_in_.step() < peers_[state_in_.id()].step) {
+      if (r == Reject::None && !peers_->onPeer(state_in_.id(), state_in_.step(), dds::fromMsg(state_in_))) {
         r = Reject::StaleStep;
       }
       if (!state_guard_.check(r, [&] { return "robot " + std::to_string(state_in_.id()) + " step " + std::to_string(state_in_.step()); })) {
         continue;
       }
-      ++peer_received_;
-      if (!box_.contains(state_in_.x(), state_in_.y()) && !previous_box_.contains(state_in_.x(), state_in_.y())) {
-        ++peer_outside_box_;
-      }
-      const double dx = state_in_.x() - own_.position.x, dy = state_in_.y() - own_.position.y;
-      const double lambda = scenario_.model.sensing_range;
-      if (dx * dx + dy * dy <= lambda * lambda) ++peer_in_range_;
       spdlog::trace("state of {} step {} ({:.17g},{:.17g})", state_in_.id(), state_in_.step(), state_in_.x(), state_in_.y());
-      Peer& peer = peers_[state_in_.id()];
-      peer.known = true;
-      peer.state = dds::fromMsg(state_in_);
-      peer.step = state_in_.step();
     }
-  }
-
-  void moveBox() {
-    const Vec2 c{0.5 * (box_.x0 + box_.x1), 0.5 * (box_.y0 + box_.y1)};
-    const double drift = std::max(std::fabs(own_.position.x - c.x), std::fabs(own_.position.y - c.y));
-    // The box still holds every robot within lambda while the pose is within `margin` of its
-    // centre; move it at half of that, leaving the rest for the update to reach the writers.
-    if (drift <= 0.5 * o_.box_margin && box_set_from_pose_) return;
-    previous_box_ = box_;
-    box_ = boxAround(own_.position);
-    box_set_from_pose_ = true;
-    box_pending_ = true;  // applied by the main loop: see applyBox()
-    notifier_.notify();
   }
 
   // Sets the filter's new box. Not from a DDS callback: set_expression_parameters takes Fast DDS's
@@ -512,7 +434,7 @@ class AgentNode {
       std::lock_guard<std::mutex> lock(mu_);
       if (!box_pending_) return;
       box_pending_ = false;
-      parameters = boxParameters(box_);
+      parameters = boxParameters(peers_->box());
       ++box_updates_;
     }
     if (state_cft_->set_expression_parameters(parameters) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
@@ -520,51 +442,11 @@ class AgentNode {
     }
   }
 
-  // A peer whose latest state is more than this many steps behind is ignored (gone, or far).
-  static constexpr std::uint64_t kPeerStaleSteps = 2;
-
   void answerPeerStep() {
-    if (!pending_step_) return;
-    const std::uint64_t t = *last_step_;
-    const double waited = secondsBetween(pending_since_, Clock::now());
-    const double cap = realtime_ ? std::min(o_.peer_wait_s, 0.25 / scenario_.run.rate_hz) : o_.peer_wait_s;
-    // Nothing is known before the first step: give every peer time (its first samples open
-    // shared-memory ports, which is slow). In lock-step, half a second once.
-    if (first_peer_step_ && waited < (realtime_ ? cap : std::max(cap, 0.5))) return;
-    if (waited < cap) {
-      // Wait for this step's state of every peer that can be within lambda now: one last seen
-      // within lambda plus what both robots can have moved since (sqrt 2 vmax dt a step each).
-      // Peers farther away (or that left the box, whose states no longer reach us) do not matter.
-      const double per_step = 2.0 * std::sqrt(2.0) * scenario_.model.max_speed * scenario_.model.dt;
-      for (std::uint32_t j = 0; j < peers_.size(); ++j) {
-        const Peer& peer = peers_[j];
-        if (j == id_ || !peer.known || peer.step >= t || peer.step + kPeerStaleSteps < t) continue;
-        const double reach = scenario_.model.sensing_range + per_step * static_cast<double>(t - peer.step) + 1e-9;
-        const Vec2 d = peer.state.position - own_.position;
-        if (d.x * d.x + d.y * d.y <= reach * reach) return;
-      }
-    }
-    pending_step_ = false;
-    first_peer_step_ = false;
-    buildNeighbourhood(t);
+    const std::optional<std::uint64_t> t = peers_->due(Clock::now());
+    if (!t) return;
+    peers_->build(*t, nb_);
     answer();
-  }
-
-  // The Neighbourhood as the world's SensingModel builds it (noise-free): neighbours within
-  // lambda, by increasing id, relative to this robot; the obstacles near it.
-  void buildNeighbourhood(std::uint64_t t) {
-    nb_.step = t;
-    nb_.own_velocity = own_.velocity;
-    nb_.neighbours.clear();
-    const double range2 = scenario_.model.sensing_range * scenario_.model.sensing_range;
-    for (std::uint32_t j = 0; j < peers_.size(); ++j) {
-      const Peer& peer = peers_[j];
-      if (j == id_ || !peer.known || peer.step + kPeerStaleSteps < t) continue;
-      const Vec2 r = peer.state.position - own_.position;
-      if (r.x * r.x + r.y * r.y > range2) continue;
-      nb_.neighbours.push_back({j, peer.state.group, r, peer.state.velocity - own_.velocity});
-    }
-    senseObstacles(world_obstacles_, own_.position, obstacle_reach_, nb_.obstacles);
   }
 
   // ---- status -----------------------------------------------------------------------------------
@@ -577,13 +459,15 @@ class AgentNode {
     return c;
   }
 
+  PeerCounters peerCounters() const { return peers_ ? peers_->counters() : PeerCounters{}; }
+
   void publishStatus() {
     if (!status_w_) return;
     const dds::RejectCounters c = inputCounters();
     status_out_.id(id_);
     status_out_.group(group_);
-    status_out_.state(state_);
-    status_out_.last_step(last_step_.value_or(0));
+    status_out_.state(dds::toMsg(lifecycle_.state()));
+    status_out_.last_step(inputs_.lastStep().value_or(0));
     status_out_.sampler_mean_us(sampler_calls_ ? sampler_total_us_ / static_cast<double>(sampler_calls_) : 0.0);
     status_out_.sampler_max_us(sampler_max_us_);
     status_out_.samples_received(c.received);
@@ -596,11 +480,12 @@ class AgentNode {
     status_out_.rejected_unknown_id(c.unknown_id);
     status_out_.commands_published(commands_published_);
     status_out_.states_published(states_published_);
-    status_out_.peer_received(peer_received_);
-    status_out_.peer_outside_box(peer_outside_box_);
-    status_out_.peer_in_range(peer_in_range_);
+    const PeerCounters pc = peerCounters();
+    status_out_.peer_received(pc.received);
+    status_out_.peer_outside_box(pc.outside_box);
+    status_out_.peer_in_range(pc.in_range);
     status_w_->write(status_out_);
-    status_dirty_ = false;
+    lifecycle_.markReported();
   }
 
   // At the end of a run the agents leave after the world and the monitor. A Fast DDS 2.9
@@ -629,22 +514,22 @@ class AgentNode {
     state_r_.reset();
     pose_r_.reset();
     if (status_w_) {
-      setState(msg::Stopping);
-      if (realtime_ && cmd_w_ && last_step_) publishCommand(*last_step_, {0.0, 0.0});
+      lifecycle_.stopping();
+      if (realtime_ && cmd_w_ && inputs_.lastStep()) publishCommand(*inputs_.lastStep(), {0.0, 0.0});
       publishStatus();
       status_w_->waitForAcknowledgments(0.2);
     }
     const dds::RejectCounters c = inputCounters();
+    const PeerCounters pc = peerCounters();
     // One summary line, in a fixed format tests and tools can read.
     spdlog::info(
         "summary: id {} last_step {} commands {} sampler_mean_us {:.1f} sampler_max_us {:.1f} received {} rejected {} "
         "non_finite {} unknown_id {} unknown_group {} oversize {} stale_step {} duplicate {} invalid {} "
         "states_published {} peer_received {} peer_outside_box {} peer_in_range {} box_updates {} repeats {} copies_ignored {}",
-        id_, last_step_ ? std::to_string(*last_step_) : std::string("none"), commands_published_,
+        id_, inputs_.lastStep() ? std::to_string(*inputs_.lastStep()) : std::string("none"), commands_published_,
         sampler_calls_ ? sampler_total_us_ / static_cast<double>(sampler_calls_) : 0.0, sampler_max_us_, c.received,
         c.rejected, c.non_finite, c.unknown_id, c.unknown_group, c.oversize, c.stale_step, c.duplicate, c.invalid,
-        states_published_, peer_received_, peer_outside_box_, peer_in_range_, box_updates_, repeats_,
-        copies_ignored_);
+        states_published_, pc.received, pc.outside_box, pc.in_range, box_updates_, repeats_, inputs_.copiesIgnored());
     if (watch_.ended()) leaveLast();
     // Endpoints before the participant (a filtered topic's readers before the filter).
     state_w_.reset();
@@ -668,7 +553,8 @@ class AgentNode {
   std::uint32_t group_ = 0;
   NeighbourSource source_ = NeighbourSource::Sensing;
   bool realtime_ = false;
-  double stale_after_s_ = 1.0;
+  Lifecycle lifecycle_{1.0};  // replaced once the scenario is known
+  StepInputs inputs_;
   std::unique_ptr<VelocityController> controller_;
   int exit_code_ = 0;
   bool run_over_ = false;
@@ -689,24 +575,9 @@ class AgentNode {
   std::unique_ptr<dds::Reader<msg::RobotStatePubSubType>> state_r_;
   fdds::ContentFilteredTopic* state_cft_ = nullptr;
 
-  msg::AgentState state_ = msg::Starting;
-  bool status_dirty_ = true;
-  std::optional<Clock::time_point> last_input_;
-  std::optional<std::uint64_t> last_step_;
-  std::uint8_t last_transmission_ = 0;  // of last_step_'s input answered last
-  std::uint64_t copies_ignored_ = 0;    // copies of inputs already answered
-
   // Peer mode.
-  double half_ = 0.0;
-  double obstacle_reach_ = 0.0;
-  Box box_, previous_box_;
-  bool box_set_from_pose_ = false;
-  bool box_pending_ = false;
-  RobotState own_;
-  std::vector<Peer> peers_;
-  bool pending_step_ = false;
-  bool first_peer_step_ = true;
-  Clock::time_point pending_since_{};
+  std::unique_ptr<PeerNeighbourhood> peers_;
+  bool box_pending_ = false;  // the box moved: applyBox() sets the filter's parameters
 
   // Counters.
   dds::InputGuard world_guard_{std::string(dds::topics::kWorld)};
@@ -714,7 +585,7 @@ class AgentNode {
   dds::InputGuard pose_guard_{std::string(dds::topics::kPose)};
   dds::InputGuard state_guard_{std::string(dds::topics::kState)};
   std::uint64_t commands_published_ = 0, states_published_ = 0;
-  std::uint64_t peer_received_ = 0, peer_outside_box_ = 0, peer_in_range_ = 0, box_updates_ = 0, repeats_ = 0;
+  std::uint64_t box_updates_ = 0, repeats_ = 0;
   double sampler_total_us_ = 0.0, sampler_max_us_ = 0.0;
   std::uint64_t sampler_calls_ = 0;
 

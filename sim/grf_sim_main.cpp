@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "grf/cli_counts.hpp"
+#include "grf/run_recorder.hpp"
 #include "grf/install_paths.hpp"
 #include "grf/scenario.hpp"
 #include "grf/sim_run.hpp"
@@ -84,12 +85,7 @@ int main(int argc, char** argv) {
     options.on_step = [&](const grf::SwarmMetrics& m, int min_clusters) { progress.update(m, min_clusters); };
     const grf::RunSummary s = grf::runSimulation(scenario, options);
     progress.finish();
-    std::printf("%s seed %llu: %llu steps, %u robots, %u groups, min clusters %d", s.scenario.c_str(),
-                static_cast<unsigned long long>(s.seed), static_cast<unsigned long long>(s.steps), s.robots, s.groups,
-                s.min_clusters);
-    if (s.first_step_at_groups) std::printf(", groups reached at step %llu", static_cast<unsigned long long>(*s.first_step_at_groups));
-    std::printf(", %.2f s, %.3g robot-steps/s (%.3f us per robot-step)%s\n", s.wall_s, s.robot_steps_per_s,
-                s.robot_steps_per_s > 0 ? 1e6 / s.robot_steps_per_s : 0.0, s.interrupted ? " [interrupted]" : "");
+    std::printf("%s\n", grf::summaryLine(s, true).c_str());
     if (!options.out_dir.empty()) std::printf("outputs in %s/\n", options.out_dir.c_str());
     return s.interrupted ? 130 : 0;
   } catch (const std::exception& e) {

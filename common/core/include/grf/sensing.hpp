@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "grf/neighbourhood.hpp"
+#include "grf/neighbourhood_builder.hpp"
 #include "grf/obstacles.hpp"
 #include "grf/params.hpp"
 #include "grf/spatial_grid.hpp"
@@ -30,12 +31,11 @@ class SensingModel {
   double velocitySigma() const { return vel_sigma_; }
 
  private:
-  ModelParams model_;
   NoiseParams noise_;
-  ObstacleSet obstacles_;
+  NeighbourhoodBuilder builder_;
   std::uint64_t seed_;
   bool global_view_;
-  double pos_sigma_, vel_sigma_, search_range_, obstacle_reach_;
+  double pos_sigma_, vel_sigma_, search_range_;
   const SwarmState* state_ = nullptr;
   std::vector<Vec2> positions_;
   std::vector<Vec2> noisy_pos_, noisy_vel_;  // per-robot noise mode
