@@ -27,7 +27,7 @@
 #include "grf/dds/validate.hpp"
 #include "grf/obstacles.hpp"
 #include "grf/world.hpp"
-#include "grf/world_watch.hpp"
+#include "grf/dds/world_follower.hpp"
 
 namespace grf::agent {
 
@@ -50,14 +50,12 @@ class AgentNode {
     participant_ = std::make_unique<dds::Participant>(
         dds::ParticipantOptions{boot.run.transport, boot.run.domain, "grf-agent-" + std::to_string(id_),
                                 dds::participantIdFor(dds::Role::Agent, id_, boot.run.domain), dds::Role::Agent, id_});
-    dds::QosSettings boot_qs;
-    world_r_ = std::make_unique<dds::Reader<msg::WorldInfoPubSubType>>(
-        *participant_, dds::topics::kWorld, dds::readerQos(dds::TopicKind::World, boot_qs), &notifier_);
+    follower_ = std::make_unique<dds::WorldFollower>(*participant_, &notifier_, o_.overrides, o_.world_wait_s);
 
     if (o_.scenario_file.empty()) {
-      if (!waitForWorld()) return finish(0);
-      scenario_ = dds::scenarioFromWorldInfo(*world_info_, o_.overrides);
-      world_obstacles_ = dds::obstaclesFromWorldInfo(*world_info_);
+      if (!follower_->waitForWorld(dds::stopFlag(), onChange())) return finish(0);
+      scenario_ = follower_->scenario();
+      world_obstacles_ = follower_->obstacles();
     } else {
       scenario_ = boot;
       world_obstacles_ = scenario_.worldObstacles();
@@ -89,64 +87,18 @@ class AgentNode {
  private:
   // ---- setup ------------------------------------------------------------------------------------
 
-  bool waitForWorld() {
-    auto next_log = Clock::now() + std::chrono::seconds(5);
-    while (!dds::stopRequested()) {
-      const auto seen = notifier_.generation();
-      if (takeWorldInfo()) return true;
-      if (Clock::now() >= next_log) {
-        spdlog::info("waiting for a world on domain {} (grf/world)", participant_->options().domain);
-        next_log = Clock::now() + std::chrono::seconds(5);
-      }
-      notifier_.wait(seen, std::chrono::milliseconds(100));
-    }
-    return false;
+  dds::WorldFollower::OnChange onChange() {
+    return [this](WorldWatch::Change c) { onWorldChange(c); };
   }
 
-  // Takes WorldInfo samples; returns true when a (new) valid one arrived.
-  bool takeWorldInfo() {
-    bool got = false;
-    fdds::SampleInfo info;
-    if (!world_in_) world_in_ = std::make_unique<msg::WorldInfo>();
-    while (world_r_->take(*world_in_, info)) {
-      if (!info.valid_data) continue;
-      Reject r = dds::checkWorldInfo(*world_in_);
-      std::string detail = "run " + world_in_->run_id().to_string();
-      if (r == Reject::None) {
-        try {
-          Scenario s = dds::scenarioFromWorldInfo(*world_in_, o_.overrides);
-          if (s.robotCount() != world_in_->robot_count() || s.groupCount() != world_in_->group_count()) {
-            r = Reject::Invalid;
-            detail += ": robot or group count disagrees with its scenario";
-          }
-        } catch (const std::exception& e) {
-          r = Reject::Invalid;
-          detail += std::string(": ") + e.what();
-        }
-      }
-      if (!world_guard_.accept(r, detail)) continue;
-      const auto change = watch_.onWorldInfo(world_in_->run_id().to_string(), world_in_->ended(), Clock::now());
-      onWorldChange(change);
-      if (world_writer_.isDefined() && info.publication_handle != world_writer_ && change == WorldWatch::Change::None &&
-          !watch_.over()) {
-        // Another writer of the same run: a restarted world (maybe back before our lease of the
-        // old one lapsed). It may resume from an earlier step: answer every step again.
-        spdlog::info("a restarted world took over run {}: resuming", watch_.runId());
-        inputs_.forget();
-      }
-      world_writer_ = info.publication_handle;
-      if (!world_info_) {
-        spdlog::info("world found: run {}", world_in_->run_id().to_string());
-        if (!o_.scenario_file.empty() && world_in_->robot_count() != scenario_.robotCount()) {
-          spdlog::warn("the world's run has {} robots, --scenario {} has {}", world_in_->robot_count(),
-                       o_.scenario_file, scenario_.robotCount());
-        }
-      }
-      world_info_ = std::move(world_in_);
-      world_in_ = std::make_unique<msg::WorldInfo>();
-      got = true;
+  void takeWorldInfo() {
+    const dds::WorldFollower::Taken t = follower_->take(onChange());
+    // A restarted world may resume from an earlier step: answer every step again.
+    if (t.taken_over) inputs_.forget();
+    if (t.first && !o_.scenario_file.empty() && follower_->info()->robot_count() != scenario_.robotCount()) {
+      spdlog::warn("the world's run has {} robots, --scenario {} has {}", follower_->info()->robot_count(),
+                   o_.scenario_file, scenario_.robotCount());
     }
-    return got;
   }
 
   void createEndpoints() {
@@ -241,8 +193,7 @@ class AgentNode {
       const auto seen = notifier_.generation();
       std::unique_lock<std::mutex> lock(mu_);
       takeWorldInfo();
-      onWorldChange(watch_.onAlive(world_r_->writersAlive(), Clock::now()));
-      onWorldChange(watch_.poll(Clock::now()));
+      follower_->poll(onChange());
       if (run_over_) break;
       if (lifecycle_.state() == AgentState::Starting && endpointsMatched()) {
         lifecycle_.endpointsMatched();
@@ -275,7 +226,7 @@ class AgentNode {
     auto until = next_status;
     if (const auto stale_at = lifecycle_.staleAt()) until = std::min(until, *stale_at + std::chrono::milliseconds(1));
     auto wait = std::max<Clock::duration>(until - now, Clock::duration::zero());
-    if (watch_.lost() || source_ == NeighbourSource::Peer) wait = std::min<Clock::duration>(wait, std::chrono::milliseconds(100));
+    if (follower_->watch().lost() || source_ == NeighbourSource::Peer) wait = std::min<Clock::duration>(wait, std::chrono::milliseconds(100));
     if (peers_ && peers_->pending()) wait = std::min<Clock::duration>(wait, std::chrono::milliseconds(1));
     return wait;
   }
@@ -284,7 +235,8 @@ class AgentNode {
   void onWorldChange(WorldWatch::Change c) {
     using C = WorldWatch::Change;
     if (c == C::None || c == C::Found) return;
-    const std::string what = watch_.describe(c);
+    const WorldWatch& watch = follower_->watch();
+    const std::string what = watch.describe(c);
     if (c == C::Lost) {
       // In real time a robot moves on its last command: stop it. In lock-step nothing moves
       // without the world, and a zero command could answer a step whose real answer was lost
@@ -300,7 +252,7 @@ class AgentNode {
     // A restarted world may resume from an earlier step: every step is answered again (the
     // controller is a function of the step's inputs, so the answers are the same).
     if (c == C::Back) inputs_.forget();
-    if (watch_.over()) run_over_ = true;
+    if (watch.over()) run_over_ = true;
   }
 
   void checkStale(Clock::time_point now) {
@@ -455,7 +407,7 @@ class AgentNode {
     dds::RejectCounters c = sensing_guard_.counters();
     c += pose_guard_.counters();
     c += state_guard_.counters();
-    c += world_guard_.counters();
+    if (follower_) c += follower_->counters();
     return c;
   }
 
@@ -530,7 +482,7 @@ class AgentNode {
         sampler_calls_ ? sampler_total_us_ / static_cast<double>(sampler_calls_) : 0.0, sampler_max_us_, c.received,
         c.rejected, c.non_finite, c.unknown_id, c.unknown_group, c.oversize, c.stale_step, c.duplicate, c.invalid,
         states_published_, pc.received, pc.outside_box, pc.in_range, box_updates_, repeats_, inputs_.copiesIgnored());
-    if (watch_.ended()) leaveLast();
+    if (follower_ && follower_->watch().ended()) leaveLast();
     // Endpoints before the participant (a filtered topic's readers before the filter).
     state_w_.reset();
     // A whole swarm leaves at once when the run ends; each leaving participant locks the
@@ -540,7 +492,7 @@ class AgentNode {
     if (scenario_.robotCount() > 16) std::this_thread::sleep_for(std::chrono::milliseconds(15 * (id_ % 20)));
     cmd_w_.reset();
     status_w_.reset();
-    world_r_.reset();
+    follower_.reset();
     participant_.reset();
     return code;
   }
@@ -558,15 +510,12 @@ class AgentNode {
   std::unique_ptr<VelocityController> controller_;
   int exit_code_ = 0;
   bool run_over_ = false;
-  WorldWatch watch_{o_.world_wait_s};
-  fdds::InstanceHandle_t world_writer_;  // the grf/world writer of the last sample
 
   dds::Notifier notifier_;
   std::mutex mu_;                    // everything below, between the main loop and input callbacks
   std::atomic<bool> ready_{false};   // the input callbacks may run
   std::unique_ptr<dds::Participant> participant_;
-  std::unique_ptr<dds::Reader<msg::WorldInfoPubSubType>> world_r_;
-  std::unique_ptr<msg::WorldInfo> world_info_, world_in_;
+  std::unique_ptr<dds::WorldFollower> follower_;
   std::unique_ptr<dds::Writer<msg::AgentStatusPubSubType>> status_w_;
   std::unique_ptr<dds::Writer<msg::VelocityCommandPubSubType>> cmd_w_;
   std::unique_ptr<dds::Reader<msg::SensingPubSubType>> sensing_r_;
@@ -580,7 +529,6 @@ class AgentNode {
   bool box_pending_ = false;  // the box moved: applyBox() sets the filter's parameters
 
   // Counters.
-  dds::InputGuard world_guard_{std::string(dds::topics::kWorld)};
   dds::InputGuard sensing_guard_{std::string(dds::topics::kSensing)};
   dds::InputGuard pose_guard_{std::string(dds::topics::kPose)};
   dds::InputGuard state_guard_{std::string(dds::topics::kState)};

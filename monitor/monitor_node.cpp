@@ -4,8 +4,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <atomic>
 #include <memory>
@@ -25,10 +23,11 @@
 #include "grf/dds/qos.hpp"
 #include "grf/dds/topics.hpp"
 #include "grf/dds/validate.hpp"
+#include "grf/dds/world_follower.hpp"
 #include "grf/metrics.hpp"
-#include "grf/run_output.hpp"
+#include "grf/monitor/frame_assembler.hpp"
+#include "grf/run_recorder.hpp"
 #include "grf/scenario.hpp"
-#include "grf/world_watch.hpp"
 
 namespace grf::monitor {
 
@@ -48,11 +47,10 @@ class MonitorNode {
                                                    : loadScenario(o_.scenario_file, o_.overrides);
     hubs_ = std::make_unique<dds::ParticipantHubs>(
         dds::ParticipantOptions{boot.run.transport, boot.run.domain, "grf-monitor", -1, dds::Role::Monitor}, 0);
-    world_r_ = std::make_unique<dds::Reader<msg::WorldInfoPubSubType>>(
-        hubs_->main(), dds::topics::kWorld, dds::readerQos(dds::TopicKind::World, dds::QosSettings{}), &notifier_);
+    follower_ = std::make_unique<dds::WorldFollower>(hubs_->main(), &notifier_, o_.overrides, o_.world_wait_s);
     if (o_.scenario_file.empty()) {
-      if (!waitForWorld()) return 0;
-      scenario_ = dds::scenarioFromWorldInfo(*world_info_, o_.overrides);
+      if (!follower_->waitForWorld(dds::stopFlag(), onChange())) return 0;
+      scenario_ = follower_->scenario();
     } else {
       scenario_ = boot;
     }
@@ -62,60 +60,19 @@ class MonitorNode {
   }
 
  private:
-  bool waitForWorld() {
-    auto next_log = Clock::now() + std::chrono::seconds(5);
-    while (!dds::stopRequested()) {
-      const auto seen = notifier_.generation();
-      if (takeWorldInfo()) return true;
-      if (Clock::now() >= next_log) {
-        spdlog::info("waiting for a world on domain {} (grf/world)", hubs_->main().options().domain);
-        next_log = Clock::now() + std::chrono::seconds(5);
-      }
-      notifier_.wait(seen, std::chrono::milliseconds(100));
-    }
-    return false;
-  }
-
-  bool takeWorldInfo() {
-    bool got = false;
-    fdds::SampleInfo info;
-    if (!world_in_) world_in_ = std::make_unique<msg::WorldInfo>();  // ~66 KB: allocated once
-    auto& in = world_in_;
-    while (world_r_->take(*in, info)) {
-      if (!info.valid_data) continue;
-      Reject r = dds::checkWorldInfo(*in);
-      std::string detail = "run " + in->run_id().to_string();
-      if (r == Reject::None) {
-        try {
-          (void)dds::scenarioFromWorldInfo(*in, o_.overrides);
-        } catch (const std::exception& e) {
-          r = Reject::Invalid;
-          detail += std::string(": ") + e.what();
-        }
-      }
-      if (!world_guard_.accept(r, detail)) continue;
-      const auto change = watch_.onWorldInfo(in->run_id().to_string(), in->ended(), Clock::now());
-      onWorldChange(change);
-      if (change == WorldWatch::Change::Replaced) continue;  // keep the run being monitored
-      if (!world_info_) spdlog::info("world found: run {}", in->run_id().to_string());
-      world_info_ = std::move(in);
-      in = std::make_unique<msg::WorldInfo>();
-      got = true;
-    }
-    return got;
+  dds::WorldFollower::OnChange onChange() {
+    return [this](WorldWatch::Change c) { onWorldChange(c); };
   }
 
   void setup() {
     n_ = scenario_.robotCount();
     shape_ = dds::SwarmShape::of(scenario_);
     metrics_computer_ = std::make_unique<MetricsComputer>(scenario_.metrics, scenario_.groupCount());
-    tracker_ = std::make_unique<RunTracker>(scenario_.groupCount());
     realtime_ = scenario_.run.mode == RunMode::RealTime;
     agents_.assign(n_, msg::AgentState::Stopping);
     agent_seen_.assign(n_, false);
 
-    dds::QosSettings qs;
-    qs.robots = n_;
+    auto qs = dds::QosSettings::of(scenario_);
     qs.status_lease_s = o_.status_lease_s;
     hubs_->extendTo(n_);  // each block's agents report their status to its own participant
     auto& p = hubs_->main();
@@ -132,16 +89,12 @@ class MonitorNode {
     status_r_ = std::make_unique<dds::HubReader<msg::AgentStatusPubSubType>>(
         *hubs_, dds::topics::kStatus, dds::readerQos(dds::TopicKind::Status, qs), &notifier_);
 
-    if (!o_.out_dir.empty()) {
-      dir_ = o_.out_dir;
-      std::filesystem::create_directories(dir_);
-      std::ofstream(dir_ / "scenario.yaml") << scenarioToYaml(scenario_);
-      metrics_csv_ = std::make_unique<MetricsCsvWriter>((dir_ / "metrics.csv").string(), scenario_.groupCount());
-      // Real time: a lost step is recorded from the last poses, marked stale (see record()).
-      if (o_.trajectory) {
-        trajectory_csv_ = std::make_unique<TrajectoryCsvWriter>((dir_ / "trajectory.csv").string(), realtime_);
-      }
-    }
+    RecorderOptions ro;
+    ro.out_dir = o_.out_dir;
+    ro.trajectory = o_.trajectory;
+    ro.stale_column = realtime_;  // real time: a lost step is recorded from the last poses, marked stale
+    ro.recording = true;
+    recorder_ = std::make_unique<RunRecorder>(scenario_, ro);
     spdlog::info("monitoring '{}': {} robots in {} groups, {} steps; outputs in {}", scenario_.name, n_,
                  scenario_.groupCount(), scenario_.steps, o_.out_dir.empty() ? "(none)" : o_.out_dir);
   }
@@ -151,11 +104,10 @@ class MonitorNode {
     while (!dds::stopRequested() && !run_over_) {
       const auto seen = notifier_.generation();
       std::unique_lock<std::mutex> lock(mu_);
-      takeWorldInfo();
+      follower_->take(onChange());
       // (grf/swarm is taken in its callback only: see drainSwarm)
       takeStatus();
-      onWorldChange(watch_.onAlive(world_r_->writersAlive(), Clock::now()));
-      onWorldChange(watch_.poll(Clock::now()));
+      follower_->poll(onChange());
       liveLine(false);
       lock.unlock();
       notifier_.wait(seen, std::chrono::milliseconds(100));
@@ -166,7 +118,8 @@ class MonitorNode {
   void onWorldChange(WorldWatch::Change c) {
     using C = WorldWatch::Change;
     if (c == C::None || c == C::Found) return;
-    const std::string what = watch_.describe(c);
+    const WorldWatch& watch = follower_->watch();
+    const std::string what = watch.describe(c);
     if (c == C::Lost) {
       spdlog::warn("{}", what);
     } else if (c == C::GaveUp) {
@@ -175,7 +128,7 @@ class MonitorNode {
     } else {
       spdlog::info("{}", what);
     }
-    if (watch_.over()) run_over_ = true;
+    if (watch.over()) run_over_ = true;
   }
 
   // In the grf/swarm callback (Fast DDS holds the reader's lock, then we take mu_).
@@ -202,30 +155,18 @@ class MonitorNode {
     if (!swarm_guard_.check(r, [&] { return "step " + std::to_string(in.step()); })) return;
     const std::uint64_t step = in.step();
     const int copies = 1 + in.extra_copies();
-    if (last_emitted_ && step <= *last_emitted_) {
-      // Sent again: the world is missing our metrics of that step (lock-step repair), or a
-      // restarted world goes over steps already recorded. Our latest metrics answer both.
-      // The same transmission of our last step again is one more copy of a sample already
-      // answered (the world sends several on a lossy link): not answered again.
-      const bool copy = step == *last_emitted_ && in.transmission() <= last_transmission_ && in.transmission() != 255;
-      if (emitted_ > 0 && !copy) {
-        for (int c = 0; c < copies; ++c) metrics_w_->write(metrics_out_);
-        ++republished_;
-      }
-      if (step == *last_emitted_) last_transmission_ = std::max(last_transmission_, in.transmission());
-      return;
+    const FrameDecision d = frames_.onSwarm(step, in.transmission());
+    if (d.kind == FrameDecision::Kind::Republish) {
+      for (int c = 0; c < copies; ++c) metrics_w_->write(metrics_out_);
     }
-    last_transmission_ = in.transmission();
+    if (d.kind != FrameDecision::Kind::Record) return;
     answer_copies_ = copies;
     dds::fromMsg(in, incoming_, &incoming_stale_);
-    if (last_emitted_ && step > *last_emitted_ + 1) {
-      // Steps the world published but we never got (real time, loss): each is recorded with
-      // every robot's last pose, marked stale. A lossy run is still a run, with metrics.
-      for (std::uint64_t k = *last_emitted_ + 1; k < step; ++k) {
-        state_.step = k;
-        stale_.assign(n_, true);
-        record();
-      }
+    // Steps that never came (real time, loss): recorded from every robot's last pose, stale.
+    for (std::uint64_t k = d.given_up_from; k < d.given_up_to; ++k) {
+      state_.step = k;
+      stale_.assign(n_, true);
+      record();
     }
     state_.step = step;
     state_.robots.swap(incoming_.robots);
@@ -237,22 +178,13 @@ class MonitorNode {
   void record() {
     if (!first_frame_) {
       first_frame_ = Clock::now();
-      recording_.first_step = state_.step;
       if (state_.step > 0) spdlog::info("recording from step {} (joined a run in progress)", state_.step);
     }
-    std::uint64_t stale = 0;
-    for (bool b : stale_) stale += b ? 1 : 0;
-    recording_.missing_poses += stale;
-    recording_.stale_steps += stale > 0 ? 1 : 0;
     metrics_computer_->compute(state_, metrics_);
-    tracker_->add(metrics_);
-    if (metrics_csv_) metrics_csv_->write(metrics_);
-    if (trajectory_csv_) trajectory_csv_->write(state_, &stale_);
+    recorder_->record(state_, metrics_, &stale_);
     dds::toMsg(metrics_, metrics_out_);
     if (!metrics_w_->write(metrics_out_)) spdlog::warn("grf/metrics: write of step {} failed", state_.step);
     for (int c = 1; c < answer_copies_; ++c) metrics_w_->write(metrics_out_);
-    last_emitted_ = state_.step;
-    ++emitted_;
     liveLine(false);
   }
 
@@ -288,8 +220,8 @@ class MonitorNode {
     const double elapsed = std::chrono::duration<double>(now - *first_frame_).count();
     std::fprintf(stderr, "\rstep %llu/%llu  clusters %d (min %d)  cohesion %.3f  collisions %d  agents %u/%u  %.0f steps/s   ",
                  static_cast<unsigned long long>(state_.step), static_cast<unsigned long long>(scenario_.steps),
-                 metrics_.clusters, tracker_->minClusters(), metrics_.cohesion, metrics_.collisions, agentsUp(), n_,
-                 elapsed > 0 ? static_cast<double>(emitted_) / elapsed : 0.0);
+                 metrics_.clusters, recorder_->tracker().minClusters(), metrics_.cohesion, metrics_.collisions, agentsUp(),
+                 n_, elapsed > 0 ? static_cast<double>(frames_.recorded()) / elapsed : 0.0);
     if (final) std::fputc('\n', stderr);
   }
 
@@ -300,57 +232,34 @@ class MonitorNode {
     }
     swarm_r_.reset();  // no callback touches it now (and mu_ is not held here: the callback takes it)
     liveLine(true);
-    const bool interrupted = dds::stopRequested() || !last_emitted_ || *last_emitted_ < scenario_.steps;
-    RunSummary s;
-    s.scenario = scenario_.name;
-    s.seed = scenario_.seed;
-    s.steps = last_emitted_.value_or(0);
-    s.robots = n_;
-    s.groups = scenario_.groupCount();
-    s.min_clusters = tracker_ ? tracker_->minClusters() : 0;
-    if (tracker_) {
-      s.first_step_at_min = tracker_->firstStepAtMin();
-      s.first_step_at_groups = tracker_->firstStepAtGroups();
-    }
-    s.final_metrics = metrics_;
-    s.wall_s = first_frame_ ? std::chrono::duration<double>(Clock::now() - *first_frame_).count() : 0.0;
-    s.robot_steps_per_s = s.wall_s > 0.0 ? static_cast<double>(s.steps) * s.robots / s.wall_s : 0.0;
-    s.interrupted = interrupted;
-    recording_.rejected_samples = swarm_guard_.counters().rejected;
-    s.recording = recording_;
-    s.controller = scenario_.controller == Controller::Grf        ? "grf"
-                   : scenario_.controller == Controller::Gradient ? "gradient"
-                                                                  : "global-potential";
+    const bool interrupted = dds::stopRequested() || !frames_.any() || frames_.lastStep() < scenario_.steps;
+    const double wall_s = first_frame_ ? std::chrono::duration<double>(Clock::now() - *first_frame_).count() : 0.0;
+    const RunSummary s = recorder_->summarize(state_, metrics_, wall_s, interrupted, swarm_guard_.counters().rejected);
     int code = 0;
     try {
-      if (metrics_csv_) metrics_csv_->flush();
-      if (trajectory_csv_) trajectory_csv_->flush();
-      if (!o_.out_dir.empty()) {
-        writeSummaryJson((dir_ / "summary.json").string(), s);
-        if (emitted_ > 0) writeSnapshotSvg((dir_ / "snapshot.svg").string(), state_, scenario_);
-      }
+      recorder_->finish(s, state_, metrics_);
     } catch (const std::exception& e) {
       spdlog::error("{}", e.what());
       code = 2;
     }
-    metrics_csv_.reset();
-    trajectory_csv_.reset();
+    recorder_.reset();
+    const RunSummary::Recording& rec = *s.recording;
     std::uint64_t agent_rejected = 0;
     for (const auto& [id, v] : agent_rejected_) agent_rejected += v;
     spdlog::info("summary: steps {} recorded {} first_step {} missing_poses {} stale_steps {} republished {} "
                  "min_clusters {} first_step_at_groups {} swarm samples: {}; agents reported {} rejected inputs{}",
-                 s.steps, emitted_, recording_.first_step, recording_.missing_poses, recording_.stale_steps,
-                 republished_, s.min_clusters,
+                 s.steps, frames_.recorded(), rec.first_step, rec.missing_poses, rec.stale_steps,
+                 frames_.republished(), s.min_clusters,
                  s.first_step_at_groups ? std::to_string(*s.first_step_at_groups) : std::string("null"),
                  swarm_guard_.counters().summary(), agent_rejected, interrupted ? " [interrupted]" : "");
     if (metrics_w_) metrics_w_->waitForAcknowledgments(0.5);  // the world may wait for the last metrics
     status_r_.reset();
     metrics_w_.reset();
     swarm_r_.reset();
-    world_r_.reset();
+    follower_.reset();
     hubs_.reset();
     if (code == 0 && world_gone_) code = 3;
-    if (code == 0 && emitted_ == 0 && !dds::stopRequested()) {
+    if (code == 0 && !frames_.any() && !dds::stopRequested()) {
       spdlog::error("no step was received");
       code = 3;
     }
@@ -364,14 +273,12 @@ class MonitorNode {
   dds::SwarmShape shape_;
   bool run_over_ = false;
   bool world_gone_ = false;  // the world was lost and did not come back: exit code 3
-  WorldWatch watch_{o_.world_wait_s};
 
   dds::Notifier notifier_;
   std::mutex mu_;                   // the run's state, between the main loop and the grf/swarm callback
   std::atomic<bool> ready_{false};  // the grf/swarm callback may run
   std::unique_ptr<dds::ParticipantHubs> hubs_;
-  std::unique_ptr<dds::Reader<msg::WorldInfoPubSubType>> world_r_;
-  std::unique_ptr<msg::WorldInfo> world_info_, world_in_;
+  std::unique_ptr<dds::WorldFollower> follower_;
   std::unique_ptr<dds::Reader<msg::SwarmStatePubSubType>> swarm_r_;
   std::unique_ptr<dds::Writer<msg::SwarmMetricsPubSubType>> metrics_w_;
   std::unique_ptr<dds::HubReader<msg::AgentStatusPubSubType>> status_r_;
@@ -381,22 +288,13 @@ class MonitorNode {
   std::map<std::uint32_t, std::uint64_t> agent_rejected_;
 
   std::unique_ptr<MetricsComputer> metrics_computer_;
-  std::unique_ptr<RunTracker> tracker_;
-  std::filesystem::path dir_;
-  std::unique_ptr<MetricsCsvWriter> metrics_csv_;
-  std::unique_ptr<TrajectoryCsvWriter> trajectory_csv_;
-
-  std::optional<std::uint64_t> last_emitted_;
-  std::uint8_t last_transmission_ = 0;  // of the grf/swarm sample of last_emitted_ answered last
-  int answer_copies_ = 1;              // copies of the metrics the world asked for
-  std::uint64_t emitted_ = 0;
+  std::unique_ptr<RunRecorder> recorder_;
+  FrameAssembler frames_;
+  int answer_copies_ = 1;  // copies of the metrics the world asked for
   bool realtime_ = false;
-  RunSummary::Recording recording_;
   std::optional<Clock::time_point> first_frame_;
   Clock::time_point last_line_{};
-  std::uint64_t republished_ = 0;
 
-  dds::InputGuard world_guard_{std::string(dds::topics::kWorld)};
   dds::InputGuard swarm_guard_{std::string(dds::topics::kSwarm)};
   dds::InputGuard status_guard_{std::string(dds::topics::kStatus)};
 

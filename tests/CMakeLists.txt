@@ -12,7 +12,7 @@ gtest_discover_tests(grf_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 # Unit tests of the processes' DDS-free cores (world roster, agent inputs, monitor frames).
 file(GLOB GRF_NODE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/nodes/*_test.cpp)
 add_executable(grf_node_tests ${GRF_NODE_TESTS})
-target_link_libraries(grf_node_tests PRIVATE grf_world_core grf_agent_core grf_build_flags GTest::gtest_main)
+target_link_libraries(grf_node_tests PRIVATE grf_world_core grf_agent_core grf_monitor_core grf_build_flags GTest::gtest_main)
 gtest_discover_tests(grf_node_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # The real programs with negative, fractional and too large counts (--steps -5 ...): exit code 2

@@ -9,7 +9,8 @@ add_library(grf_dds STATIC
   src/process.cpp
   src/pubsub.cpp
   src/qos.cpp
-  src/validate.cpp)
+  src/validate.cpp
+  src/world_follower.cpp)
 target_include_directories(grf_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(grf_dds
   PUBLIC grf_core grf_idl spdlog::spdlog fmt::fmt
