@@ -4,20 +4,15 @@
 #pragma once
 
 #include <cstdint>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "grf/metrics.hpp"
 #include "grf/obstacles.hpp"
 #include "grf/params.hpp"
+#include "grf/scenario_error.hpp"
 
 namespace grf {
-
-class ScenarioError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 enum class RunMode { LockStep, RealTime };
 enum class NeighbourSource { Sensing, Peer };
@@ -77,6 +72,10 @@ const char* controllerName(Controller c);
 
 // The scenario as YAML with every key (what a run actually used), for run outputs.
 std::string scenarioToYaml(const Scenario& s);
+
+// Every key a scenario file (or --set) may give, dotted ("model.potential.alpha"), in the
+// order scenarioToYaml() writes them: the one table that reading, writing and --set share.
+std::vector<std::string> scenarioKeys();
 
 /// The scenario file's names of run.mode and run.source values ("lockstep", "realtime";
 /// "sensing", "peer"), from the one table the reader and the writer use: for command lines
