@@ -9,150 +9,149 @@
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
-#include <sstream>
 #include <thread>
 
 #include "grf/sim_run.hpp"
+#include "grf/yaml_read.hpp"
 #include "statistics.hpp"
 
 namespace grf::experiments {
 namespace fs = std::filesystem;
 namespace {
 
-[[noreturn]] void fail(const std::string& source, const YAML::Node& n, const std::string& key, const std::string& what) {
-  const int line = n.Mark().line >= 0 ? n.Mark().line + 1 : 0;
-  throw ScenarioError(source + ":" + std::to_string(line) + ": " + key + ": " + what);
+// Decimal digits only (no sign), at least 1.
+std::uint64_t positiveInteger(const yaml::Value& v) {
+  const auto n = v.node().IsScalar() ? yaml::parseDigits(v.node().Scalar()) : std::nullopt;
+  if (!n) v.error("expected a positive integer, got " + yaml::describe(v.node()));
+  if (*n == 0) v.error("must be >= 1");
+  return *n;
 }
 
-template <class T>
-T scalar(const std::string& source, const YAML::Node& n, const std::string& key, const char* kind) {
-  if (!n.IsScalar()) fail(source, n, key, std::string("expected ") + kind);
-  try {
-    return n.as<T>();
-  } catch (const YAML::Exception&) {
-    fail(source, n, key, std::string("expected ") + kind + ", got '" + n.Scalar() + "'");
+// One item of a list; its errors name the list's key ("methods: ...") at the item's line.
+yaml::Value itemOf(const yaml::Value& list, const YAML::Node& item) {
+  return yaml::Value(list.source(), item, list.key(), item.Mark());
+}
+
+// A list of --set overrides ("key=value" strings).
+std::vector<std::string> overrideList(const yaml::Value& v) {
+  if (!v.node().IsSequence()) v.error("expected a list of key=value");
+  std::vector<std::string> out;
+  for (const auto& o : v.node()) out.push_back(itemOf(v, o).string("key=value"));
+  return out;
+}
+
+// A method or configuration name becomes a folder name.
+void checkFolderName(const yaml::Value& item, const std::string& name) {
+  if (name.find_first_of("/\\ ") != std::string::npos) {
+    yaml::fail(item.source(), item.key() + ".name", item.mark(), "no '/', '\\' or spaces");
   }
-}
-
-std::uint64_t positiveInteger(const std::string& source, const YAML::Node& n, const std::string& key) {
-  const std::string text = n.IsScalar() ? n.Scalar() : "";
-  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
-    fail(source, n, key, "expected a positive integer, got '" + text + "'");
-  const auto v = scalar<std::uint64_t>(source, n, key, "a positive integer");
-  if (v == 0) fail(source, n, key, "must be >= 1");
-  return v;
 }
 
 const std::set<std::string> kMethods{"grf", "gradient", "global-potential"};
 
+Method readMethod(const yaml::Value& m) {
+  Method method;
+  if (!m.node().IsMap()) {
+    method.name = method.controller = m.string("a method name");
+    if (!kMethods.count(method.name)) {
+      m.error("unknown method '" + method.name +
+              "' (grf, gradient, global-potential, or a map with name, controller, set)");
+    }
+    return method;
+  }
+  const yaml::Section sec(m.source(), m.node(), m.key(), m.mark(), {"name", "controller", "set"});
+  if (auto v = sec.get("name")) method.name = v->string();
+  if (auto v = sec.get("controller")) {
+    method.controller = v->string("a controller name");
+    if (!kMethods.count(method.controller)) {
+      v->error("unknown controller '" + method.controller + "' (grf, gradient, global-potential)");
+    }
+  }
+  if (auto v = sec.get("set")) method.overrides = overrideList(*v);
+  if (method.name.empty()) yaml::fail(m.source(), m.key() + ".name", m.mark(), "missing");
+  if (method.controller.empty()) {
+    yaml::fail(m.source(), m.key() + ".controller", m.mark(), "missing");
+  }
+  checkFolderName(m, method.name);
+  return method;
+}
+
+Configuration readConfiguration(const yaml::Value& c, const fs::path& base) {
+  if (!c.node().IsMap()) c.error("expected a map with name, scenario and optional set");
+  const yaml::Section sec(c.source(), c.node(), c.key(), c.mark(), {"name", "scenario", "set"});
+  Configuration conf;
+  if (auto v = sec.get("name")) conf.name = v->string();
+  if (auto v = sec.get("scenario")) {
+    conf.scenario_path = (base / v->string("a path")).lexically_normal().string();
+  }
+  if (auto v = sec.get("set")) conf.overrides = overrideList(*v);
+  if (conf.name.empty()) yaml::fail(c.source(), c.key() + ".name", c.mark(), "missing");
+  if (conf.scenario_path.empty()) {
+    yaml::fail(c.source(), c.key() + ".scenario", c.mark(), "missing");
+  }
+  checkFolderName(c, conf.name);
+  return conf;
+}
+
 }  // namespace
 
 Experiment loadExperiment(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path + ": experiment file not found");
-  std::stringstream text;
-  text << in.rdbuf();
-  YAML::Node root;
-  try {
-    root = YAML::Load(text.str());
-  } catch (const YAML::ParserException& e) {
-    throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
-  }
+  const std::string kind = "experiment file";
+  const yaml::Source src{path, {}};
+  const YAML::Node root = yaml::loadDocument(yaml::readTextFile(path, kind), path, kind);
+  if (!root.IsMap()) throw ScenarioError(path + ": expected a map of experiment keys");
+  const yaml::Section top(src, root, "", root.Mark(),
+                          {"name", "description", "runs", "first_seed", "stop_at_groups",
+                           "metrics_every", "snapshot_steps", "methods", "configurations"});
   Experiment e;
   e.source = path;
-  if (!root.IsMap()) throw ScenarioError(path + ": expected a map of experiment keys");
-  const fs::path base = fs::path(path).parent_path();
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    const YAML::Node& v = kv.second;
-    if (key == "name") {
-      e.name = scalar<std::string>(path, v, key, "a string");
-    } else if (key == "description") {
-      scalar<std::string>(path, v, key, "a string");
-    } else if (key == "runs") {
-      const auto runs = positiveInteger(path, v, key);
-      if (runs > 100000) fail(path, v, key, "at most 100000 runs");
-      e.runs = static_cast<std::uint32_t>(runs);
-    } else if (key == "first_seed") {
-      e.first_seed = positiveInteger(path, v, key);
-    } else if (key == "stop_at_groups") {
-      e.stop_at_groups = scalar<bool>(path, v, key, "true or false");
-    } else if (key == "metrics_every") {
-      e.metrics_every = positiveInteger(path, v, key);
-    } else if (key == "snapshot_steps") {
-      if (!v.IsSequence()) fail(path, v, key, "expected a list of steps");
-      e.snapshot_steps.clear();
-      for (const auto& s : v) {
-        const std::string t = s.IsScalar() ? s.Scalar() : "";
-        if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos)
-          fail(path, s, key, "expected a step (integer >= 0), got '" + t + "'");
-        e.snapshot_steps.push_back(s.as<std::uint64_t>());
+  if (auto v = top.get("name")) e.name = v->string();
+  if (auto v = top.get("description")) v->string();
+  if (auto v = top.get("runs")) {
+    const auto runs = positiveInteger(*v);
+    if (runs > 100000) v->error("at most 100000 runs");
+    e.runs = static_cast<std::uint32_t>(runs);
+  }
+  if (auto v = top.get("first_seed")) e.first_seed = positiveInteger(*v);
+  if (auto v = top.get("stop_at_groups")) e.stop_at_groups = v->boolean();
+  if (auto v = top.get("metrics_every")) e.metrics_every = positiveInteger(*v);
+  if (auto v = top.get("snapshot_steps")) {
+    if (!v->node().IsSequence()) v->error("expected a list of steps");
+    for (const auto& s : v->node()) {
+      const auto step = s.IsScalar() ? yaml::parseDigits(s.Scalar()) : std::nullopt;
+      if (!step) itemOf(*v, s).error("expected a step (integer >= 0), got " + yaml::describe(s));
+      e.snapshot_steps.push_back(*step);
+    }
+  }
+  if (auto v = top.get("methods")) {
+    if (!v->node().IsSequence() || v->node().size() == 0) {
+      v->error("expected a non-empty list of methods");
+    }
+    e.methods.clear();
+    std::set<std::string> names;
+    for (const auto& m : v->node()) {
+      const Method method = readMethod(itemOf(*v, m));
+      if (!names.insert(method.name).second) {
+        itemOf(*v, m).error("duplicate method '" + method.name + "'");
       }
-    } else if (key == "methods") {
-      if (!v.IsSequence() || v.size() == 0) fail(path, v, key, "expected a non-empty list of methods");
-      e.methods.clear();
-      std::set<std::string> names;
-      for (const auto& m : v) {
-        Method method;
-        if (m.IsMap()) {
-          for (const auto& mkv : m) {
-            const std::string mk = mkv.first.as<std::string>();
-            const std::string full = key + "." + mk;
-            if (mk == "name") {
-              method.name = scalar<std::string>(path, mkv.second, full, "a string");
-            } else if (mk == "controller") {
-              method.controller = scalar<std::string>(path, mkv.second, full, "a controller name");
-              if (!kMethods.count(method.controller))
-                fail(path, mkv.second, full, "unknown controller '" + method.controller + "' (grf, gradient, global-potential)");
-            } else if (mk == "set") {
-              if (!mkv.second.IsSequence()) fail(path, mkv.second, full, "expected a list of key=value");
-              for (const auto& o : mkv.second) method.overrides.push_back(scalar<std::string>(path, o, full, "key=value"));
-            } else {
-              fail(path, mkv.first, full, "unknown key (known: name, controller, set)");
-            }
-          }
-          if (method.name.empty()) fail(path, m, key + ".name", "missing");
-          if (method.controller.empty()) fail(path, m, key + ".controller", "missing");
-          if (method.name.find_first_of("/\\ ") != std::string::npos) fail(path, m, key + ".name", "no '/', '\\' or spaces");
-        } else {
-          method.name = method.controller = scalar<std::string>(path, m, key, "a method name");
-          if (!kMethods.count(method.name))
-            fail(path, m, key, "unknown method '" + method.name + "' (grf, gradient, global-potential, or a map with name, controller, set)");
-        }
-        if (!names.insert(method.name).second) fail(path, m, key, "duplicate method '" + method.name + "'");
-        e.methods.push_back(method);
+      e.methods.push_back(method);
+    }
+  }
+  if (auto v = top.get("configurations")) {
+    if (!v->node().IsSequence() || v->node().size() == 0) {
+      v->error("expected a non-empty list of configurations");
+    }
+    const fs::path base = fs::path(path).parent_path();
+    std::set<std::string> names;
+    for (const auto& c : v->node()) {
+      const Configuration conf = readConfiguration(itemOf(*v, c), base);
+      if (!names.insert(conf.name).second) {
+        yaml::fail(src, v->key() + ".name", c.Mark(),
+                   "duplicate configuration '" + conf.name + "'");
       }
-    } else if (key == "configurations") {
-      if (!v.IsSequence() || v.size() == 0) fail(path, v, key, "expected a non-empty list of configurations");
-      std::set<std::string> names;
-      for (const auto& c : v) {
-        if (!c.IsMap()) fail(path, c, key, "expected a map with name, scenario and optional set");
-        Configuration conf;
-        for (const auto& ckv : c) {
-          const std::string ck = ckv.first.as<std::string>();
-          const std::string full = key + "." + ck;
-          if (ck == "name") {
-            conf.name = scalar<std::string>(path, ckv.second, full, "a string");
-          } else if (ck == "scenario") {
-            conf.scenario_path = (base / scalar<std::string>(path, ckv.second, full, "a path")).lexically_normal().string();
-          } else if (ck == "set") {
-            if (!ckv.second.IsSequence()) fail(path, ckv.second, full, "expected a list of key=value");
-            for (const auto& o : ckv.second) conf.overrides.push_back(scalar<std::string>(path, o, full, "key=value"));
-          } else {
-            fail(path, ckv.first, full, "unknown key (known: name, scenario, set)");
-          }
-        }
-        if (conf.name.empty()) fail(path, c, key + ".name", "missing");
-        if (conf.scenario_path.empty()) fail(path, c, key + ".scenario", "missing");
-        if (conf.name.find_first_of("/\\ ") != std::string::npos) fail(path, c, key + ".name", "no '/', '\\' or spaces");
-        if (!names.insert(conf.name).second) fail(path, c, key + ".name", "duplicate configuration '" + conf.name + "'");
-        e.configurations.push_back(conf);
-      }
-    } else {
-      fail(path, kv.first, key,
-           "unknown key (known: name, description, runs, first_seed, stop_at_groups, metrics_every, snapshot_steps, "
-           "methods, configurations)");
+      e.configurations.push_back(conf);
     }
   }
   if (e.name.empty()) throw ScenarioError(path + ": name: missing");
