@@ -82,6 +82,38 @@ TEST_F(ExperimentTest, MethodVariantsOfOneController) {
   }
 }
 
+// Read with the scenario's YAML helpers: what yaml-cpp used to throw or quietly accept is an
+// error naming file, key and line.
+TEST_F(ExperimentTest, MalformedFilesNameFileKeyAndLine) {
+  const std::string conf = "configurations:\n  - {name: a, scenario: small.yaml}\n";
+  for (const auto& [text, what] : std::vector<std::pair<std::string, std::string>>{
+           {"name: x\nname: y\n" + conf, ":2: name: duplicate key"},
+           {"name: x\n? [a]\n: 1\n" + conf, ":2: keys must be plain names, got a list"},
+           {"name: x\nmethods:\n  - {? [a] : 1}\n" + conf, ":3: methods: keys must be plain names"},
+           {"name: x\nsnapshot_steps: [0, 99999999999999999999999]\n" + conf,
+            ":2: snapshot_steps: expected a step (integer >= 0), got '99999999999999999999999'"},
+           {"name: x\nruns: [1]\n" + conf, ":2: runs: expected a positive integer, got a list"},
+           {"name: x\nstop_at_groups: maybe\n" + conf,
+            ":2: stop_at_groups: expected true or false, got 'maybe'"},
+           {"name: x\n" + conf + "---\nname: y\n", ":5: an experiment file holds one YAML document"}}) {
+    const auto p = write("malformed.yaml", text);
+    try {
+      loadExperiment(p.string());
+      ADD_FAILURE() << "no error for " << text;
+    } catch (const ScenarioError& err) {
+      EXPECT_EQ(std::string(err.what()).rfind(p.string() + what, 0), 0u) << err.what();
+    }
+  }
+  try {
+    loadExperiment(dir.string());
+    ADD_FAILURE() << "no error for a directory";
+  } catch (const ScenarioError& err) {
+    EXPECT_EQ(std::string(err.what()), dir.string() + ": is a directory, not an experiment file");
+  }
+  const auto ok = write("ok.yaml", "name: x\nstop_at_groups: yes\n" + conf);
+  EXPECT_TRUE(loadExperiment(ok.string()).stop_at_groups);
+}
+
 TEST_F(ExperimentTest, EveryMethodStartsFromTheSameStatePerSeed) {
   const auto runs = planRuns(tiny(), dir / "out");
   ASSERT_EQ(runs.size(), 4u);
