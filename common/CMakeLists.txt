@@ -14,6 +14,8 @@ set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/core/src/install_paths.cpp APPEN
   GRF_INSTALL_BINDIR="${CMAKE_INSTALL_BINDIR}"
   GRF_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}")
 
+add_subdirectory(app)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dds/CMakeLists.txt)
   add_subdirectory(dds)
 endif()
