@@ -14,10 +14,10 @@
 #include <spdlog/spdlog.h>
 
 #include "GrfTypesPubSubTypes.h"
+#include "grf/app/signals.hpp"
 #include "grf/controller.hpp"
 #include "grf/dds/convert.hpp"
 #include "grf/dds/participant.hpp"
-#include "grf/dds/process.hpp"
 #include "grf/dds/pubsub.hpp"
 #include "grf/dds/qos.hpp"
 #include "grf/dds/topics.hpp"
@@ -111,7 +111,7 @@ class AgentNode {
 
   bool waitForWorld() {
     auto next_log = Clock::now() + std::chrono::seconds(5);
-    while (!dds::stopRequested()) {
+    while (!app::stopRequested()) {
       const auto seen = notifier_.generation();
       if (takeWorldInfo()) return true;
       if (Clock::now() >= next_log) {
@@ -265,7 +265,7 @@ class AgentNode {
   void loop() {
     auto next_status = Clock::now();
     ready_.store(true);
-    while (!dds::stopRequested() && !run_over_) {
+    while (!app::stopRequested() && !run_over_) {
       const auto seen = notifier_.generation();
       std::unique_lock<std::mutex> lock(mu_);
       takeWorldInfo();

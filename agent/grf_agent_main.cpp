@@ -8,14 +8,17 @@
 #include <spdlog/spdlog.h>
 
 #include "agent_node.hpp"
+#include "grf/app/app.hpp"
 #include "grf/cli_counts.hpp"
-#include "grf/dds/process.hpp"
 #include "grf/install_paths.hpp"
 #include "grf/scenario.hpp"
 
 int main(int argc, char** argv) {
+  constexpr const char* kProgram = "grf-agent";
   CLI::App app{"grf-agent: the GRF controller of one robot over DDS"};
-  app.set_version_flag("--version", grf::versionLine("grf-agent"));
+  app.footer("Exit code: 0 the run ended, 2 bad arguments, scenario or setup, 3 the world was lost (--world-wait-s),\n"
+             "130 or 143 stopped by SIGINT or SIGTERM.");
+  app.set_version_flag("--version", grf::versionLine(kProgram));
   grf::agent::AgentOptions o;
   std::string source, log_level;
   grf::cli::addCount(app, "--id", o.id, "Robot id (0 .. robots-1)")->required();
@@ -31,15 +34,13 @@ int main(int argc, char** argv) {
   app.add_option("--world-wait-s", o.world_wait_s, "How long a lost world (killed, cut off) may take to come back before this agent exits 3")->check(CLI::NonNegativeNumber);
   app.add_option("--peer-wait-s", o.peer_wait_s, "Peer mode: longest wait for the step's peer states")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--log-level", log_level, "trace|debug|info|warn|error|off (default $GRF_LOG_LEVEL or info)");
-  if (const auto rc = grf::cli::parse(app, argc, argv, "grf-agent")) return *rc;
-
-  grf::dds::setupLogging("grf-agent " + std::to_string(o.id), log_level);
-  grf::dds::installStopSignals();
+  grf::app::addLogLevelOption(app, log_level);
+  if (const auto rc = grf::cli::parse(app, argc, argv, kProgram)) return *rc;
+  if (const auto rc = grf::app::start(kProgram, log_level, std::string(kProgram) + " " + std::to_string(o.id))) return *rc;
   grf::NeighbourSource chosen{};
   if (grf::neighbourSourceFromName(source, chosen)) o.source = chosen;
   try {
-    return grf::agent::runAgent(o);
+    return grf::app::exitCode(grf::agent::runAgent(o));
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 2;

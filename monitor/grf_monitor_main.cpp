@@ -7,13 +7,17 @@
 
 #include <spdlog/spdlog.h>
 
-#include "grf/dds/process.hpp"
+#include "grf/app/app.hpp"
+#include "grf/cli_counts.hpp"
 #include "grf/install_paths.hpp"
 #include "monitor_node.hpp"
 
 int main(int argc, char** argv) {
+  constexpr const char* kProgram = "grf-monitor";
   CLI::App app{"grf-monitor: swarm metrics of a distributed run, live, published and written as grf-sim does"};
-  app.set_version_flag("--version", grf::versionLine("grf-monitor"));
+  app.footer("Exit code: 0 the run ended, 2 bad arguments, scenario or outputs, 3 the world was lost (--world-wait-s)\n"
+             "or sent nothing, 130 or 143 stopped by SIGINT or SIGTERM (what was recorded is written).");
+  app.set_version_flag("--version", grf::versionLine(kProgram));
   grf::monitor::MonitorOptions o;
   std::string log_level;
   app.add_option("--out", o.out_dir, "Output directory (metrics.csv, summary.json, ...; default out)");
@@ -27,13 +31,11 @@ int main(int argc, char** argv) {
   app.add_option("--world-wait-s", o.world_wait_s,
                  "How long a lost world (killed, cut off) may take to come back before the monitor ends (exit 3)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--log-level", log_level, "trace|debug|info|warn|error|off (default $GRF_LOG_LEVEL or info)");
-  CLI11_PARSE(app, argc, argv);
-
-  grf::dds::setupLogging("grf-monitor", log_level);
-  grf::dds::installStopSignals();
+  grf::app::addLogLevelOption(app, log_level);
+  if (const auto rc = grf::cli::parse(app, argc, argv, kProgram)) return *rc;
+  if (const auto rc = grf::app::start(kProgram, log_level)) return *rc;
   try {
-    return grf::monitor::runMonitor(o);
+    return grf::app::exitCode(grf::monitor::runMonitor(o));
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 2;

@@ -1,9 +1,6 @@
 #include "monitor_node.hpp"
 
-#include <unistd.h>
-
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -17,10 +14,11 @@
 #include <spdlog/spdlog.h>
 
 #include "GrfTypesPubSubTypes.h"
+#include "grf/app/signals.hpp"
+#include "grf/app/status_line.hpp"
 #include "grf/dds/convert.hpp"
 #include "grf/dds/hubs.hpp"
 #include "grf/dds/participant.hpp"
-#include "grf/dds/process.hpp"
 #include "grf/dds/pubsub.hpp"
 #include "grf/dds/qos.hpp"
 #include "grf/dds/topics.hpp"
@@ -41,7 +39,7 @@ using dds::Reject;
 
 class MonitorNode {
  public:
-  explicit MonitorNode(const MonitorOptions& o) : o_(o), live_(!o.quiet && isatty(STDERR_FILENO)) {}
+  explicit MonitorNode(const MonitorOptions& o) : o_(o), live_(!o.quiet) {}
 
   int run() {
     const Scenario boot = o_.scenario_file.empty() ? parseScenario("", "--set", o_.overrides)
@@ -64,7 +62,7 @@ class MonitorNode {
  private:
   bool waitForWorld() {
     auto next_log = Clock::now() + std::chrono::seconds(5);
-    while (!dds::stopRequested()) {
+    while (!app::stopRequested()) {
       const auto seen = notifier_.generation();
       if (takeWorldInfo()) return true;
       if (Clock::now() >= next_log) {
@@ -148,7 +146,7 @@ class MonitorNode {
 
   void loop() {
     ready_.store(true);
-    while (!dds::stopRequested() && !run_over_) {
+    while (!app::stopRequested() && !run_over_) {
       const auto seen = notifier_.generation();
       std::unique_lock<std::mutex> lock(mu_);
       takeWorldInfo();
@@ -280,17 +278,18 @@ class MonitorNode {
     return k;
   }
 
+  // The live status line (a terminal only); with mu_ held, from the loop or the grf/swarm callback.
   void liveLine(bool final) {
-    if (!live_ || !first_frame_) return;
-    const auto now = Clock::now();
-    if (!final && now - last_line_ < std::chrono::milliseconds(250)) return;
-    last_line_ = now;
-    const double elapsed = std::chrono::duration<double>(now - *first_frame_).count();
-    std::fprintf(stderr, "\rstep %llu/%llu  clusters %d (min %d)  cohesion %.3f  collisions %d  agents %u/%u  %.0f steps/s   ",
-                 static_cast<unsigned long long>(state_.step), static_cast<unsigned long long>(scenario_.steps),
-                 metrics_.clusters, tracker_->minClusters(), metrics_.cohesion, metrics_.collisions, agentsUp(), n_,
-                 elapsed > 0 ? static_cast<double>(emitted_) / elapsed : 0.0);
-    if (final) std::fputc('\n', stderr);
+    if (final) {
+      live_.clear();
+      return;
+    }
+    if (!first_frame_ || !live_.due()) return;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - *first_frame_).count();
+    live_.show(fmt::format("step {}/{}  clusters {} (min {})  cohesion {:.3f}  collisions {}  agents {}/{}  {:.0f} steps/s",
+                           state_.step, scenario_.steps, metrics_.clusters, tracker_->minClusters(), metrics_.cohesion,
+                           metrics_.collisions, agentsUp(), n_,
+                           elapsed > 0 ? static_cast<double>(emitted_) / elapsed : 0.0));
   }
 
   int finish() {
@@ -300,7 +299,7 @@ class MonitorNode {
     }
     swarm_r_.reset();  // no callback touches it now (and mu_ is not held here: the callback takes it)
     liveLine(true);
-    const bool interrupted = dds::stopRequested() || !last_emitted_ || *last_emitted_ < scenario_.steps;
+    const bool interrupted = app::stopRequested() || !last_emitted_ || *last_emitted_ < scenario_.steps;
     RunSummary s;
     s.scenario = scenario_.name;
     s.seed = scenario_.seed;
@@ -350,7 +349,7 @@ class MonitorNode {
     world_r_.reset();
     hubs_.reset();
     if (code == 0 && world_gone_) code = 3;
-    if (code == 0 && emitted_ == 0 && !dds::stopRequested()) {
+    if (code == 0 && emitted_ == 0 && !app::stopRequested()) {
       spdlog::error("no step was received");
       code = 3;
     }
@@ -358,7 +357,7 @@ class MonitorNode {
   }
 
   MonitorOptions o_;
-  bool live_;
+  app::StatusLine live_;
   Scenario scenario_;
   std::uint32_t n_ = 0;
   dds::SwarmShape shape_;
@@ -393,7 +392,6 @@ class MonitorNode {
   bool realtime_ = false;
   RunSummary::Recording recording_;
   std::optional<Clock::time_point> first_frame_;
-  Clock::time_point last_line_{};
   std::uint64_t republished_ = 0;
 
   dds::InputGuard world_guard_{std::string(dds::topics::kWorld)};

@@ -8,15 +8,18 @@
 
 #include <spdlog/spdlog.h>
 
+#include "grf/app/app.hpp"
 #include "grf/cli_counts.hpp"
-#include "grf/dds/process.hpp"
 #include "grf/install_paths.hpp"
 #include "grf/scenario.hpp"
 #include "world_node.hpp"
 
 int main(int argc, char** argv) {
+  constexpr const char* kProgram = "grf-world";
   CLI::App app{"grf-world: integrates the swarm and emulates its sensing over DDS (lock-step or real time)"};
-  app.set_version_flag("--version", grf::versionLine("grf-world"));
+  app.footer("Exit code: 0 the run is done, 2 bad arguments, scenario or setup, 130 or 143 stopped by SIGINT or\n"
+             "SIGTERM.");
+  app.set_version_flag("--version", grf::versionLine(kProgram));
   std::string scenario_path, mode, log_level;
   std::vector<std::string> overrides;
   std::uint64_t seed = 0, steps = 0;
@@ -38,20 +41,17 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", options.quiet, "No progress log");
   app.add_option("--checkpoint", options.checkpoint,
                  "Save the state here every step; a world restarted with the same --run-id resumes from it");
-  app.add_option("--log-level", log_level, "trace|debug|info|warn|error|off (default $GRF_LOG_LEVEL or info)");
-  if (const auto rc = grf::cli::parse(app, argc, argv, "grf-world")) return *rc;
-
-  grf::dds::setupLogging("grf-world", log_level);
-  grf::dds::installStopSignals();
+  grf::app::addLogLevelOption(app, log_level);
+  if (const auto rc = grf::cli::parse(app, argc, argv, kProgram)) return *rc;
+  if (const auto rc = grf::app::start(kProgram, log_level)) return *rc;
   try {
     if (*mode_opt) overrides.push_back("run.mode=" + mode);
     if (*rate_opt) overrides.push_back(fmt::format("run.rate_hz={}", rate));
     if (*seed_opt) overrides.push_back("seed=" + std::to_string(seed));
     if (*steps_opt) overrides.push_back("steps=" + std::to_string(steps));
     const grf::Scenario scenario = grf::loadScenario(scenario_path, overrides);
-    const grf::world::WorldReport r = grf::world::runWorld(scenario, options);
-    (void)r;
-    return 0;
+    grf::world::runWorld(scenario, options);
+    return grf::app::exitCode();  // 130 after SIGINT, 143 after SIGTERM
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 2;

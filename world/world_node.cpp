@@ -17,10 +17,10 @@
 #include <spdlog/spdlog.h>
 
 #include "GrfTypesPubSubTypes.h"
+#include "grf/app/signals.hpp"
 #include "grf/dds/convert.hpp"
 #include "grf/dds/hubs.hpp"
 #include "grf/dds/participant.hpp"
-#include "grf/dds/process.hpp"
 #include "grf/dds/pubsub.hpp"
 #include "grf/dds/qos.hpp"
 #include "grf/dds/robot_writer.hpp"
@@ -210,7 +210,7 @@ class WorldNode {
  private:
   WorldReport finish(Clock::time_point) {
     report_.steps = state_.step;
-    report_.interrupted = report_.interrupted || dds::stopRequested();
+    report_.interrupted = report_.interrupted || app::stopRequested();
     spdlog::info("run {}: {} steps ({}), {} robots, {:.2f} s, {:.1f} steps/s{}", run_id_, report_.steps,
                  lockstep_ ? "lock-step" : "real-time", n_, report_.wall_s,
                  report_.wall_s > 0 ? static_cast<double>(report_.steps) / report_.wall_s : 0.0,
@@ -461,7 +461,7 @@ class WorldNode {
                      report_.discovery_s);
         break;
       }
-      if (dds::stopRequested()) return false;
+      if (app::stopRequested()) return false;
       const auto now = Clock::now();
       if (now >= deadline || now >= next_log) {
         std::vector<std::uint32_t> missing;
@@ -694,7 +694,7 @@ class WorldNode {
         }
         return true;
       }
-      if (dds::stopRequested()) return false;
+      if (app::stopRequested()) return false;
       const auto now = Clock::now();
       if (now >= check) {
         check = checkLiveness(t, now, next_warn);
@@ -772,17 +772,17 @@ class WorldNode {
     std::uint64_t overruns = 0;
     auto last_log = Clock::now();
     std::uint64_t last_log_step = 0;
-    while (state_.step < scenario_.steps && !dds::stopRequested()) {
+    while (state_.step < scenario_.steps && !app::stopRequested()) {
       for (;;) {
         const auto seen = notifier_.generation();
         pollInputs();
         const auto now = Clock::now();
-        if (now >= next || dds::stopRequested()) break;
+        if (now >= next || app::stopRequested()) break;
         lock.unlock();
         notifier_.wait(seen, next - now);
         lock.lock();
       }
-      if (dds::stopRequested()) break;
+      if (app::stopRequested()) break;
       const auto now = Clock::now();
       for (std::uint32_t i = 0; i < n_; ++i) {
         Robot& rb = robots_[i];

@@ -40,7 +40,7 @@ struct WorldReport {
   std::optional<std::uint64_t> resumed_at;  ///< the step a restarted world resumed the run at
 };
 
-/// Runs the world until the scenario's steps are done or SIGINT/SIGTERM (dds::stopRequested()).
+/// Runs the world until the scenario's steps are done or SIGINT/SIGTERM (app::stopRequested()).
 /// Throws on setup errors (profile, participant, bounds).
 WorldReport runWorld(const Scenario& scenario, const WorldOptions& options);
 

@@ -6,7 +6,6 @@ add_library(grf_dds STATIC
   src/convert.cpp
   src/hubs.cpp
   src/participant.cpp
-  src/process.cpp
   src/pubsub.cpp
   src/qos.cpp
   src/validate.cpp)

@@ -11,7 +11,8 @@
 # DDS domain come from .env (GRF_SCENARIO, GRF_DOMAIN); a scenario with another number of robots
 # needs one agent-N service per robot id (deploy/compose/check.sh verifies the count).
 # Lock-step as in the scenario: the world waits for every agent, then runs; agents and the monitor
-# end with the run. Containers are stopped with SIGINT (stop_signal), like Ctrl-C.
+# end with the run. Containers are stopped with SIGINT (stop_signal), like Ctrl-C; a process
+# stopped that way exits 130 (restart: on-failure never restarts a container docker stopped).
 
 x-grf-env: &grf-env
   GRF_FASTDDS_PROFILES: /opt/grf-swarm/deploy/fastdds

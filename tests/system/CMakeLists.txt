@@ -7,7 +7,7 @@ add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../dds ${CMAKE_CURRENT_BINARY_DIR}/
 
 # grf-probe: publishes malformed samples and reports AgentStatus, for the fault tests.
 add_executable(grf-probe grf_probe.cpp)
-target_link_libraries(grf-probe PRIVATE grf_dds grf_build_flags CLI11::CLI11)
+target_link_libraries(grf-probe PRIVATE grf_dds grf_app grf_build_flags CLI11::CLI11)
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(GRF_SYSTEM_DRIVER ${CMAKE_CURRENT_SOURCE_DIR}/run_system_test.py)

@@ -25,10 +25,10 @@
 #include <spdlog/spdlog.h>
 
 #include "GrfTypesPubSubTypes.h"
+#include "grf/app/app.hpp"
 #include "grf/cli_counts.hpp"
 #include "grf/dds/convert.hpp"
 #include "grf/dds/participant.hpp"
-#include "grf/dds/process.hpp"
 #include "grf/dds/pubsub.hpp"
 #include "grf/dds/qos.hpp"
 #include "grf/dds/topics.hpp"
@@ -78,7 +78,7 @@ struct Session {
     auto info = std::make_unique<msg::WorldInfo>();
     fdds::SampleInfo si;
     const auto deadline = Clock::now() + std::chrono::duration<double>(c.timeout_s);
-    while (Clock::now() < deadline && !dds::stopRequested()) {
+    while (Clock::now() < deadline && !grf::app::stopRequested()) {
       const auto seen = notifier.generation();
       while (world_r->take(*info, si)) {
         if (si.valid_data && dds::checkWorldInfo(*info) == dds::Reject::None) {
@@ -204,7 +204,7 @@ int inject(const Common& c, std::uint32_t id, const std::vector<std::string>& ki
            (!sent.count("unknown-id") || st.rejected_unknown_id() >= need);
   };
   const auto report_deadline = Clock::now() + std::chrono::duration<double>(c.timeout_s);
-  while (Clock::now() < report_deadline && !dds::stopRequested()) {
+  while (Clock::now() < report_deadline && !grf::app::stopRequested()) {
     const auto seen = n.generation();
     while (status_r.take(a, si)) {
       if (si.valid_data && a.id() == id) {
@@ -247,7 +247,7 @@ int printSamples(const Common& c, const char* topic, dds::TopicKind kind, bool u
   typename PubSubType::type sample;
   fdds::SampleInfo si;
   const auto deadline = Clock::now() + std::chrono::duration<double>(c.timeout_s);
-  while (Clock::now() < deadline && !dds::stopRequested() && !(until_world_gone && session.worldGone())) {
+  while (Clock::now() < deadline && !grf::app::stopRequested() && !(until_world_gone && session.worldGone())) {
     const auto seen = n.generation();
     while (reader.take(sample, si)) {
       if (si.valid_data) std::printf("%s\n", json(sample).c_str());
@@ -261,8 +261,9 @@ int printSamples(const Common& c, const char* topic, dds::TopicKind kind, bool u
 }  // namespace
 
 int main(int argc, char** argv) {
+  constexpr const char* kProgram = "grf-probe";
   CLI::App app{"grf-probe: malformed-sample injector and status reader for the fault tests"};
-  app.set_version_flag("--version", grf::versionLine("grf-probe"));
+  app.set_version_flag("--version", grf::versionLine(kProgram));
   Common c;
   app.add_option("--set", c.overrides, "Scenario key override (run.domain, run.transport)");
   app.add_option("--timeout-s", c.timeout_s, "How long to wait for the run and for the reports");
@@ -276,20 +277,25 @@ int main(int argc, char** argv) {
   grf::cli::addCount(*inj, "--rounds", rounds, "How many samples of each kind", 1);
   auto* st = app.add_subcommand("status", "Print AgentStatus samples as JSON lines");
   auto* cm = app.add_subcommand("commands", "Print VelocityCommand samples as JSON lines (not over star)");
-  if (const auto rc = grf::cli::parse(app, argc, argv, "grf-probe")) return *rc;
-  grf::dds::setupLogging("grf-probe");
-  grf::dds::installStopSignals();
+  std::string log_level;
+  grf::app::addLogLevelOption(app, log_level);
+  if (const auto rc = grf::cli::parse(app, argc, argv, kProgram)) return *rc;
+  if (const auto rc = grf::app::start(kProgram, log_level)) return *rc;
   try {
     if (*inj) {
       std::vector<std::string> list;
       std::stringstream ss(kinds);
       for (std::string k; std::getline(ss, k, ',');) list.push_back(k);
-      return inject(c, id, list, rounds);
+      return grf::app::exitCode(inject(c, id, list, rounds));
     }
-    if (*st) return printSamples<msg::AgentStatusPubSubType>(c, grf::dds::topics::kStatus, grf::dds::TopicKind::Status, true);
+    if (*st)
+      return grf::app::exitCode(
+          printSamples<msg::AgentStatusPubSubType>(c, grf::dds::topics::kStatus, grf::dds::TopicKind::Status, true));
     // What agents command once their world is gone is the point: on past the world's end. The
     // run must let agents meet a tool (multicast discovery: run.transport=udp or shm), not star.
-    if (*cm) return printSamples<msg::VelocityCommandPubSubType>(c, grf::dds::topics::kCmd, grf::dds::TopicKind::Cmd, false);
+    if (*cm)
+      return grf::app::exitCode(
+          printSamples<msg::VelocityCommandPubSubType>(c, grf::dds::topics::kCmd, grf::dds::TopicKind::Cmd, false));
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 2;

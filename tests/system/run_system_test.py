@@ -25,6 +25,8 @@ import time
 from pathlib import Path
 
 PR_SET_PDEATHSIG = 1
+# Every grf program stopped by a signal exits 128 + the signal (grf/app/signals.hpp).
+EXIT_SIGINT = 128 + signal.SIGINT
 _libc = ctypes.CDLL("libc.so.6", use_errno=True)
 
 
@@ -449,11 +451,11 @@ def test_fault_kill_lockstep(run):
     run.stop_all()
     w = world.text()
     print("\n".join(l for l in w.splitlines() if "steps/s" in l or "gone" in l or "rejoin" in l or "timeouts" in l))
-    check(world.p.returncode == 0, "grf-world exits 0 on SIGINT")
-    check(monitor.p.returncode == 0, "grf-monitor exits 0 on SIGINT")
+    check(world.p.returncode == EXIT_SIGINT, "grf-world exits 130 on SIGINT")
+    check(monitor.p.returncode == EXIT_SIGINT, "grf-monitor exits 130 on SIGINT")
     for a in agents + [restarted]:
         if a is not agents[victim]:
-            check(a.p.returncode == 0, f"{a.name} exits 0 on SIGINT")
+            check(a.p.returncode == EXIT_SIGINT, f"{a.name} exits 130 on SIGINT")
     m = re.search(r"rejoins (\d+)", w)
     check(m and int(m.group(1)) >= 1, "the world counted the rejoin")
     traj = trajectory(run.dir / "dist/trajectory.csv")
@@ -578,7 +580,7 @@ def test_world_killed_realtime(run):
     check(run.wait_exit(monitor, 60) == 3, "grf-monitor exits 3 after the world was killed")
     time.sleep(0.5)
     probe.p.send_signal(signal.SIGINT)
-    check(run.wait_exit(probe, 30) == 0, "the probe ends on SIGINT")
+    check(run.wait_exit(probe, 30) == EXIT_SIGINT, "the probe ends on SIGINT (exit 130)")
     last = {}
     for c in probe_commands(probe):
         last[c["robot_id"]] = c
@@ -617,7 +619,8 @@ def test_monitor_restart(run):
     run.wait_for(lambda: "the monitor answers again" in world.text(), 60, "the world waiting for it again")
     time.sleep(1.0)
     run.stop_all()
-    check(world.p.returncode == 0 and second.p.returncode == 0, "world and new monitor exit 0 on SIGINT")
+    check(world.p.returncode == EXIT_SIGINT and second.p.returncode == EXIT_SIGINT,
+          "world and new monitor exit 130 on SIGINT")
     s = read_summary(run.dir / "dist2/summary.json")
     first = s["recorded"]["first_step"]
     old_steps = csv_steps(run.dir / "dist/trajectory.csv")
