@@ -4,4 +4,4 @@ target_include_directories(grf_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/run
 target_link_libraries(grf_experiment PUBLIC grf_core PRIVATE grf_build_flags yaml-cpp nlohmann_json::nlohmann_json)
 
 add_executable(grf-experiment runner/grf_experiment_main.cpp)
-target_link_libraries(grf-experiment PRIVATE grf_experiment grf_build_flags CLI11::CLI11)
+target_link_libraries(grf-experiment PRIVATE grf_experiment grf_app grf_build_flags CLI11::CLI11)

@@ -8,6 +8,9 @@
 #include <string>
 #include <vector>
 
+#include <spdlog/spdlog.h>
+
+#include "grf/app/app.hpp"
 #include "grf/cli_counts.hpp"
 #include "grf/install_paths.hpp"
 #include "grf/scenario.hpp"
@@ -25,15 +28,19 @@ std::string selfExe(const char* argv0) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  constexpr const char* kProgram = "grf-launch";
   CLI::App app{
       "grf-launch: run a GRF swarm scenario as a distributed system on this host: one grf-monitor, one\n"
       "grf-world and one grf-agent process per robot, talking over Fast DDS. Outputs (metrics.csv,\n"
-      "summary.json, trajectory.csv) go to --out, each process's output to OUT/logs/<name>.log.\n"
-      "Exit code: 0 all went well, 1 a process failed, 2 bad arguments or scenario, 130 on SIGINT."};
-  app.set_version_flag("--version", grf::versionLine("grf-launch"));
+      "summary.json, trajectory.csv) go to --out, each process's output to OUT/logs/<name>.log. The\n"
+      "run's summary line goes to stdout, the launcher's messages and status line to stderr."};
+  app.footer("Exit code: 0 all went well, 1 a process failed, 2 bad arguments or scenario, 128 + the signal when\n"
+             "stopped by one (130 SIGINT, 143 SIGTERM, 129 SIGHUP), as every grf program. Children the launcher\n"
+             "stopped may exit that way too: it is their clean stop.");
+  app.set_version_flag("--version", grf::versionLine(kProgram));
   grf::launch::LaunchOptions o;
   std::uint64_t seed = 0, steps = 0;
-  std::string mode, agents;
+  std::string mode, agents, log_level;
   std::vector<std::string> only;
   app.add_option("scenario", o.scenario_path, "Scenario YAML file")->required()->check(CLI::ExistingFile);
   auto* seed_opt = grf::cli::addCount(app, "--seed", seed, "Run seed (overrides the scenario's)");
@@ -46,7 +53,10 @@ int main(int argc, char** argv) {
   app.add_option("--bin-dir", o.bin_dir,
                  "Where grf-world, grf-agent and grf-monitor are (or a build tree); default: next to grf-launch, "
                  "its build tree, then PATH");
-  app.add_flag("-q,--quiet", o.quiet, "Only errors (no progress line, no messages)");
+  app.add_flag("-q,--quiet", o.quiet, "Only errors (no progress line, no messages; --log-level overrides it)");
+  grf::app::addLogLevelOption(app, log_level)
+      ->description(std::string("The launcher's messages: ") + grf::app::kLogLevelNames +
+                    " (default error with --quiet, else $GRF_LOG_LEVEL, else info; the processes follow $GRF_LOG_LEVEL)");
 
   auto* adv = "Distribution and timing";
   app.add_option("--run-id", o.run_id, "Run id (default: <scenario>-<UTC time>-<pid>)")->group(adv);
@@ -78,7 +88,11 @@ int main(int argc, char** argv) {
       ->group(adv);
   app.add_option("--ready-regex", o.ready_regex, "POSIX extended regex of the world's log line saying all agents are present")
       ->group(adv);
-  if (const auto rc = grf::cli::parse(app, argc, argv, "grf-launch")) return *rc;
+  if (const auto rc = grf::cli::parse(app, argc, argv, kProgram)) return *rc;
+  // Logging only: the launcher takes its signals through a signalfd (launcher.cpp); until then
+  // a Ctrl-C ends it at once. $GRF_LOG_LEVEL is checked even with --quiet: the children get it.
+  if (const auto rc = grf::app::startLogging(kProgram, log_level)) return *rc;
+  if (o.quiet && log_level.empty()) spdlog::set_level(spdlog::level::err);
 
   // Same order as grf-sim: --set first, then --seed/--steps (and --mode) on top.
   if (*seed_opt) o.overrides.push_back("seed=" + std::to_string(seed));

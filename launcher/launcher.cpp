@@ -1,5 +1,6 @@
 #include "launcher.hpp"
 
+#include "grf/app/status_line.hpp"
 #include "grf/install_paths.hpp"
 #include "grf/scenario.hpp"
 
@@ -11,7 +12,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
@@ -25,6 +25,8 @@
 #include <stdexcept>
 #include <system_error>
 #include <tuple>
+
+#include <spdlog/spdlog.h>
 
 #include "line_tail.hpp"
 #include "shm_cleanup.hpp"
@@ -115,48 +117,6 @@ std::string utcStamp(const char* format) {
   return buf;
 }
 
-// Messages and the one-line status. Events go to stdout; the status line (a terminal only) to
-// stderr, cleared before each event so the two never mix on screen.
-class Console {
- public:
-  Console(bool quiet) : quiet_(quiet), status_(!quiet && isatty(STDERR_FILENO)) {}
-  void event(const char* fmt, ...) __attribute__((format(printf, 2, 3))) {
-    if (quiet_) return;
-    clearStatus();
-    va_list ap;
-    va_start(ap, fmt);
-    std::fputs("grf-launch: ", stdout);
-    std::vfprintf(stdout, fmt, ap);
-    std::fputc('\n', stdout);
-    std::fflush(stdout);
-    va_end(ap);
-  }
-  void error(const char* fmt, ...) __attribute__((format(printf, 2, 3))) {
-    clearStatus();
-    std::fflush(stdout);
-    va_list ap;
-    va_start(ap, fmt);
-    std::fputs("grf-launch: ", stderr);
-    std::vfprintf(stderr, fmt, ap);
-    std::fputc('\n', stderr);
-    va_end(ap);
-  }
-  void status(const std::string& line) {
-    if (!status_) return;
-    std::fprintf(stderr, "\r%s\x1b[K", line.c_str());
-    shown_ = true;
-  }
-  void clearStatus() {
-    if (shown_) std::fputs("\r\x1b[K", stderr);
-    shown_ = false;
-  }
-  bool quiet() const { return quiet_; }
-
- private:
-  bool quiet_, status_;
-  bool shown_ = false;
-};
-
 // The last row of the monitor's metrics.csv, for the status line.
 class MetricsTail {
  public:
@@ -212,7 +172,7 @@ class MetricsTail {
 class Run {
  public:
   Run(const LaunchOptions& o, const Scenario& sc, std::vector<PlannedChild> plan, std::string run_id)
-      : o_(o), sc_(sc), run_id_(std::move(run_id)), console_(o.quiet), shm_(o.shm_dir),
+      : o_(o), sc_(sc), run_id_(std::move(run_id)), status_(!o.quiet), shm_(o.shm_dir),
         metrics_((fs::path(o.out_dir) / "metrics.csv").string()), ready_re_(o.ready_regex, std::regex::extended) {
     for (auto& p : plan) children_.push_back(Child{std::move(p)});
   }
@@ -261,7 +221,7 @@ class Run {
   const LaunchOptions& o_;
   const Scenario& sc_;
   std::string run_id_;
-  Console console_;
+  app::StatusLine status_;  // on a terminal: the run's progress (showStatus)
   ShmCleaner shm_;
   MetricsTail metrics_;
   std::regex ready_re_, incomplete_re_{kIncompleteRegex, std::regex::extended};
@@ -280,7 +240,6 @@ class Run {
   bool failed_ = false;
   std::vector<std::string> failures_;
   std::vector<std::string> shm_removed_, shm_left_;
-  Clock::time_point last_status_{};
   double run_start_step_ = 0;
 };
 
@@ -304,7 +263,7 @@ bool Run::spawnAll() {
     try {
       c.pid = spawnChild(c.plan.spec, pgid_);
     } catch (const std::exception& e) {
-      console_.error("%s", e.what());
+      spdlog::error("{}", e.what());
       failures_.push_back(c.plan.spec.name + ": " + e.what());
       return false;
     }
@@ -336,7 +295,7 @@ void Run::signalRunning(int sig) {
 
 void Run::beginStop(const char* why) {
   if (stage_ >= Stage::Interrupting) return;
-  if (runningCount() > 0 && why) console_.event("stopping %zu processes (%s)", runningCount(), why);
+  if (runningCount() > 0 && why) spdlog::info("stopping {} processes ({})", runningCount(), why);
   signalRunning(SIGINT);
   stage_ = Stage::Interrupting;
   stage_deadline_ = Clock::now() + seconds(o_.int_grace_s);
@@ -349,13 +308,13 @@ void Run::escalate() {
       beginStop(nullptr);
       return;
     case Stage::Interrupting:
-      if (runningCount()) console_.event("%zu processes still running after SIGINT: SIGTERM", runningCount());
+      if (runningCount()) spdlog::warn("{} processes still running after SIGINT: SIGTERM", runningCount());
       signalRunning(SIGTERM);
       stage_ = Stage::Terminating;
       stage_deadline_ = Clock::now() + seconds(o_.term_grace_s);
       return;
     case Stage::Terminating:
-      if (runningCount()) console_.event("%zu processes still running after SIGTERM: SIGKILL", runningCount());
+      if (runningCount()) spdlog::warn("{} processes still running after SIGTERM: SIGKILL", runningCount());
       signalRunning(SIGKILL);
       stage_ = Stage::Killing;
       stage_deadline_ = Clock::now() + std::chrono::seconds(10);
@@ -372,7 +331,7 @@ void Run::onSignal(int sig) {
   }
   if (!interrupted_by_) {
     interrupted_by_ = sig;
-    console_.event("%s received", signalName(sig).c_str());
+    spdlog::info("{} received", signalName(sig));
     beginStop("interrupted");
     return;
   }
@@ -400,9 +359,8 @@ void Run::onExit(Child& c) {
   if (!c.clean) {
     failed_ = true;
     failures_.push_back(name + ": " + what);
-    console_.error("%s (pid %d) failed: %s; log %s", name.c_str(), static_cast<int>(c.pid), what.c_str(),
-                   c.plan.spec.log_path.c_str());
-    for (const auto& line : lastLines(c.plan.spec.log_path, 3)) console_.error("  %s: %s", name.c_str(), line.c_str());
+    spdlog::error("{} (pid {}) failed: {}; log {}", name, static_cast<int>(c.pid), what, c.plan.spec.log_path);
+    for (const auto& line : lastLines(c.plan.spec.log_path, 3)) spdlog::error("  {}: {}", name, line);
   }
   switch (c.plan.role) {
     case Role::World:
@@ -410,7 +368,7 @@ void Run::onExit(Child& c) {
       if (!c.clean) {
         beginStop("the world failed");
       } else if (stage_ == Stage::Running) {
-        if (!c.sent) console_.event("world finished after %.2f s", *world_end_s_);
+        if (!c.sent) spdlog::info("world finished after {:.2f} s", *world_end_s_);
         stage_ = Stage::Ending;
         stage_deadline_ = Clock::now() + seconds(o_.end_grace_s);
       }
@@ -439,7 +397,7 @@ void Run::pollReadiness() {
       incomplete = true;
       failed_ = true;
       failures_.push_back("the world started without every agent");
-      console_.error("the world started without every agent: %.*s", static_cast<int>(line.size()), line.data());
+      spdlog::error("the world started without every agent: {}", line);
     }
   });
   // Without the world's line (another world, another log format), the monitor's first row: the
@@ -455,14 +413,13 @@ void Run::pollReadiness() {
   } else if (discovery_s_) {
     run_start_ = now;
     run_start_step_ = metrics_.step();
-    console_.event("all %u agents discovered after %.2f s (%s)", sc_.robotCount(), *discovery_s_, ready_source_.c_str());
+    spdlog::info("all {} agents discovered after {:.2f} s ({})", sc_.robotCount(), *discovery_s_, ready_source_);
   }
 }
 
 void Run::showStatus() {
+  if (!status_.due()) return;
   const auto now = Clock::now();
-  if (now - last_status_ < std::chrono::milliseconds(250)) return;
-  last_status_ = now;
   char buf[256];
   if (stage_ >= Stage::Interrupting) {
     std::snprintf(buf, sizeof buf, "stopping: %zu processes left", runningCount());
@@ -478,7 +435,7 @@ void Run::showStatus() {
   } else {
     std::snprintf(buf, sizeof buf, "running: %zu processes  %.1f s", runningCount(), secondsSince(t0_, now));
   }
-  console_.status(buf);
+  status_.show(buf);
 }
 
 void Run::loop() {
@@ -498,12 +455,12 @@ void Run::loop() {
       if (o_.timeout_s > 0 && now - t0_ > seconds(o_.timeout_s)) {
         failed_ = true;
         failures_.push_back("run timed out");
-        console_.error("the run did not end within --timeout %.0f s", o_.timeout_s);
+        spdlog::error("the run did not end within --timeout {:.0f} s", o_.timeout_s);
         beginStop("timeout");
       } else if (waiting && now - t0_ > seconds(o_.discovery_timeout_s + 15)) {
         failed_ = true;
         failures_.push_back("agents not discovered");
-        console_.error("the world did not see every agent within %.0f s", o_.discovery_timeout_s + 15);
+        spdlog::error("the world did not see every agent within {:.0f} s", o_.discovery_timeout_s + 15);
         beginStop("discovery timeout");
       }
     }
@@ -512,11 +469,11 @@ void Run::loop() {
         std::vector<std::string> names;
         for (const auto& c : children_)
           if (c.running) names.push_back(c.plan.spec.name);
-        console_.event("still running %.0f s after the world ended: %s", o_.end_grace_s,
-                       join(names.size() > 6 ? std::vector<std::string>(names.begin(), names.begin() + 6) : names, ", ").c_str());
+        spdlog::warn("still running {:.0f} s after the world ended: {}", o_.end_grace_s,
+                     join(names.size() > 6 ? std::vector<std::string>(names.begin(), names.begin() + 6) : names, ", "));
       }
       if (stage_ == Stage::Killing) {
-        console_.error("%zu processes survive SIGKILL; giving up on them", runningCount());
+        spdlog::error("{} processes survive SIGKILL; giving up on them", runningCount());
         failed_ = true;
         break;
       }
@@ -526,7 +483,7 @@ void Run::loop() {
     if (runProcessesLeft() == 0 && runningCount() > 0 && stage_ < Stage::Interrupting) beginStop(nullptr);
     showStatus();
   }
-  console_.clearStatus();
+  status_.clear();
 }
 
 void Run::finish() {
@@ -537,13 +494,14 @@ void Run::finish() {
     if (c.plan.role == Role::DiscoveryServer) domains.push_back(0);  // the server's own ports
   shm_removed_ = shm_.cleanNew(domains);
   if (!shm_removed_.empty())
-    console_.event("removed %zu shared-memory files left by killed processes", shm_removed_.size());
+    spdlog::warn("removed {} shared-memory files left by killed processes", shm_removed_.size());
   shm_left_ = shm_.newFiles();  // in use by processes of other runs, or of ours that survived
 }
 
 void Run::checkOutputs() {
   // Every process ended well, but did the run reach its end? (A world stopped by someone else
-  // also exits 0.) The monitor's summary says whether it saw the last step.
+  // exits 130 and fails the launch already; this catches what ends early with exit 0.) The
+  // monitor's summary says whether it saw the last step.
   if (interrupted_by_ || failed_ || !o_.start_monitor) return;
   const fs::path path = fs::path(o_.out_dir) / "summary.json";
   std::ifstream in(path);
@@ -563,7 +521,7 @@ void Run::checkOutputs() {
   if (why.empty()) return;
   failed_ = true;
   failures_.push_back(why);
-  console_.error("%s", why.c_str());
+  spdlog::error("{}", why);
 }
 
 void Run::printSummary() const {
@@ -579,7 +537,7 @@ void Run::printSummary() const {
       std::printf(", groups reached at step %llu", j["first_step_at_groups"].get<unsigned long long>());
     std::printf(", %.2f s%s\n", j.value("wall_s", 0.0), j.value("interrupted", false) ? " [interrupted]" : "");
   } catch (const std::exception& e) {
-    std::printf("grf-launch: %s is not valid JSON (%s)\n", path.c_str(), e.what());
+    spdlog::error("{} is not valid JSON ({})", path.string(), e.what());
   }
 }
 
@@ -633,7 +591,7 @@ void Run::writeLaunchJson(std::optional<int> exit_code) const {
 
 int Run::execute() {
   if (!setupSignals()) {
-    console_.error("cannot set up signal handling: %s", std::strerror(errno));
+    spdlog::error("cannot set up signal handling: {}", std::strerror(errno));
     return 2;
   }
   if (o_.start_world) world_log_ = std::make_unique<LineTail>(world()->plan.spec.log_path);
@@ -653,8 +611,8 @@ int Run::execute() {
         }
       what += std::to_string(agents) + " agents (pids " + std::to_string(first) + "-" + std::to_string(last) + "), ";
     }
-    console_.event("started %sprocess group %d; logs in %s", what.c_str(), static_cast<int>(pgid_),
-                   (fs::path(o_.out_dir) / "logs").c_str());
+    spdlog::info("started {}process group {}; logs in {}", what, static_cast<int>(pgid_),
+                 (fs::path(o_.out_dir) / "logs").string());
   }
   writeLaunchJson(std::nullopt);  // the pids, for whoever watches the run
   if (!started) {
@@ -669,10 +627,10 @@ int Run::execute() {
   int code = 0;
   if (interrupted_by_) code = 128 + interrupted_by_;
   else if (failed_) code = 1;
-  if (!console_.quiet() || code != 0) printSummary();
-  if (failed_ && !interrupted_by_) console_.error("run failed: %s", join(failures_, "; ").c_str());
+  if (!o_.quiet || code != 0) printSummary();  // the result: stdout
+  if (failed_ && !interrupted_by_) spdlog::error("run failed: {}", join(failures_, "; "));
   writeLaunchJson(code);
-  if (!console_.quiet()) console_.event("outputs in %s/ (exit %d)", o_.out_dir.c_str(), code);
+  spdlog::info("outputs in {}/ (exit {})", o_.out_dir, code);
   sigprocmask(SIG_SETMASK, &old_mask_, nullptr);
   close(sigfd_);
   return code;
@@ -803,21 +761,20 @@ int runLaunch(const LaunchOptions& o, const std::string& self_exe) {
   try {
     sc = loadScenario(o.scenario_path, o.overrides);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "grf-launch: %s\n", e.what());
+    spdlog::error("{}", e.what());
     return 2;
   }
   if (o.agent_range) {
     const auto [first, last] = *o.agent_range;
     if (first > last || last >= sc.robotCount()) {
-      std::fprintf(stderr, "grf-launch: --agents %u-%u: the scenario has robots 0-%u\n", first, last,
-                   sc.robotCount() ? sc.robotCount() - 1 : 0);
+      spdlog::error("--agents {}-{}: the scenario has robots 0-{}", first, last, sc.robotCount() ? sc.robotCount() - 1 : 0);
       return 2;
     }
   }
   try {
     std::regex(o.ready_regex, std::regex::extended);
   } catch (const std::regex_error& e) {
-    std::fprintf(stderr, "grf-launch: bad ready pattern '%s': %s\n", o.ready_regex.c_str(), e.what());
+    spdlog::error("bad ready pattern '{}': {}", o.ready_regex, e.what());
     return 2;
   }
   std::vector<std::string> base_env;
@@ -826,7 +783,7 @@ int runLaunch(const LaunchOptions& o, const std::string& self_exe) {
   try {
     bins = findBinaries(o.bin_dir, self_exe, o, needsDiscoveryServer(o, sc, base_env));
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "grf-launch: %s\n", e.what());
+    spdlog::error("{}", e.what());
     return 2;
   }
 
@@ -836,7 +793,7 @@ int runLaunch(const LaunchOptions& o, const std::string& self_exe) {
   std::error_code ec;
   fs::create_directories(logs, ec);
   if (ec) {
-    std::fprintf(stderr, "grf-launch: cannot create %s: %s\n", logs.c_str(), ec.message().c_str());
+    spdlog::error("cannot create {}: {}", logs.string(), ec.message());
     return 2;
   }
   for (const char* f : {"metrics.csv", "summary.json", "trajectory.csv", "launch.json", "scenario.yaml", "snapshot.svg"})
@@ -852,23 +809,18 @@ int runLaunch(const LaunchOptions& o, const std::string& self_exe) {
     for (const auto& e : base_env)
       if (e.rfind("GRF_FASTDDS_PROFILES=", 0) == 0) profiles = e.substr(std::strlen("GRF_FASTDDS_PROFILES="));
   if (!profiles.empty() && !fs::exists(fs::path(profiles) / (sc.run.transport + ".xml"), ec)) {
-    std::fprintf(stderr, "grf-launch: no Fast DDS profile %s for run.transport '%s'\n",
-                 (fs::path(profiles) / (sc.run.transport + ".xml")).c_str(), sc.run.transport.c_str());
+    spdlog::error("no Fast DDS profile {} for run.transport '{}'", (fs::path(profiles) / (sc.run.transport + ".xml")).string(),
+                  sc.run.transport);
     return 2;
   }
   auto plan = buildPlan(o, sc, bins, run_id, base_env);
   if (plan.empty()) {
-    std::fprintf(stderr, "grf-launch: nothing to start\n");
+    spdlog::error("nothing to start");
     return 2;
   }
 
-  if (!o.quiet) {
-    std::printf("grf-launch: run %s: %s, %u robots in %u groups, %s, transport %s, domain %u; %zu processes here\n",
-                run_id.c_str(), sc.name.c_str(), sc.robotCount(), sc.groupCount(),
-                sc.run.mode == RunMode::LockStep ? "lock-step" : "real-time", sc.run.transport.c_str(), sc.run.domain,
-                plan.size());
-    std::fflush(stdout);
-  }
+  spdlog::info("run {}: {}, {} robots in {} groups, {}, transport {}, domain {}; {} processes here", run_id, sc.name,
+               sc.robotCount(), sc.groupCount(), sc.run.mode == RunMode::LockStep ? "lock-step" : "real-time", sc.run.transport, sc.run.domain, plan.size());
   Run run(o, sc, std::move(plan), run_id);
   return run.execute();
 }

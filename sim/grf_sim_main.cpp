@@ -1,17 +1,16 @@
 // grf-sim: a whole GRF run in one process, no DDS. Command line parsed here; the run itself
-// is grf::runSimulation.
-#include <unistd.h>
-
+// is grf::runSimulation. The summary line goes to stdout; progress and errors to stderr.
 #include <CLI/CLI.hpp>
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include <spdlog/spdlog.h>
+
+#include "grf/app/app.hpp"
 #include "grf/cli_counts.hpp"
 #include "grf/install_paths.hpp"
 #include "grf/scenario.hpp"
@@ -19,42 +18,36 @@
 
 namespace {
 
-std::atomic<bool> g_stop{false};
-extern "C" void onSignal(int) { g_stop.store(true); }
-
-// A one-line progress report on a terminal, at most four times a second.
+// The progress of the run on the terminal's status line.
 class Progress {
  public:
-  Progress(std::uint64_t total, bool enabled) : total_(total), enabled_(enabled), start_(Clock::now()), last_(start_) {}
+  Progress(std::uint64_t total, bool wanted) : total_(total), line_(wanted), start_(Clock::now()) {}
   void update(const grf::SwarmMetrics& m, int min_clusters) {
-    if (!enabled_) return;
-    const auto now = Clock::now();
-    if (now - last_ < std::chrono::milliseconds(250) && m.step != total_) return;
-    last_ = now;
-    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    if (!line_.due() && m.step != total_) return;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
     const double rate = elapsed > 0 ? static_cast<double>(m.step) / elapsed : 0.0;
     const double left = rate > 0 ? static_cast<double>(total_ - m.step) / rate : 0.0;
-    std::fprintf(stderr, "\rstep %llu/%llu  clusters %d (min %d)  cohesion %.3f  %.0f steps/s  %.1f s left   ",
-                 static_cast<unsigned long long>(m.step), static_cast<unsigned long long>(total_), m.clusters,
-                 min_clusters, m.cohesion, rate, left);
+    line_.show(fmt::format("step {}/{}  clusters {} (min {})  cohesion {:.3f}  {:.0f} steps/s  {:.1f} s left", m.step,
+                           total_, m.clusters, min_clusters, m.cohesion, rate, left));
   }
-  void finish() {
-    if (enabled_) std::fputc('\n', stderr);
-  }
+  void finish() { line_.clear(); }
 
  private:
   using Clock = std::chrono::steady_clock;
   std::uint64_t total_;
-  bool enabled_;
-  Clock::time_point start_, last_;
+  grf::app::StatusLine line_;
+  Clock::time_point start_;
 };
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  constexpr const char* kProgram = "grf-sim";
   CLI::App app{"grf-sim: run a GRF swarm scenario in one process (no DDS)"};
-  app.set_version_flag("--version", grf::versionLine("grf-sim"));
-  std::string scenario_path;
+  app.footer("Exit code: 0 the run is done, 2 bad arguments or scenario, 130 or 143 stopped by SIGINT or SIGTERM\n"
+             "(what was run so far is written).");
+  app.set_version_flag("--version", grf::versionLine(kProgram));
+  std::string scenario_path, log_level;
   std::vector<std::string> overrides;
   std::uint64_t seed = 0, steps = 0;
   unsigned threads = std::max(1u, std::thread::hardware_concurrency());
@@ -70,17 +63,17 @@ int main(int argc, char** argv) {
   app.add_option("--set", overrides, "Override one scenario key: --set model.sensing_range=0.3");
   bool quiet = false;
   app.add_flag("-q,--quiet", quiet, "No progress line");
-  if (const auto rc = grf::cli::parse(app, argc, argv, "grf-sim")) return *rc;
+  grf::app::addLogLevelOption(app, log_level);
+  if (const auto rc = grf::cli::parse(app, argc, argv, kProgram)) return *rc;
+  if (const auto rc = grf::app::start(kProgram, log_level)) return *rc;
 
   try {
     if (*seed_opt) overrides.push_back("seed=" + std::to_string(seed));
     if (*steps_opt) overrides.push_back("steps=" + std::to_string(steps));
     const grf::Scenario scenario = grf::loadScenario(scenario_path, overrides);
     options.threads = threads;
-    options.stop = &g_stop;
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
-    Progress progress(scenario.steps, !quiet && isatty(STDERR_FILENO));
+    options.stop = &grf::app::stopFlag();
+    Progress progress(scenario.steps, !quiet);
     options.on_step = [&](const grf::SwarmMetrics& m, int min_clusters) { progress.update(m, min_clusters); };
     const grf::RunSummary s = grf::runSimulation(scenario, options);
     progress.finish();
@@ -91,9 +84,11 @@ int main(int argc, char** argv) {
     std::printf(", %.2f s, %.3g robot-steps/s (%.3f us per robot-step)%s\n", s.wall_s, s.robot_steps_per_s,
                 s.robot_steps_per_s > 0 ? 1e6 / s.robot_steps_per_s : 0.0, s.interrupted ? " [interrupted]" : "");
     if (!options.out_dir.empty()) std::printf("outputs in %s/\n", options.out_dir.c_str());
-    return s.interrupted ? 130 : 0;
+    // A stop signal that came after the last step ended nothing: the exit code says what the
+    // summary line says.
+    return s.interrupted ? grf::app::exitCode() : 0;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "grf-sim: %s\n", e.what());
+    spdlog::error("{}", e.what());
     return 2;
   }
 }

@@ -9,8 +9,9 @@ target_compile_definitions(grf_unit_tests PRIVATE
   GRF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GRF_BINARY_DIR="${PROJECT_BINARY_DIR}")
 gtest_discover_tests(grf_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
-# The real programs with negative, fractional and too large counts (--steps -5 ...): exit code 2
-# and a message naming the option and the value (grf/cli_counts.hpp).
+# The real programs with negative, fractional and too large counts (--steps -5 ...) and unknown
+# log levels: exit code 2 and a message naming the option and the value (grf/cli_counts.hpp,
+# grf/app/logging.hpp).
 add_test(NAME unit.negative_counts
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/unit/negative_counts_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(unit.negative_counts PROPERTIES LABELS unit TIMEOUT 300)

@@ -3,7 +3,8 @@
 # --agents) and the scenario's integer keys through --set: a negative, fractional, hex or too
 # large value is an error naming the option and the value, with exit code 2. Before, grf-sim
 # --steps -5 took -5 as 2^64 - 5 and ran forever. Every command runs under `timeout`, so a
-# value that is accepted again fails the test instead of hanging it.
+# value that is accepted again fails the test instead of hanging it. The log level of every
+# program (--log-level, $GRF_LOG_LEVEL) likewise: an unknown one is exit 2, not "off".
 # Usage: negative_counts_test.sh BUILD_DIR [SOURCE_DIR]
 set -uo pipefail
 build=${1:?usage: $0 BUILD_DIR [SOURCE_DIR]}
@@ -73,11 +74,30 @@ if [[ -x $probe ]]; then
 fi
 
 # The scenario's unsigned keys through --set, on the programs that read the scenario first.
-expect "grf-sim: --set steps=-5: steps: must be in [1, $u64], got -5" "$sim" "$scenario" --set steps=-5 --quiet --out "$work/sim"
+expect "--set steps=-5: steps: must be in [1, $u64], got -5" "$sim" "$scenario" --set steps=-5 --quiet --out "$work/sim"
 expect "--set seed=-1: seed: must be in [0, $u64], got -1" "$world" "$scenario" --set seed=-1 --quiet
 expect "--set groups.size=-3: groups.size: must be in [1, 100000], got -3" "$monitor" --scenario "$scenario" --set groups.size=-3 --quiet
 expect "--set groups.count=-2: groups.count: must be in [1, 100000], got -2" "$agent" --id 0 --scenario "$scenario" --set groups.count=-2
 expect "--set run.domain=-1: run.domain: must be in [0, 232], got -1" "$launch" "$scenario" --set run.domain=-1 --quiet --out "$work/launch"
+
+# An unknown log level, from --log-level or $GRF_LOG_LEVEL, is bad usage too (it used to mean
+# "off"): exit 2, naming the source and the value, before anything runs.
+levels="must be one of trace|debug|info|warn|error|critical|off"
+expect "grf-sim: --log-level: $levels, got 'bogus'" "$sim" "$scenario" --log-level bogus --quiet --out "$work/sim"
+expect "grf-world: --log-level: $levels, got 'bogus'" "$world" "$scenario" --log-level bogus --quiet
+expect "grf-agent: --log-level: $levels, got 'bogus'" "$agent" --id 0 --scenario "$scenario" --log-level bogus
+expect "grf-monitor: --log-level: $levels, got 'bogus'" "$monitor" --scenario "$scenario" --log-level bogus --quiet
+expect "grf-launch: --log-level: $levels, got 'bogus'" "$launch" "$scenario" --log-level bogus --quiet --out "$work/launch"
+expect "grf-experiment: --log-level: $levels, got 'bogus'" "$runner" "$experiment" --log-level bogus --quiet --out "$work/exp"
+expect "grf-sim: \$GRF_LOG_LEVEL: $levels, got 'verbose'" env GRF_LOG_LEVEL=verbose "$sim" "$scenario" --quiet --out "$work/sim"
+expect "grf-world: \$GRF_LOG_LEVEL: $levels, got 'verbose'" env GRF_LOG_LEVEL=verbose "$world" "$scenario" --quiet
+expect "grf-launch: \$GRF_LOG_LEVEL: $levels, got 'verbose'" env GRF_LOG_LEVEL=verbose "$launch" "$scenario" --quiet --out "$work/launch"
+expect "grf-agent: \$GRF_LOG_LEVEL: $levels, got 'verbose'" env GRF_LOG_LEVEL=verbose "$agent" --id 0 --scenario "$scenario"
+expect "grf-monitor: \$GRF_LOG_LEVEL: $levels, got 'verbose'" env GRF_LOG_LEVEL=verbose "$monitor" --scenario "$scenario" --quiet
+expect "grf-experiment: \$GRF_LOG_LEVEL: $levels, got 'verbose'" env GRF_LOG_LEVEL=verbose "$runner" "$experiment" --quiet --out "$work/exp"
+if [[ -x $probe ]]; then
+  expect "grf-probe: --log-level: $levels, got 'bogus'" "$probe" --log-level bogus status
+fi
 
 # A valid count still works, and is decimal (CLI11 alone reads 010 as octal 8).
 rc=0
