@@ -37,16 +37,6 @@ using dds::Reject;
 
 double secondsBetween(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
-const char* stateName(msg::AgentState s) {
-  switch (s) {
-    case msg::Starting: return "starting";
-    case msg::Running: return "running";
-    case msg::Stale: return "stale";
-    case msg::Stopping: return "stopping";
-  }
-  return "?";
-}
-
 struct Box {
   double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
   bool contains(double x, double y) const { return x > x0 && x < x1 && y > y0 && y < y1; }
@@ -68,7 +58,7 @@ class AgentNode {
     const Scenario boot = o_.scenario_file.empty() ? parseScenario("", "--set", o_.overrides)
                                                    : loadScenario(o_.scenario_file, o_.overrides);
     participant_ = std::make_unique<dds::Participant>(
-        dds::ParticipantOptions{boot.run.transport, boot.run.domain, "grf-agent-" + std::to_string(id_),
+        dds::ParticipantOptions{boot.run.transport, boot.run.domain, dds::participantName(dds::Role::Agent, id_),
                                 dds::participantIdFor(dds::Role::Agent, id_, boot.run.domain), dds::Role::Agent, id_});
     dds::QosSettings boot_qs;
     world_r_ = std::make_unique<dds::Reader<msg::WorldInfoPubSubType>>(
@@ -90,7 +80,7 @@ class AgentNode {
     shape_ = dds::SwarmShape::of(scenario_);
     group_ = shape_.group_of[id_];
     source_ = o_.source.value_or(scenario_.run.source);
-    if (source_ == NeighbourSource::Peer && scenario_.run.transport == "star") {
+    if (source_ == NeighbourSource::Peer && scenario_.run.transport == transport::kStar) {
       spdlog::error("--source peer needs agents to reach each other, and run.transport 'star' lets them discover only "
                     "the world and the monitor: run with --set run.transport=udp (or shm, discovery)");
       return finish(2);
@@ -100,8 +90,7 @@ class AgentNode {
     stale_after_s_ = realtime_ ? scenario_.run.command_deadline_s : scenario_.run.command_timeout_s;
     createEndpoints();
     spdlog::info("robot {} (group {}) of '{}': {} robots, {}, neighbours from {}", id_, group_, scenario_.name,
-                 scenario_.robotCount(), realtime_ ? "real-time" : "lock-step",
-                 source_ == NeighbourSource::Sensing ? "sensing" : "peers");
+                 scenario_.robotCount(), runModeLabel(scenario_.run.mode), neighbourSourceName(source_));
     loop();
     return finish(exit_code_);
   }
@@ -337,7 +326,7 @@ class AgentNode {
 
   void setState(msg::AgentState s) {
     if (s == state_) return;
-    spdlog::debug("state {} -> {}", stateName(state_), stateName(s));
+    spdlog::debug("state {} -> {}", dds::agentStateName(state_), dds::agentStateName(s));
     state_ = s;
     status_dirty_ = true;
   }
@@ -612,7 +601,10 @@ class AgentNode {
   // or monitor that lingers only delays this exit.
   void leaveLast() {
     const auto limit = Clock::now() + std::chrono::seconds(5);
-    auto others = [this] { return participant_->peersNamed("grf-world") + participant_->peersNamed("grf-monitor"); };
+    auto others = [this] {
+      return participant_->peersNamed(dds::participantName(dds::Role::World)) +
+             participant_->peersNamed(dds::participantName(dds::Role::Monitor));
+    };
     while (others() > 0 && Clock::now() < limit) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     if (others() > 0) spdlog::debug("the world or the monitor still there after 5 s: leaving anyway");
   }

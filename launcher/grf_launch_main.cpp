@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
   app.add_option("--run-id", o.run_id, "Run id (default: <scenario>-<UTC time>-<pid>)")->group(adv);
   app.add_option("--only", only, "Start only these: world, monitor, agents (comma-separated; for runs split over hosts)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"world", "monitor", "agents"}))
+      ->check(CLI::IsMember(grf::launch::onlyNames()))
       ->group(adv);
   grf::cli::addCountRange(app, "--agents", agents, "Start only the agents of these robot ids: N or FIRST-LAST", UINT32_MAX)
       ->group(adv);
@@ -99,14 +99,7 @@ int main(int argc, char** argv) {
   if (*steps_opt) o.overrides.push_back("steps=" + std::to_string(steps));
   if (*mode_opt) o.overrides.push_back("run.mode=" + mode);
   o.term_grace_s = std::min(o.int_grace_s, 2.0);
-  if (!only.empty()) {
-    o.start_world = o.start_monitor = o.start_agents = false;
-    for (const auto& r : only) {
-      if (r == "world") o.start_world = true;
-      if (r == "monitor") o.start_monitor = true;
-      if (r == "agents") o.start_agents = true;
-    }
-  }
+  if (!only.empty()) grf::launch::selectOnly(o, only);
   if (!agents.empty()) {  // checked by parse()
     const auto [first, last] = grf::cli::parseCountRange(agents, UINT32_MAX).value;
     o.agent_range = std::pair{static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(last)};

@@ -638,6 +638,29 @@ int Run::execute() {
 
 }  // namespace
 
+namespace {
+struct OnlyPart {
+  const char* name;
+  bool LaunchOptions::*start;
+};
+constexpr OnlyPart kOnlyParts[] = {{roleName(Role::World), &LaunchOptions::start_world},
+                                   {roleName(Role::Monitor), &LaunchOptions::start_monitor},
+                                   {"agents", &LaunchOptions::start_agents}};
+}  // namespace
+
+std::vector<std::string> onlyNames() {
+  std::vector<std::string> out;
+  for (const auto& p : kOnlyParts) out.emplace_back(p.name);
+  return out;
+}
+
+void selectOnly(LaunchOptions& o, const std::vector<std::string>& only) {
+  for (const auto& p : kOnlyParts) {
+    o.*p.start = false;
+    for (const auto& name : only) o.*p.start = o.*p.start || name == p.name;
+  }
+}
+
 Binaries findBinaries(const std::string& bin_dir, const std::string& self_exe, const LaunchOptions& o,
                       bool discovery_server) {
   Binaries b;
@@ -649,7 +672,7 @@ Binaries findBinaries(const std::string& bin_dir, const std::string& self_exe, c
 }
 
 bool needsDiscoveryServer(const LaunchOptions& o, const Scenario& sc, const std::vector<std::string>& base_env) {
-  if (sc.run.transport != "discovery" || !o.start_world) return false;
+  if (sc.run.transport != transport::kDiscovery || !o.start_world) return false;
   for (const auto& e : base_env)
     if (e.rfind("ROS_DISCOVERY_SERVER=", 0) == 0 && e.size() > std::strlen("ROS_DISCOVERY_SERVER=")) return false;
   return true;
@@ -685,7 +708,7 @@ std::vector<PlannedChild> buildPlan(const LaunchOptions& o, const Scenario& sc, 
   std::vector<PlannedChild> plan;
   if (!bins.discovery_server.empty()) {
     PlannedChild c{Role::DiscoveryServer, 0, {}};
-    c.spec.name = "discovery-server";
+    c.spec.name = roleName(Role::DiscoveryServer);
     c.spec.exe = bins.discovery_server;
     c.spec.args = {"-i", "0", "-l", "127.0.0.1", "-p", ds_port};
     // Large socket buffers for the server (deploy/fastdds/discovery-server.xml): the default
@@ -710,7 +733,7 @@ std::vector<PlannedChild> buildPlan(const LaunchOptions& o, const Scenario& sc, 
   }
   if (o.start_monitor) {
     PlannedChild c{Role::Monitor, 0, {}};
-    c.spec.name = "monitor";
+    c.spec.name = roleName(Role::Monitor);
     c.spec.exe = bins.monitor;
     c.spec.args = {"--out", o.out_dir, "--scenario", scenario, "--quiet"};
     if (o.trajectory) c.spec.args.push_back("--trajectory");
@@ -719,7 +742,7 @@ std::vector<PlannedChild> buildPlan(const LaunchOptions& o, const Scenario& sc, 
   }
   if (o.start_world) {
     PlannedChild c{Role::World, 0, {}};
-    c.spec.name = "world";
+    c.spec.name = roleName(Role::World);
     c.spec.exe = bins.world;
     c.spec.args = {scenario};
     c.spec.args.insert(c.spec.args.end(), sets.begin(), sets.end());
@@ -734,7 +757,7 @@ std::vector<PlannedChild> buildPlan(const LaunchOptions& o, const Scenario& sc, 
     if (o.agent_range) std::tie(first, last) = *o.agent_range;
     for (std::uint32_t id = first; sc.robotCount() > 0 && id <= last; ++id) {
       PlannedChild c{Role::Agent, id, {}};
-      c.spec.name = "agent-" + std::to_string(id);
+      c.spec.name = std::string(roleName(Role::Agent)) + "-" + std::to_string(id);
       // The world, the monitor and the Discovery Server are the hubs every agent waits on: with
       // hundreds of agents on a few cores they must not queue behind them (at 300 agents on 2
       // cores the server's socket overflowed and discovery stalled, measured).
@@ -820,7 +843,7 @@ int runLaunch(const LaunchOptions& o, const std::string& self_exe) {
   }
 
   spdlog::info("run {}: {}, {} robots in {} groups, {}, transport {}, domain {}; {} processes here", run_id, sc.name,
-               sc.robotCount(), sc.groupCount(), sc.run.mode == RunMode::LockStep ? "lock-step" : "real-time", sc.run.transport, sc.run.domain, plan.size());
+               sc.robotCount(), sc.groupCount(), runModeLabel(sc.run.mode), sc.run.transport, sc.run.domain, plan.size());
   Run run(o, sc, std::move(plan), run_id);
   return run.execute();
 }

@@ -18,6 +18,18 @@ namespace grf::launch {
 // (when ROS_DISCOVERY_SERVER is not set); it is stopped once the run's other processes ended.
 enum class Role { DiscoveryServer, Monitor, World, Agent };
 
+// The name of a role's process: "discovery-server", "monitor", "world", "agent" (an agent's is
+// "agent-<id>"). It names the log (OUT/logs/<name>.log), the launch.json entry and the messages.
+constexpr const char* roleName(Role role) {
+  switch (role) {
+    case Role::DiscoveryServer: return "discovery-server";
+    case Role::Monitor: return "monitor";
+    case Role::World: return "world";
+    case Role::Agent: break;
+  }
+  return "agent";
+}
+
 // The default ready_regex: matches what grf-world logs once every expected agent is present.
 extern const char* const kDefaultReadyRegex;
 
@@ -41,6 +53,11 @@ struct LaunchOptions {
   std::string ready_regex = kDefaultReadyRegex;  // a line of the world's log: all agents are there
   std::string shm_dir = "/dev/shm";
 };
+
+// --only: the parts of a run to start here ("world", "monitor", "agents"), and setting
+// start_world, start_monitor and start_agents of `o` to the ones in `only` (names from onlyNames()).
+std::vector<std::string> onlyNames();
+void selectOnly(LaunchOptions& o, const std::vector<std::string>& only);
 
 struct Binaries {
   std::string world, agent, monitor;

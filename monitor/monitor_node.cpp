@@ -45,7 +45,8 @@ class MonitorNode {
     const Scenario boot = o_.scenario_file.empty() ? parseScenario("", "--set", o_.overrides)
                                                    : loadScenario(o_.scenario_file, o_.overrides);
     hubs_ = std::make_unique<dds::ParticipantHubs>(
-        dds::ParticipantOptions{boot.run.transport, boot.run.domain, "grf-monitor", -1, dds::Role::Monitor}, 0);
+        dds::ParticipantOptions{boot.run.transport, boot.run.domain, dds::participantName(dds::Role::Monitor), -1,
+                                dds::Role::Monitor}, 0);
     world_r_ = std::make_unique<dds::Reader<msg::WorldInfoPubSubType>>(
         hubs_->main(), dds::topics::kWorld, dds::readerQos(dds::TopicKind::World, dds::QosSettings{}), &notifier_);
     if (o_.scenario_file.empty()) {
@@ -274,7 +275,7 @@ class MonitorNode {
 
   std::uint32_t agentsUp() const {
     std::uint32_t k = 0;
-    for (auto s : agents_) k += (s == msg::Running || s == msg::Stale) ? 1 : 0;
+    for (auto s : agents_) k += dds::agentIsUp(s) ? 1 : 0;
     return k;
   }
 
@@ -317,9 +318,7 @@ class MonitorNode {
     s.interrupted = interrupted;
     recording_.rejected_samples = swarm_guard_.counters().rejected;
     s.recording = recording_;
-    s.controller = scenario_.controller == Controller::Grf        ? "grf"
-                   : scenario_.controller == Controller::Gradient ? "gradient"
-                                                                  : "global-potential";
+    s.controller = controllerName(scenario_.controller);
     int code = 0;
     try {
       if (metrics_csv_) metrics_csv_->flush();

@@ -130,7 +130,8 @@ class WorldNode {
     qs.command_deadline_s = scenario.run.command_deadline_s;
     qs.status_lease_s = options.status_lease_s;
     hubs_ = std::make_unique<dds::ParticipantHubs>(
-        dds::ParticipantOptions{scenario.run.transport, scenario.run.domain, "grf-world", -1, dds::Role::World}, n_);
+        dds::ParticipantOptions{scenario.run.transport, scenario.run.domain, dds::participantName(dds::Role::World), -1,
+                                dds::Role::World}, n_);
     auto& p = hubs_->main();
     world_w_ = std::make_unique<dds::HubWriter<msg::WorldInfoPubSubType>>(
         *hubs_, dds::topics::kWorld, dds::writerQos(dds::TopicKind::World, qs), &notifier_);
@@ -212,7 +213,7 @@ class WorldNode {
     report_.steps = state_.step;
     report_.interrupted = report_.interrupted || app::stopRequested();
     spdlog::info("run {}: {} steps ({}), {} robots, {:.2f} s, {:.1f} steps/s{}", run_id_, report_.steps,
-                 lockstep_ ? "lock-step" : "real-time", n_, report_.wall_s,
+                 runModeLabel(scenario_.run.mode), n_, report_.wall_s,
                  report_.wall_s > 0 ? static_cast<double>(report_.steps) / report_.wall_s : 0.0,
                  report_.interrupted ? " [interrupted]" : "");
     spdlog::info("stopped robot-steps {}, timeouts {}, deadline stops {}, rejoins {}, monitor timeouts {}, "
@@ -268,8 +269,8 @@ class WorldNode {
     auto info = dds::makeWorldInfo(published_, run_id_);
     if (!world_w_->write(*info)) throw dds::DdsError("cannot publish grf/world");
     spdlog::info("run {}: {} robots in {} groups, {} steps, {}, neighbours from {}, transport {}, domain {}", run_id_,
-                 n_, scenario_.groupCount(), scenario_.steps, lockstep_ ? "lock-step" : "real-time",
-                 sensing_source_ ? "sensing" : "peers", scenario_.run.transport, scenario_.run.domain);
+                 n_, scenario_.groupCount(), scenario_.steps, runModeLabel(scenario_.run.mode),
+                 neighbourSourceName(scenario_.run.source), scenario_.run.transport, scenario_.run.domain);
   }
 
   // ---- inputs ------------------------------------------------------------------------------------
@@ -407,9 +408,7 @@ class WorldNode {
       agentGone(a.id(), "it is stopping");
       return;
     }
-    // Stale is alive too: an agent whose inputs stopped (its world was restarted, say) waits for
-    // them, and is in the run.
-    const bool up = a.state() == msg::Running || a.state() == msg::Stale;
+    const bool up = dds::agentIsUp(a.state());  // Stale too: it waits for its inputs, in the run
     if (up && rb.presence == Presence::Absent && !rb.join_next_step) {
       if (!started_) {
         rb.presence = Presence::Active;

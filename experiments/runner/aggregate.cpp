@@ -62,10 +62,12 @@ nlohmann::json readInvocations(const fs::path& out) {
   }
 }
 
-// The scenario section holding a controller's parameters, as "key: value" strings in the
-// scenario file's order.
-nlohmann::json controllerParameters(const Scenario& s, const std::string& controller) {
-  const std::string section = controller == "grf" ? "sampler" : controller == "gradient" ? "gradient" : "global_potential";
+// The scenario section holding the parameters of the scenario's controller (the method's: its
+// controller= override is applied), as "key: value" strings in the scenario file's order.
+nlohmann::json controllerParameters(const Scenario& s) {
+  const std::string section = s.controller == Controller::Grf        ? "sampler"
+                              : s.controller == Controller::Gradient ? "gradient"
+                                                                     : "global_potential";
   std::istringstream yaml(scenarioToYaml(s));
   nlohmann::json out = nlohmann::json::array();
   bool inside = false;
@@ -147,7 +149,7 @@ void aggregate(const Experiment& e, const std::vector<RunSpec>& runs, const fs::
       mj["method_overrides"] = method.overrides;
       for (const RunSpec& r : runs) {
         if (r.configuration == c.name && r.method == m) {
-          mj["parameters"] = controllerParameters(r.scenario, method.controller);
+          mj["parameters"] = controllerParameters(r.scenario);
           break;
         }
       }

@@ -44,7 +44,17 @@ std::uint64_t positiveInteger(const std::string& source, const YAML::Node& n, co
   return v;
 }
 
-const std::set<std::string> kMethods{"grf", "gradient", "global-potential"};
+// The controllers, by their scenario-file names (the scenario's table).
+bool isController(const std::string& name) {
+  const auto names = controllerNames();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+std::string controllerList() {
+  std::string out;
+  for (const auto& n : controllerNames()) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
 
 }  // namespace
 
@@ -103,8 +113,8 @@ Experiment loadExperiment(const std::string& path) {
               method.name = scalar<std::string>(path, mkv.second, full, "a string");
             } else if (mk == "controller") {
               method.controller = scalar<std::string>(path, mkv.second, full, "a controller name");
-              if (!kMethods.count(method.controller))
-                fail(path, mkv.second, full, "unknown controller '" + method.controller + "' (grf, gradient, global-potential)");
+              if (!isController(method.controller))
+                fail(path, mkv.second, full, "unknown controller '" + method.controller + "' (" + controllerList() + ")");
             } else if (mk == "set") {
               if (!mkv.second.IsSequence()) fail(path, mkv.second, full, "expected a list of key=value");
               for (const auto& o : mkv.second) method.overrides.push_back(scalar<std::string>(path, o, full, "key=value"));
@@ -117,8 +127,8 @@ Experiment loadExperiment(const std::string& path) {
           if (method.name.find_first_of("/\\ ") != std::string::npos) fail(path, m, key + ".name", "no '/', '\\' or spaces");
         } else {
           method.name = method.controller = scalar<std::string>(path, m, key, "a method name");
-          if (!kMethods.count(method.name))
-            fail(path, m, key, "unknown method '" + method.name + "' (grf, gradient, global-potential, or a map with name, controller, set)");
+          if (!isController(method.name))
+            fail(path, m, key, "unknown method '" + method.name + "' (" + controllerList() + ", or a map with name, controller, set)");
         }
         if (!names.insert(method.name).second) fail(path, m, key, "duplicate method '" + method.name + "'");
         e.methods.push_back(method);

@@ -172,6 +172,18 @@ TEST(DdsConvert, SwarmStateAndRobotStates) {
   }
 }
 
+// The agent states: their names in the logs, and which of them count as in the run.
+TEST(DdsConvert, AgentStateNames) {
+  EXPECT_STREQ(agentStateName(msg::Starting), "starting");
+  EXPECT_STREQ(agentStateName(msg::Running), "running");
+  EXPECT_STREQ(agentStateName(msg::Stale), "stale");
+  EXPECT_STREQ(agentStateName(msg::Stopping), "stopping");
+  EXPECT_FALSE(agentIsUp(msg::Starting));
+  EXPECT_TRUE(agentIsUp(msg::Running));
+  EXPECT_TRUE(agentIsUp(msg::Stale));
+  EXPECT_FALSE(agentIsUp(msg::Stopping));
+}
+
 TEST(DdsConvert, SwarmMetrics) {
   SwarmMetrics m;
   m.step = 9;

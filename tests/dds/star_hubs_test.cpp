@@ -41,6 +41,14 @@ TEST(ParticipantIds, UniqueForEveryProcessOfA300RobotRun) {
   EXPECT_EQ(participantIdFor(Role::Agent, kRobotsPerBlock - 1, 0), 2 + static_cast<std::int32_t>(kRobotsPerBlock));
 }
 
+// The names agents look for (peersNamed) are the ones the world and the monitor take.
+TEST(ParticipantIds, NamesOfTheRunsProcesses) {
+  EXPECT_EQ(participantName(Role::World), "grf-world");
+  EXPECT_EQ(participantName(Role::Monitor), "grf-monitor");
+  EXPECT_EQ(participantName(Role::Agent, 7), "grf-agent-7");
+  EXPECT_EQ(participantName(Role::Tool), "grf-tool");
+}
+
 TEST(ParticipantIds, DomainSpanCoversTheLastAgentsPorts) {
   for (std::uint32_t robots : {1u, 50u, 114u, 115u, 150u, 233u, 234u, 300u}) {
     const std::uint32_t span = domainSpan(robots);

@@ -278,6 +278,21 @@ TEST(BuildPlan, OneMonitorOneWorldOneAgentPerRobot) {
             (std::vector<std::string>{"GRF_RUN_ID=run-1", "GRF_FASTDDS_PROFILES=/x/fastdds"}));
 }
 
+// --only names the parts of a run; the processes are named after their roles.
+TEST(BuildPlan, RoleAndPartNames) {
+  EXPECT_EQ(onlyNames(), (std::vector<std::string>{"world", "monitor", "agents"}));
+  LaunchOptions o;
+  selectOnly(o, {"agents", "monitor"});
+  EXPECT_FALSE(o.start_world);
+  EXPECT_TRUE(o.start_monitor);
+  EXPECT_TRUE(o.start_agents);
+  selectOnly(o, {"world"});
+  EXPECT_TRUE(o.start_world);
+  EXPECT_FALSE(o.start_monitor || o.start_agents);
+  EXPECT_STREQ(roleName(Role::DiscoveryServer), "discovery-server");
+  EXPECT_STREQ(roleName(Role::Agent), "agent");
+}
+
 TEST(BuildPlan, SplitOverHostsAndDiscoveryServer) {
   LaunchOptions o;
   o.scenario_path = "/tmp/s.yaml";

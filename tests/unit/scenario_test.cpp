@@ -789,5 +789,22 @@ TEST(ScenarioEnumNames, CommandLineNamesAreTheFileNames) {
   EXPECT_EQ(untouched, NeighbourSource::Peer);
 }
 
+// Controllers and transports: the names the reader accepts, from its own tables; the labels the
+// logs use for run modes (tests read "steps (lock-step)" in the world's log).
+TEST(ScenarioEnumNames, ControllersTransportsAndModeLabels) {
+  EXPECT_EQ(controllerNames(), (std::vector<std::string>{"grf", "gradient", "global-potential"}));
+  for (const std::string& c : controllerNames()) {
+    const Scenario s = parseScenario("controller: " + c + "\n", "<test>", {});
+    EXPECT_EQ(controllerName(s.controller), c);
+  }
+  EXPECT_EQ(transportNames(), (std::vector<std::string>{"shm", "udp", "star", "discovery", "secure"}));
+  for (const std::string& t : transportNames()) {
+    EXPECT_EQ(parseScenario("run: {transport: " + t + "}\n", "<test>", {}).run.transport, t);
+  }
+  EXPECT_EQ(Scenario{}.run.transport, transport::kStar);
+  EXPECT_STREQ(runModeLabel(RunMode::LockStep), "lock-step");
+  EXPECT_STREQ(runModeLabel(RunMode::RealTime), "real-time");
+}
+
 }  // namespace
 }  // namespace grf

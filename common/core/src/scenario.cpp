@@ -217,7 +217,9 @@ constexpr EnumTable<RunMode, 2> kRunModes{{{"lockstep", RunMode::LockStep},
                                            {"realtime", RunMode::RealTime}}};
 constexpr EnumTable<NeighbourSource, 2> kSources{{{"sensing", NeighbourSource::Sensing},
                                                   {"peer", NeighbourSource::Peer}}};
-const std::vector<std::string> kTransports{"shm", "udp", "star", "discovery", "secure"};
+const std::vector<std::string> kTransports{std::string(transport::kShm), std::string(transport::kUdp),
+                                           std::string(transport::kStar), std::string(transport::kDiscovery),
+                                           std::string(transport::kSecure)};
 
 template <typename E, std::size_t N>
 const char* enumName(const EnumTable<E, N>& table, E v) {
@@ -487,11 +489,11 @@ class Reader {
           v->error("unknown value '" + t + "' (allowed: " + joinNames(kTransports) + ")");
         }
         r.transport = t;
-        if (t == "star" && r.source == NeighbourSource::Peer) {
+        if (t == transport::kStar && r.source == NeighbourSource::Peer) {
           v->error("'star' lets agents discover only the world and the monitor, and run.source: peer needs "
                    "agents to reach each other: use udp, shm or discovery");
         }
-      } else if (r.transport == "star" && r.source == NeighbourSource::Peer && source_key) {
+      } else if (r.transport == transport::kStar && r.source == NeighbourSource::Peer && source_key) {
         source_key->error("peer needs agents to reach each other, and the default run.transport 'star' lets them "
                           "discover only the world and the monitor: set run.transport to udp, shm or discovery");
       }
@@ -844,6 +846,7 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
 }
 
 const char* controllerName(Controller c) { return enumName(kControllers, c); }
+std::vector<std::string> controllerNames() { return enumNames(kControllers); }
 
 std::string scenarioToYaml(const Scenario& s) {
   std::ostringstream o;
@@ -981,6 +984,8 @@ const char* runModeName(RunMode m) { return enumName(kRunModes, m); }
 const char* neighbourSourceName(NeighbourSource s) { return enumName(kSources, s); }
 std::vector<std::string> runModeNames() { return enumNames(kRunModes); }
 std::vector<std::string> neighbourSourceNames() { return enumNames(kSources); }
+std::vector<std::string> transportNames() { return kTransports; }
+const char* runModeLabel(RunMode m) { return m == RunMode::LockStep ? "lock-step" : "real-time"; }
 
 bool neighbourSourceFromName(const std::string& name, NeighbourSource& out) {
   for (const auto& e : kSources) {

@@ -209,6 +209,18 @@ ObstacleSet obstaclesFromWorldInfo(const grf_msgs::WorldInfo& info) {
   return set;
 }
 
+const char* agentStateName(grf_msgs::AgentState s) {
+  switch (s) {
+    case grf_msgs::Starting: return "starting";
+    case grf_msgs::Running: return "running";
+    case grf_msgs::Stale: return "stale";
+    case grf_msgs::Stopping: return "stopping";
+  }
+  return "?";
+}
+
+bool agentIsUp(grf_msgs::AgentState s) { return s == grf_msgs::Running || s == grf_msgs::Stale; }
+
 std::int64_t nowNs() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
       .count();

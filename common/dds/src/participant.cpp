@@ -3,6 +3,7 @@
 #include "GrfTypesTypeObject.h"
 #include "grf/dds/content_filter.hpp"
 #include "grf/install_paths.hpp"
+#include "grf/scenario.hpp"
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
@@ -89,6 +90,16 @@ std::int32_t participantIdFor(Role role, std::uint32_t index, std::uint32_t doma
                    ": its ports would pass 65535 (use a smaller run.domain)");
   }
   return static_cast<std::int32_t>(id);
+}
+
+std::string participantName(Role role, std::uint32_t index) {
+  switch (role) {
+    case Role::World: return "grf-world";
+    case Role::Monitor: return "grf-monitor";
+    case Role::Tool: return "grf-tool";
+    case Role::Agent: break;
+  }
+  return "grf-agent-" + std::to_string(index);
 }
 
 std::uint32_t domainSpan(std::uint32_t robots) {
@@ -191,8 +202,8 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
   }
   qos.name(options.name);
   if (options.participant_id >= 0) qos.wire_protocol().participant_id = options.participant_id;
-  if (options.transport == "star") applyStarPeers(qos, options);
-  if (options.transport == "discovery") {
+  if (options.transport == transport::kStar) applyStarPeers(qos, options);
+  if (options.transport == transport::kDiscovery) {
     const char* env = std::getenv("ROS_DISCOVERY_SERVER");
     if (applyDiscoveryServerEnv(qos, env)) {
       spdlog::debug("discovery servers from ROS_DISCOVERY_SERVER={}", env);

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "grf/metrics.hpp"
@@ -22,6 +23,16 @@ class ScenarioError : public std::runtime_error {
 enum class RunMode { LockStep, RealTime };
 enum class NeighbourSource { Sensing, Peer };
 
+/// The run.transport names: the Fast DDS profiles deploy/fastdds/<name>.xml. A name, not an enum:
+/// the profile file is what a transport is (transportNames() lists the ones the reader accepts).
+namespace transport {
+inline constexpr std::string_view kShm = "shm";
+inline constexpr std::string_view kUdp = "udp";
+inline constexpr std::string_view kStar = "star";
+inline constexpr std::string_view kDiscovery = "discovery";
+inline constexpr std::string_view kSecure = "secure";
+}  // namespace transport
+
 struct InitParams {
   double spread = 0.9;  // positions and velocities uniform in [-spread W, spread W]^2
 };
@@ -33,7 +44,8 @@ struct RunParams {
   double command_deadline_s = 0.5;        // real-time: an older command stops the robot
   NeighbourSource source = NeighbourSource::Sensing;
   // deploy/fastdds profile: star (the default: UDP, agents discover only the world and the
-  // monitor) | udp | shm | discovery | secure. See deploy/fastdds/README.md for which to use.
+  // monitor) | udp | shm | discovery | secure (the names in `transport` below). See
+  // deploy/fastdds/README.md for which to use.
   std::string transport = "star";
   std::uint32_t domain = 0;
 };
@@ -72,8 +84,10 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& origin,
 // Reads and parses a scenario file.
 Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
 
-// The scenario-file name of a controller ("grf", "gradient", "global-potential").
+// The scenario-file name of a controller ("grf", "gradient", "global-potential"), and all of them
+// in table order (the experiment runner's methods).
 const char* controllerName(Controller c);
+std::vector<std::string> controllerNames();
 
 // The scenario as YAML with every key (what a run actually used), for run outputs.
 std::string scenarioToYaml(const Scenario& s);
@@ -85,6 +99,9 @@ const char* runModeName(RunMode m);
 const char* neighbourSourceName(NeighbourSource s);
 std::vector<std::string> runModeNames();
 std::vector<std::string> neighbourSourceNames();
+std::vector<std::string> transportNames();
+/// How messages and logs spell a run mode: "lock-step", "real-time" (tests read them there).
+const char* runModeLabel(RunMode m);
 /// The value named `name`, or false (the value untouched) when no value has that name.
 bool neighbourSourceFromName(const std::string& name, NeighbourSource& out);
 

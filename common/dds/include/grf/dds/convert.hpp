@@ -59,6 +59,13 @@ Scenario scenarioFromWorldInfo(const grf_msgs::WorldInfo& info, const std::vecto
 /// The arena's obstacles as the WorldInfo describes them.
 ObstacleSet obstaclesFromWorldInfo(const grf_msgs::WorldInfo& info);
 
+// ---- AgentState (grf/status) -------------------------------------------------------------------
+/// How logs spell an agent's state: "starting", "running", "stale", "stopping".
+const char* agentStateName(grf_msgs::AgentState s);
+/// Running or Stale: the agent is in the run (a stale one waits for its inputs; its world may
+/// have been restarted, say).
+bool agentIsUp(grf_msgs::AgentState s);
+
 /// Wall-clock stamp for samples (system clock, nanoseconds since the epoch).
 std::int64_t nowNs();
 

@@ -105,6 +105,11 @@ inline constexpr std::uint32_t kToolBlocks = 16;
 /// Throws DdsError when a port would pass 65535.
 std::int32_t participantIdFor(Role role, std::uint32_t index, std::uint32_t domain);
 
+/// The participant name of a run's process, as discovery tools show it and peersNamed() finds
+/// it: "grf-world", "grf-monitor", "grf-agent-<index>" (the robot), "grf-tool". A world's or
+/// monitor's block participants add "/<block>" (hubs.hpp).
+std::string participantName(Role role, std::uint32_t index = 0);
+
 /// How many consecutive domains' port ranges a run of `robots` agents occupies on one host
 /// (1 up to 114 robots, 2 up to 233, 3 up to 352, ...).
 std::uint32_t domainSpan(std::uint32_t robots);
