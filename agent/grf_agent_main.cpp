@@ -36,7 +36,8 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   grf::app::addLogLevelOption(app, log_level);
   if (const auto rc = grf::cli::parse(app, argc, argv, kProgram)) return *rc;
-  if (const auto rc = grf::app::start(kProgram, log_level, std::string(kProgram) + " " + std::to_string(o.id))) return *rc;
+  const std::string logger = std::string(kProgram) + " " + std::to_string(o.id);  // one log line per robot
+  if (const auto rc = grf::app::start(kProgram, log_level, logger)) return *rc;
   grf::NeighbourSource chosen{};
   if (grf::neighbourSourceFromName(source, chosen)) o.source = chosen;
   try {

@@ -56,7 +56,8 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", o.quiet, "Only errors (no progress line, no messages; --log-level overrides it)");
   grf::app::addLogLevelOption(app, log_level)
       ->description(std::string("The launcher's messages: ") + grf::app::kLogLevelNames +
-                    " (default error with --quiet, else $GRF_LOG_LEVEL, else info; the processes follow $GRF_LOG_LEVEL)");
+                    " (default error with --quiet, else $GRF_LOG_LEVEL, else info; the processes follow "
+                    "$GRF_LOG_LEVEL)");
 
   auto* adv = "Distribution and timing";
   app.add_option("--run-id", o.run_id, "Run id (default: <scenario>-<UTC time>-<pid>)")->group(adv);

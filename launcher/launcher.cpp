@@ -790,7 +790,8 @@ int runLaunch(const LaunchOptions& o, const std::string& self_exe) {
   if (o.agent_range) {
     const auto [first, last] = *o.agent_range;
     if (first > last || last >= sc.robotCount()) {
-      spdlog::error("--agents {}-{}: the scenario has robots 0-{}", first, last, sc.robotCount() ? sc.robotCount() - 1 : 0);
+      spdlog::error("--agents {}-{}: the scenario has robots 0-{}", first, last,
+                    sc.robotCount() ? sc.robotCount() - 1 : 0);
       return 2;
     }
   }
@@ -832,8 +833,8 @@ int runLaunch(const LaunchOptions& o, const std::string& self_exe) {
     for (const auto& e : base_env)
       if (e.rfind("GRF_FASTDDS_PROFILES=", 0) == 0) profiles = e.substr(std::strlen("GRF_FASTDDS_PROFILES="));
   if (!profiles.empty() && !fs::exists(fs::path(profiles) / (sc.run.transport + ".xml"), ec)) {
-    spdlog::error("no Fast DDS profile {} for run.transport '{}'", (fs::path(profiles) / (sc.run.transport + ".xml")).string(),
-                  sc.run.transport);
+    spdlog::error("no Fast DDS profile {} for run.transport '{}'",
+                  (fs::path(profiles) / (sc.run.transport + ".xml")).string(), sc.run.transport);
     return 2;
   }
   auto plan = buildPlan(o, sc, bins, run_id, base_env);
@@ -843,7 +844,8 @@ int runLaunch(const LaunchOptions& o, const std::string& self_exe) {
   }
 
   spdlog::info("run {}: {}, {} robots in {} groups, {}, transport {}, domain {}; {} processes here", run_id, sc.name,
-               sc.robotCount(), sc.groupCount(), runModeLabel(sc.run.mode), sc.run.transport, sc.run.domain, plan.size());
+               sc.robotCount(), sc.groupCount(), runModeLabel(sc.run.mode), sc.run.transport, sc.run.domain,
+               plan.size());
   Run run(o, sc, std::move(plan), run_id);
   return run.execute();
 }

@@ -287,9 +287,10 @@ class MonitorNode {
     }
     if (!first_frame_ || !live_.due()) return;
     const double elapsed = std::chrono::duration<double>(Clock::now() - *first_frame_).count();
-    live_.show(fmt::format("step {}/{}  clusters {} (min {})  cohesion {:.3f}  collisions {}  agents {}/{}  {:.0f} steps/s",
-                           state_.step, scenario_.steps, metrics_.clusters, tracker_->minClusters(), metrics_.cohesion,
-                           metrics_.collisions, agentsUp(), n_,
+    live_.show(fmt::format("step {}/{}  clusters {} (min {})  cohesion {:.3f}  collisions {}  agents {}/{}  "
+                           "{:.0f} steps/s",
+                           state_.step, scenario_.steps, metrics_.clusters, tracker_->minClusters(),
+                           metrics_.cohesion, metrics_.collisions, agentsUp(), n_,
                            elapsed > 0 ? static_cast<double>(emitted_) / elapsed : 0.0));
   }
 

@@ -114,7 +114,8 @@ Experiment loadExperiment(const std::string& path) {
             } else if (mk == "controller") {
               method.controller = scalar<std::string>(path, mkv.second, full, "a controller name");
               if (!isController(method.controller))
-                fail(path, mkv.second, full, "unknown controller '" + method.controller + "' (" + controllerList() + ")");
+                fail(path, mkv.second, full,
+                     "unknown controller '" + method.controller + "' (" + controllerList() + ")");
             } else if (mk == "set") {
               if (!mkv.second.IsSequence()) fail(path, mkv.second, full, "expected a list of key=value");
               for (const auto& o : mkv.second) method.overrides.push_back(scalar<std::string>(path, o, full, "key=value"));
@@ -128,7 +129,9 @@ Experiment loadExperiment(const std::string& path) {
         } else {
           method.name = method.controller = scalar<std::string>(path, m, key, "a method name");
           if (!isController(method.name))
-            fail(path, m, key, "unknown method '" + method.name + "' (" + controllerList() + ", or a map with name, controller, set)");
+            fail(path, m, key,
+                 "unknown method '" + method.name + "' (" + controllerList() +
+                     ", or a map with name, controller, set)");
         }
         if (!names.insert(method.name).second) fail(path, m, key, "duplicate method '" + method.name + "'");
         e.methods.push_back(method);

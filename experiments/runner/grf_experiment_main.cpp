@@ -40,14 +40,15 @@ int main(int argc, char** argv) {
     std::size_t executed = 0;
     if (!aggregate_only) {
       grf::app::StatusLine line(!quiet);
-      executed = grf::experiments::runBatch(runs, jobs, &grf::app::stopFlag(), [&](const grf::experiments::BatchProgress& p) {
+      const auto progress = [&](const grf::experiments::BatchProgress& p) {
         if (!line.due() && p.done != p.total) return;
         const std::size_t now = p.done - p.skipped, left = p.total - p.done;
         const double eta = now > 0 ? p.elapsed_s / static_cast<double>(now) * static_cast<double>(left) : 0.0;
         const std::size_t width = 30, filled = width * p.done / std::max<std::size_t>(1, p.total);
         line.show(fmt::format("[{}{}] {}/{} runs  {:.0f} s elapsed  {:.0f} s left", std::string(filled, '#'),
                               std::string(width - filled, ' '), p.done, p.total, p.elapsed_s, eta));
-      });
+      };
+      executed = grf::experiments::runBatch(runs, jobs, &grf::app::stopFlag(), progress);
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (executed > 0) grf::experiments::recordInvocation(out, wall, executed, jobs);
