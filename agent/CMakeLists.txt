@@ -6,4 +6,4 @@ target_link_libraries(grf_agent_core PUBLIC grf_core PRIVATE grf_build_flags spd
 
 # grf-agent: one robot's GRF controller over DDS (grf_dds), a shell around the core.
 add_executable(grf-agent grf_agent_main.cpp agent_node.cpp)
-target_link_libraries(grf-agent PRIVATE grf_agent_core grf_dds grf_build_flags CLI11::CLI11)
+target_link_libraries(grf-agent PRIVATE grf_agent_core grf_dds grf_app grf_build_flags CLI11::CLI11)

@@ -17,10 +17,10 @@
 #include "grf/agent/lifecycle.hpp"
 #include "grf/agent/peer_neighbourhood.hpp"
 #include "grf/agent/step_inputs.hpp"
+#include "grf/app/signals.hpp"
 #include "grf/controller.hpp"
 #include "grf/dds/convert.hpp"
 #include "grf/dds/participant.hpp"
-#include "grf/dds/process.hpp"
 #include "grf/dds/pubsub.hpp"
 #include "grf/dds/qos.hpp"
 #include "grf/dds/topics.hpp"
@@ -48,12 +48,12 @@ class AgentNode {
     const Scenario boot = o_.scenario_file.empty() ? parseScenario("", "--set", o_.overrides)
                                                    : loadScenario(o_.scenario_file, o_.overrides);
     participant_ = std::make_unique<dds::Participant>(
-        dds::ParticipantOptions{boot.run.transport, boot.run.domain, "grf-agent-" + std::to_string(id_),
+        dds::ParticipantOptions{boot.run.transport, boot.run.domain, dds::participantName(dds::Role::Agent, id_),
                                 dds::participantIdFor(dds::Role::Agent, id_, boot.run.domain), dds::Role::Agent, id_});
     follower_ = std::make_unique<dds::WorldFollower>(*participant_, &notifier_, o_.overrides, o_.world_wait_s);
 
     if (o_.scenario_file.empty()) {
-      if (!follower_->waitForWorld(dds::stopFlag(), onChange())) return finish(0);
+      if (!follower_->waitForWorld(app::stopFlag(), onChange())) return finish(0);
       scenario_ = follower_->scenario();
       world_obstacles_ = follower_->obstacles();
     } else {
@@ -68,7 +68,7 @@ class AgentNode {
     shape_ = dds::SwarmShape::of(scenario_);
     group_ = shape_.group_of[id_];
     source_ = o_.source.value_or(scenario_.run.source);
-    if (source_ == NeighbourSource::Peer && scenario_.run.transport == "star") {
+    if (source_ == NeighbourSource::Peer && scenario_.run.transport == transport::kStar) {
       spdlog::error("--source peer needs agents to reach each other, and run.transport 'star' lets them discover only "
                     "the world and the monitor: run with --set run.transport=udp (or shm, discovery)");
       return finish(2);
@@ -78,8 +78,7 @@ class AgentNode {
     lifecycle_ = Lifecycle(realtime_ ? scenario_.run.command_deadline_s : scenario_.run.command_timeout_s);
     createEndpoints();
     spdlog::info("robot {} (group {}) of '{}': {} robots, {}, neighbours from {}", id_, group_, scenario_.name,
-                 scenario_.robotCount(), realtime_ ? "real-time" : "lock-step",
-                 source_ == NeighbourSource::Sensing ? "sensing" : "peers");
+                 scenario_.robotCount(), runModeLabel(scenario_.run.mode), neighbourSourceName(source_));
     loop();
     return finish(exit_code_);
   }
@@ -189,7 +188,7 @@ class AgentNode {
   void loop() {
     auto next_status = Clock::now();
     ready_.store(true);
-    while (!dds::stopRequested() && !run_over_) {
+    while (!app::stopRequested() && !run_over_) {
       const auto seen = notifier_.generation();
       std::unique_lock<std::mutex> lock(mu_);
       takeWorldInfo();
@@ -449,7 +448,10 @@ class AgentNode {
   // or monitor that lingers only delays this exit.
   void leaveLast() {
     const auto limit = Clock::now() + std::chrono::seconds(5);
-    auto others = [this] { return participant_->peersNamed("grf-world") + participant_->peersNamed("grf-monitor"); };
+    auto others = [this] {
+      return participant_->peersNamed(dds::participantName(dds::Role::World)) +
+             participant_->peersNamed(dds::participantName(dds::Role::Monitor));
+    };
     while (others() > 0 && Clock::now() < limit) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     if (others() > 0) spdlog::debug("the world or the monitor still there after 5 s: leaving anyway");
   }

@@ -1,7 +1,5 @@
 #include "monitor_node.hpp"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -15,10 +13,11 @@
 #include <spdlog/spdlog.h>
 
 #include "GrfTypesPubSubTypes.h"
+#include "grf/app/signals.hpp"
+#include "grf/app/status_line.hpp"
 #include "grf/dds/convert.hpp"
 #include "grf/dds/hubs.hpp"
 #include "grf/dds/participant.hpp"
-#include "grf/dds/process.hpp"
 #include "grf/dds/pubsub.hpp"
 #include "grf/dds/qos.hpp"
 #include "grf/dds/topics.hpp"
@@ -40,16 +39,17 @@ using dds::Reject;
 
 class MonitorNode {
  public:
-  explicit MonitorNode(const MonitorOptions& o) : o_(o), live_(!o.quiet && isatty(STDERR_FILENO)) {}
+  explicit MonitorNode(const MonitorOptions& o) : o_(o), live_(!o.quiet) {}
 
   int run() {
     const Scenario boot = o_.scenario_file.empty() ? parseScenario("", "--set", o_.overrides)
                                                    : loadScenario(o_.scenario_file, o_.overrides);
     hubs_ = std::make_unique<dds::ParticipantHubs>(
-        dds::ParticipantOptions{boot.run.transport, boot.run.domain, "grf-monitor", -1, dds::Role::Monitor}, 0);
+        dds::ParticipantOptions{boot.run.transport, boot.run.domain, dds::participantName(dds::Role::Monitor), -1,
+                                dds::Role::Monitor}, 0);
     follower_ = std::make_unique<dds::WorldFollower>(hubs_->main(), &notifier_, o_.overrides, o_.world_wait_s);
     if (o_.scenario_file.empty()) {
-      if (!follower_->waitForWorld(dds::stopFlag(), onChange())) return 0;
+      if (!follower_->waitForWorld(app::stopFlag(), onChange())) return 0;
       scenario_ = follower_->scenario();
     } else {
       scenario_ = boot;
@@ -69,7 +69,7 @@ class MonitorNode {
     shape_ = dds::SwarmShape::of(scenario_);
     metrics_computer_ = std::make_unique<MetricsComputer>(scenario_.metrics, scenario_.groupCount());
     realtime_ = scenario_.run.mode == RunMode::RealTime;
-    agents_.assign(n_, msg::AgentState::Stopping);
+    agents_.assign(n_, AgentState::Stopping);
     agent_seen_.assign(n_, false);
 
     auto qs = dds::QosSettings::of(scenario_);
@@ -101,7 +101,7 @@ class MonitorNode {
 
   void loop() {
     ready_.store(true);
-    while (!dds::stopRequested() && !run_over_) {
+    while (!app::stopRequested() && !run_over_) {
       const auto seen = notifier_.generation();
       std::unique_lock<std::mutex> lock(mu_);
       follower_->take(onChange());
@@ -193,14 +193,14 @@ class MonitorNode {
     while (status_r_->take(status_in_, info)) {
       if (!info.valid_data) {
         auto it = status_instances_.find(info.instance_handle);
-        if (it != status_instances_.end()) agents_[it->second] = msg::Stopping;
+        if (it != status_instances_.end()) agents_[it->second] = AgentState::Stopping;
         continue;
       }
       if (!status_guard_.check(dds::checkStatus(status_in_, shape_), [&] { return "agent " + std::to_string(status_in_.id()); })) {
         continue;
       }
       status_instances_[info.instance_handle] = status_in_.id();
-      agents_[status_in_.id()] = status_in_.state();
+      agents_[status_in_.id()] = dds::fromMsg(status_in_.state());
       agent_seen_[status_in_.id()] = true;
       agent_rejected_[status_in_.id()] = status_in_.samples_rejected();
     }
@@ -208,21 +208,23 @@ class MonitorNode {
 
   std::uint32_t agentsUp() const {
     std::uint32_t k = 0;
-    for (auto s : agents_) k += (s == msg::Running || s == msg::Stale) ? 1 : 0;
+    for (auto s : agents_) k += agentIsUp(s) ? 1 : 0;
     return k;
   }
 
+  // The live status line (a terminal only); with mu_ held, from the loop or the grf/swarm callback.
   void liveLine(bool final) {
-    if (!live_ || !first_frame_) return;
-    const auto now = Clock::now();
-    if (!final && now - last_line_ < std::chrono::milliseconds(250)) return;
-    last_line_ = now;
-    const double elapsed = std::chrono::duration<double>(now - *first_frame_).count();
-    std::fprintf(stderr, "\rstep %llu/%llu  clusters %d (min %d)  cohesion %.3f  collisions %d  agents %u/%u  %.0f steps/s   ",
-                 static_cast<unsigned long long>(state_.step), static_cast<unsigned long long>(scenario_.steps),
-                 metrics_.clusters, recorder_->tracker().minClusters(), metrics_.cohesion, metrics_.collisions, agentsUp(),
-                 n_, elapsed > 0 ? static_cast<double>(frames_.recorded()) / elapsed : 0.0);
-    if (final) std::fputc('\n', stderr);
+    if (final) {
+      live_.clear();
+      return;
+    }
+    if (!first_frame_ || !live_.due()) return;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - *first_frame_).count();
+    live_.show(fmt::format("step {}/{}  clusters {} (min {})  cohesion {:.3f}  collisions {}  agents {}/{}  "
+                           "{:.0f} steps/s",
+                           state_.step, scenario_.steps, metrics_.clusters, recorder_->tracker().minClusters(),
+                           metrics_.cohesion, metrics_.collisions, agentsUp(), n_,
+                           elapsed > 0 ? static_cast<double>(frames_.recorded()) / elapsed : 0.0));
   }
 
   int finish() {
@@ -232,7 +234,7 @@ class MonitorNode {
     }
     swarm_r_.reset();  // no callback touches it now (and mu_ is not held here: the callback takes it)
     liveLine(true);
-    const bool interrupted = dds::stopRequested() || !frames_.any() || frames_.lastStep() < scenario_.steps;
+    const bool interrupted = app::stopRequested() || !frames_.any() || frames_.lastStep() < scenario_.steps;
     const double wall_s = first_frame_ ? std::chrono::duration<double>(Clock::now() - *first_frame_).count() : 0.0;
     const RunSummary s = recorder_->summarize(state_, metrics_, wall_s, interrupted, swarm_guard_.counters().rejected);
     int code = 0;
@@ -259,7 +261,7 @@ class MonitorNode {
     follower_.reset();
     hubs_.reset();
     if (code == 0 && world_gone_) code = 3;
-    if (code == 0 && !frames_.any() && !dds::stopRequested()) {
+    if (code == 0 && !frames_.any() && !app::stopRequested()) {
       spdlog::error("no step was received");
       code = 3;
     }
@@ -267,7 +269,7 @@ class MonitorNode {
   }
 
   MonitorOptions o_;
-  bool live_;
+  app::StatusLine live_;
   Scenario scenario_;
   std::uint32_t n_ = 0;
   dds::SwarmShape shape_;
@@ -283,7 +285,7 @@ class MonitorNode {
   std::unique_ptr<dds::Writer<msg::SwarmMetricsPubSubType>> metrics_w_;
   std::unique_ptr<dds::HubReader<msg::AgentStatusPubSubType>> status_r_;
   std::map<eprosima::fastrtps::rtps::InstanceHandle_t, std::uint32_t> status_instances_;
-  std::vector<msg::AgentState> agents_;
+  std::vector<AgentState> agents_;
   std::vector<bool> agent_seen_;
   std::map<std::uint32_t, std::uint64_t> agent_rejected_;
 
@@ -293,7 +295,6 @@ class MonitorNode {
   int answer_copies_ = 1;  // copies of the metrics the world asked for
   bool realtime_ = false;
   std::optional<Clock::time_point> first_frame_;
-  Clock::time_point last_line_{};
 
   dds::InputGuard swarm_guard_{std::string(dds::topics::kSwarm)};
   dds::InputGuard status_guard_{std::string(dds::topics::kStatus)};

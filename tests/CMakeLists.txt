@@ -4,7 +4,7 @@ include(GoogleTest)
 # Unit tests of the core: one file per concern, one executable.
 file(GLOB GRF_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
 add_executable(grf_unit_tests ${GRF_UNIT_TESTS})
-target_link_libraries(grf_unit_tests PRIVATE grf_core grf_build_flags yaml-cpp GTest::gtest_main)
+target_link_libraries(grf_unit_tests PRIVATE grf_core grf_app grf_build_flags yaml-cpp GTest::gtest_main)
 target_compile_definitions(grf_unit_tests PRIVATE
   GRF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GRF_BINARY_DIR="${PROJECT_BINARY_DIR}")
 gtest_discover_tests(grf_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
@@ -15,8 +15,9 @@ add_executable(grf_node_tests ${GRF_NODE_TESTS})
 target_link_libraries(grf_node_tests PRIVATE grf_world_core grf_agent_core grf_monitor_core grf_build_flags GTest::gtest_main)
 gtest_discover_tests(grf_node_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
-# The real programs with negative, fractional and too large counts (--steps -5 ...): exit code 2
-# and a message naming the option and the value (grf/cli_counts.hpp).
+# The real programs with negative, fractional and too large counts (--steps -5 ...) and unknown
+# log levels: exit code 2 and a message naming the option and the value (grf/cli_counts.hpp,
+# grf/app/logging.hpp).
 add_test(NAME unit.negative_counts
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/unit/negative_counts_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(unit.negative_counts PROPERTIES LABELS unit TIMEOUT 300)

@@ -6,4 +6,4 @@ target_link_libraries(grf_world_core PUBLIC grf_core PRIVATE grf_build_flags spd
 
 # grf-world: the world of a distributed run over DDS (grf_dds), a shell around the core.
 add_executable(grf-world grf_world_main.cpp world_node.cpp)
-target_link_libraries(grf-world PRIVATE grf_world_core grf_dds grf_build_flags CLI11::CLI11)
+target_link_libraries(grf-world PRIVATE grf_world_core grf_dds grf_app grf_build_flags CLI11::CLI11)

@@ -17,10 +17,10 @@
 #include <spdlog/spdlog.h>
 
 #include "GrfTypesPubSubTypes.h"
+#include "grf/app/signals.hpp"
 #include "grf/dds/convert.hpp"
 #include "grf/dds/hubs.hpp"
 #include "grf/dds/participant.hpp"
-#include "grf/dds/process.hpp"
 #include "grf/dds/pubsub.hpp"
 #include "grf/dds/qos.hpp"
 #include "grf/dds/robot_writer.hpp"
@@ -91,7 +91,8 @@ class WorldNode {
     auto qs = dds::QosSettings::of(scenario);
     qs.status_lease_s = options.status_lease_s;
     hubs_ = std::make_unique<dds::ParticipantHubs>(
-        dds::ParticipantOptions{scenario.run.transport, scenario.run.domain, "grf-world", -1, dds::Role::World}, n_);
+        dds::ParticipantOptions{scenario.run.transport, scenario.run.domain, dds::participantName(dds::Role::World), -1,
+                                dds::Role::World}, n_);
     auto& p = hubs_->main();
     world_w_ = std::make_unique<dds::HubWriter<msg::WorldInfoPubSubType>>(
         *hubs_, dds::topics::kWorld, dds::writerQos(dds::TopicKind::World, qs), &notifier_);
@@ -178,9 +179,9 @@ class WorldNode {
     report_.rejoins = rc.rejoins;
     report_.duplicate_agents = rc.duplicate_agents;
     const ResendTimer& resend_timer = resends_.timer();
-    report_.interrupted = report_.interrupted || dds::stopRequested();
+    report_.interrupted = report_.interrupted || app::stopRequested();
     spdlog::info("run {}: {} steps ({}), {} robots, {:.2f} s, {:.1f} steps/s{}", run_id_, report_.steps,
-                 lockstep_ ? "lock-step" : "real-time", n_, report_.wall_s,
+                 runModeLabel(scenario_.run.mode), n_, report_.wall_s,
                  report_.wall_s > 0 ? static_cast<double>(report_.steps) / report_.wall_s : 0.0,
                  report_.interrupted ? " [interrupted]" : "");
     spdlog::info("stopped robot-steps {}, timeouts {}, deadline stops {}, rejoins {}, monitor timeouts {}, "
@@ -236,8 +237,8 @@ class WorldNode {
     auto info = dds::makeWorldInfo(published_, run_id_);
     if (!world_w_->write(*info)) throw dds::DdsError("cannot publish grf/world");
     spdlog::info("run {}: {} robots in {} groups, {} steps, {}, neighbours from {}, transport {}, domain {}", run_id_,
-                 n_, scenario_.groupCount(), scenario_.steps, lockstep_ ? "lock-step" : "real-time",
-                 sensing_source_ ? "sensing" : "peers", scenario_.run.transport, scenario_.run.domain);
+                 n_, scenario_.groupCount(), scenario_.steps, runModeLabel(scenario_.run.mode),
+                 neighbourSourceName(scenario_.run.source), scenario_.run.transport, scenario_.run.domain);
   }
 
   // ---- inputs ------------------------------------------------------------------------------------
@@ -348,7 +349,7 @@ class WorldNode {
                      report_.discovery_s);
         break;
       }
-      if (dds::stopRequested()) return false;
+      if (app::stopRequested()) return false;
       const auto now = Clock::now();
       if (now >= deadline || now >= next_log) {
         std::vector<std::uint32_t> missing;
@@ -519,7 +520,7 @@ class WorldNode {
         if (learn) resends_.learn();
         return true;
       }
-      if (dds::stopRequested()) return false;
+      if (app::stopRequested()) return false;
       const auto now = Clock::now();
       if (now >= check) {
         check = checkLiveness(t, now, next_warn);
@@ -582,17 +583,17 @@ class WorldNode {
     std::uint64_t overruns = 0;
     auto last_log = Clock::now();
     std::uint64_t last_log_step = 0;
-    while (state_.step < scenario_.steps && !dds::stopRequested()) {
+    while (state_.step < scenario_.steps && !app::stopRequested()) {
       for (;;) {
         const auto seen = notifier_.generation();
         pollInputs();
         const auto now = Clock::now();
-        if (now >= next || dds::stopRequested()) break;
+        if (now >= next || app::stopRequested()) break;
         lock.unlock();
         notifier_.wait(seen, next - now);
         lock.lock();
       }
-      if (dds::stopRequested()) break;
+      if (app::stopRequested()) break;
       roster_.realTimeCommands(state_.step, Clock::now(), commands_);
       integrate(state_, commands_, scenario_);
       saveCheckpoint();

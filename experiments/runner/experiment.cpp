@@ -49,15 +49,20 @@ void checkFolderName(const yaml::Value& item, const std::string& name) {
   }
 }
 
-const std::set<std::string> kMethods{"grf", "gradient", "global-potential"};
+// The controllers, by their scenario-file names (the scenario's table).
+bool isController(const std::string& name) {
+  const auto names = controllerNames();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+std::string controllerList() { return yaml::joinNames(controllerNames()); }
 
 Method readMethod(const yaml::Value& m) {
   Method method;
   if (!m.node().IsMap()) {
     method.name = method.controller = m.string("a method name");
-    if (!kMethods.count(method.name)) {
-      m.error("unknown method '" + method.name +
-              "' (grf, gradient, global-potential, or a map with name, controller, set)");
+    if (!isController(method.name)) {
+      m.error("unknown method '" + method.name + "' (" + controllerList() + ", or a map with name, controller, set)");
     }
     return method;
   }
@@ -65,8 +70,8 @@ Method readMethod(const yaml::Value& m) {
   if (auto v = sec.get("name")) method.name = v->string();
   if (auto v = sec.get("controller")) {
     method.controller = v->string("a controller name");
-    if (!kMethods.count(method.controller)) {
-      v->error("unknown controller '" + method.controller + "' (grf, gradient, global-potential)");
+    if (!isController(method.controller)) {
+      v->error("unknown controller '" + method.controller + "' (" + controllerList() + ")");
     }
   }
   if (auto v = sec.get("set")) method.overrides = overrideList(*v);

@@ -172,6 +172,22 @@ TEST(DdsConvert, SwarmStateAndRobotStates) {
   }
 }
 
+// The agent states: their names in the logs, and which of them count as in the run.
+TEST(DdsConvert, AgentStateNames) {
+  // The IDL's states map one to one onto the core's, whose names every log line uses.
+  for (const msg::AgentState s : {msg::Starting, msg::Running, msg::Stale, msg::Stopping}) {
+    EXPECT_EQ(toMsg(fromMsg(s)), s);
+  }
+  EXPECT_STREQ(agentStateName(fromMsg(msg::Starting)), "starting");
+  EXPECT_STREQ(agentStateName(fromMsg(msg::Running)), "running");
+  EXPECT_STREQ(agentStateName(fromMsg(msg::Stale)), "stale");
+  EXPECT_STREQ(agentStateName(fromMsg(msg::Stopping)), "stopping");
+  EXPECT_FALSE(agentIsUp(fromMsg(msg::Starting)));
+  EXPECT_TRUE(agentIsUp(fromMsg(msg::Running)));
+  EXPECT_TRUE(agentIsUp(fromMsg(msg::Stale)));
+  EXPECT_FALSE(agentIsUp(fromMsg(msg::Stopping)));
+}
+
 TEST(DdsConvert, SwarmMetrics) {
   SwarmMetrics m;
   m.step = 9;

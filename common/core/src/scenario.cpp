@@ -151,10 +151,13 @@ std::vector<std::string> scenarioKeys() {
 }
 
 const char* controllerName(Controller c) { return yaml::enumName(schema::kControllers, c); }
+std::vector<std::string> controllerNames() { return yaml::enumNames(schema::kControllers); }
 const char* runModeName(RunMode m) { return yaml::enumName(schema::kRunModes, m); }
 const char* neighbourSourceName(NeighbourSource s) { return yaml::enumName(schema::kSources, s); }
 std::vector<std::string> runModeNames() { return yaml::enumNames(schema::kRunModes); }
 std::vector<std::string> neighbourSourceNames() { return yaml::enumNames(schema::kSources); }
+std::vector<std::string> transportNames() { return schema::kTransports; }
+const char* runModeLabel(RunMode m) { return m == RunMode::LockStep ? "lock-step" : "real-time"; }
 
 bool neighbourSourceFromName(const std::string& name, NeighbourSource& out) {
   for (const auto& e : schema::kSources) {

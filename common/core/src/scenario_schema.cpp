@@ -19,7 +19,6 @@ constexpr std::uint64_t kMaxRobots = 100000;
 constexpr std::uint64_t kMaxProposals = 100000;
 constexpr std::uint64_t kMaxDomain = 232;  // largest DDS domain id with the standard port mapping
 constexpr std::uint64_t kMaxU64 = std::numeric_limits<std::uint64_t>::max();
-const std::vector<std::string> kTransports{"shm", "udp", "star", "discovery", "secure"};
 
 // ---------------------------------------------------------------------------------------------
 // Kinds of keys. `get` maps a Scenario (const or not) to the field, so one accessor serves both
@@ -125,7 +124,7 @@ void checkGroupTotal(const yaml::Section& sec, const Scenario& s) {
 // file gave.
 void readSource(const yaml::Value& v, const yaml::Section& sec, Scenario& s) {
   s.run.source = v.enumeration(kSources);
-  if (s.run.source == NeighbourSource::Peer && !sec.has("transport") && s.run.transport == "star") {
+  if (s.run.source == NeighbourSource::Peer && !sec.has("transport") && s.run.transport == transport::kStar) {
     v.error("peer needs agents to reach each other, and the default run.transport 'star' lets them "
             "discover only the world and the monitor: set run.transport to udp, shm or discovery");
   }
@@ -137,7 +136,7 @@ void readTransport(const yaml::Value& v, const yaml::Section&, Scenario& s) {
     v.error("unknown value '" + t + "' (allowed: " + yaml::joinNames(kTransports) + ")");
   }
   s.run.transport = t;
-  if (t == "star" && s.run.source == NeighbourSource::Peer) {
+  if (t == transport::kStar && s.run.source == NeighbourSource::Peer) {
     v.error("'star' lets agents discover only the world and the monitor, and run.source: peer "
             "needs agents to reach each other: use udp, shm or discovery");
   }

@@ -78,4 +78,9 @@ inline constexpr yaml::EnumTable<RunMode, 2> kRunModes{
 inline constexpr yaml::EnumTable<NeighbourSource, 2> kSources{
     {{"sensing", NeighbourSource::Sensing}, {"peer", NeighbourSource::Peer}}};
 
+/// The run.transport names the reader accepts (the profiles of deploy/fastdds/).
+inline const std::vector<std::string> kTransports{std::string(transport::kShm), std::string(transport::kUdp),
+                                                  std::string(transport::kStar), std::string(transport::kDiscovery),
+                                                  std::string(transport::kSecure)};
+
 }  // namespace grf::schema

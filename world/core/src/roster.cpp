@@ -108,7 +108,7 @@ void Roster::onStatus(std::uint32_t robot, AgentState state, Clock::time_point n
   }
   // Stale is alive too: an agent whose inputs stopped (its world was restarted, say) waits for
   // them, and is in the run.
-  if (agentUp(state) && rb.presence == Presence::Absent && !rb.join_next_step) {
+  if (agentIsUp(state) && rb.presence == Presence::Absent && !rb.join_next_step) {
     if (!started_) {
       rb.presence = Presence::Active;
     } else {

@@ -17,6 +17,6 @@ enum class AgentState : std::uint8_t {
 const char* agentStateName(AgentState s);
 
 /// Alive and part of the run: Running, or Stale (waiting for inputs that stopped).
-inline bool agentUp(AgentState s) { return s == AgentState::Running || s == AgentState::Stale; }
+inline bool agentIsUp(AgentState s) { return s == AgentState::Running || s == AgentState::Stale; }
 
 }  // namespace grf
