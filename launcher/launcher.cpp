@@ -2,6 +2,7 @@
 
 #include "grf/app/status_line.hpp"
 #include "grf/install_paths.hpp"
+#include "grf/run_recorder.hpp"
 #include "grf/scenario.hpp"
 
 #include <poll.h>
@@ -526,18 +527,11 @@ void Run::checkOutputs() {
 
 void Run::printSummary() const {
   const fs::path path = fs::path(o_.out_dir) / "summary.json";
-  std::ifstream in(path);
-  if (!in) return;
+  if (!fs::exists(path)) return;
   try {
-    const auto j = nlohmann::json::parse(in);
-    std::printf("%s seed %llu: %llu steps, %u robots, %u groups, min clusters %d",
-                j.value("scenario", std::string("?")).c_str(), j.value("seed", 0ull), j.value("steps", 0ull),
-                j.value("robots", 0u), j.value("groups", 0u), j.value("min_clusters", 0));
-    if (j.contains("first_step_at_groups") && j["first_step_at_groups"].is_number())
-      std::printf(", groups reached at step %llu", j["first_step_at_groups"].get<unsigned long long>());
-    std::printf(", %.2f s%s\n", j.value("wall_s", 0.0), j.value("interrupted", false) ? " [interrupted]" : "");
+    std::printf("%s\n", summaryLine(readSummaryJson(path.string()), false).c_str());
   } catch (const std::exception& e) {
-    spdlog::error("{} is not valid JSON ({})", path.string(), e.what());
+    spdlog::error("{}", e.what());
   }
 }
 

@@ -118,6 +118,36 @@ TEST_F(RecorderFixture, NothingWrittenWithoutADirectory) {
   EXPECT_FALSE(fs::exists(dir));
 }
 
+TEST_F(RecorderFixture, SummaryReadsBackAsWritten) {
+  RecorderOptions o;
+  o.out_dir = dir.string();
+  o.recording = true;
+  RunRecorder r(sc, o);
+  SwarmState state = initialState(sc);
+  r.record(state, metricsOf(0, 2));
+  const RunSummary s = r.summarize(state, metricsOf(0, 2), 0.25, true, 3);
+  r.finish(s, state, metricsOf(0, 2));
+  const RunSummary back = readSummaryJson((dir / "summary.json").string());
+  EXPECT_EQ(summaryLine(back, true), summaryLine(s, true));
+  EXPECT_EQ(back.controller, "grf");
+  ASSERT_TRUE(back.recording);
+  EXPECT_EQ(back.recording->rejected_samples, 3u);
+  EXPECT_EQ(back.first_step_at_groups, s.first_step_at_groups);
+}
+
+TEST_F(RecorderFixture, BadSummaryFileIsNamed) {
+  fs::create_directories(dir);
+  std::ofstream(dir / "summary.json") << "{\"scenario\": \"x\"}";
+  try {
+    readSummaryJson((dir / "summary.json").string());
+    FAIL() << "a summary without its keys must not read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("summary.json"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("seed"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(readSummaryJson((dir / "none.json").string()), std::runtime_error);
+}
+
 TEST(SummaryLine, SaysWhatTheRunDid) {
   RunSummary s;
   s.scenario = "default";

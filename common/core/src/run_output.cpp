@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string_view>
@@ -233,6 +234,46 @@ void writeSummaryJson(const std::string& path, const RunSummary& s) {
   }
   if (std::fclose(f) != 0) {
     throw std::runtime_error("cannot write to '" + path + "': " + std::strerror(errno));
+  }
+}
+
+RunSummary readSummaryJson(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open summary file '" + path + "': " + std::strerror(errno));
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+    RunSummary s;
+    const auto optional = [&](const char* key) -> std::optional<std::uint64_t> {
+      if (!j.contains(key) || j[key].is_null()) return std::nullopt;
+      return j[key].get<std::uint64_t>();
+    };
+    s.scenario = j.at("scenario").get<std::string>();
+    s.seed = j.at("seed").get<std::uint64_t>();
+    s.steps = j.at("steps").get<std::uint64_t>();
+    s.robots = j.at("robots").get<std::uint32_t>();
+    s.groups = j.at("groups").get<std::uint32_t>();
+    s.min_clusters = j.at("min_clusters").get<int>();
+    s.first_step_at_min = optional("first_step_at_min");
+    s.first_step_at_groups = optional("first_step_at_groups");
+    const auto& f = j.at("final");
+    s.final_metrics.clusters = f.at("clusters").get<int>();
+    s.final_metrics.cohesion = f.at("cohesion").get<double>();
+    s.final_metrics.velocity_error = f.at("velocity_error").get<double>();
+    s.final_metrics.collisions = f.at("collisions").get<int>();
+    s.wall_s = j.at("wall_s").get<double>();
+    s.robot_steps_per_s = j.at("robot_steps_per_s").get<double>();
+    s.interrupted = j.at("interrupted").get<bool>();
+    s.controller = j.at("controller").get<std::string>();
+    if (j.contains("recorded")) {
+      const auto& r = j["recorded"];
+      s.recording = RunSummary::Recording{r.at("first_step").get<std::uint64_t>(), r.at("missing_poses").get<std::uint64_t>(),
+                                          r.at("stale_steps").get<std::uint64_t>(),
+                                          r.at("rejected_samples").get<std::uint64_t>()};
+    }
+    return s;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error("summary file '" + path + "': " + e.what());
   }
 }
 

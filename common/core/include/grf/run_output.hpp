@@ -76,6 +76,9 @@ struct RunSummary {
 };
 
 void writeSummaryJson(const std::string& path, const RunSummary& s);
+/// summary.json read back (the launcher reports its children's run). Throws naming the file
+/// and the key on a missing file, bad JSON or a missing key.
+RunSummary readSummaryJson(const std::string& path);
 
 // An SVG picture of the swarm coloured by group, with the arena and its obstacles.
 void writeSnapshotSvg(const std::string& path, const SwarmState& s, const Scenario& scenario);
