@@ -2,10 +2,13 @@
 # No DDS in it: the agent core runs unchanged in grf-sim, grf-agent and on a robot.
 file(GLOB GRF_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/src/*.cpp)
 add_library(grf_core STATIC ${GRF_CORE_SOURCES})
-target_include_directories(grf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
+# BUILD_INTERFACE: installed, grf::core's headers are under include/ (deploy/install.cmake).
+# cxx_std_20: the headers need it (std::bit_cast, atomic notify), also in a downstream project.
+target_include_directories(grf_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core/include>)
+target_compile_features(grf_core PUBLIC cxx_std_20)
 target_link_libraries(grf_core
   PUBLIC Threads::Threads
-  PRIVATE grf_build_flags yaml-cpp nlohmann_json::nlohmann_json Eigen3::Eigen)
+  PRIVATE $<BUILD_INTERFACE:grf_build_flags> yaml-cpp nlohmann_json::nlohmann_json Eigen3::Eigen)
 # The version and where an installed tree keeps its data (install_paths.cpp).
 include(GNUInstallDirs)
 set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/core/src/install_paths.cpp APPEND PROPERTY COMPILE_DEFINITIONS

@@ -52,5 +52,5 @@ set_target_properties(grf_idl PROPERTIES
   CXX_EXTENSIONS OFF
   POSITION_INDEPENDENT_CODE ON)
 target_compile_options(grf_idl PRIVATE -w)
-target_include_directories(grf_idl PUBLIC ${GRF_IDL_OUT_DIR})
+target_include_directories(grf_idl PUBLIC $<BUILD_INTERFACE:${GRF_IDL_OUT_DIR}>)
 target_link_libraries(grf_idl PUBLIC fastrtps fastcdr)

@@ -10,7 +10,7 @@ add_library(grf_dds STATIC
   src/pubsub.cpp
   src/qos.cpp
   src/validate.cpp)
-target_include_directories(grf_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(grf_dds PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(grf_dds
   PUBLIC grf_core grf_idl spdlog::spdlog fmt::fmt
-  PRIVATE grf_build_flags)
+  PRIVATE $<BUILD_INTERFACE:grf_build_flags>)
