@@ -6,7 +6,13 @@
 #   share/grf-swarm/systemd/               the units' example environment files
 #   lib/systemd/system/                    the units, their paths rewritten for the install prefix
 #   share/doc/grf-swarm/                   README.md, LICENSE, deployment.md (deploy/README.md)
+# and, component dev (package grf-swarm-dev), the libraries for a downstream CMake project:
+#   include/grf/, include/grf/dds/         the headers of grf::core and grf::dds
+#   include/grf/idl/                       the fastddsgen headers of grf::idl (included flat: "GrfTypes.h")
+#   lib/                                   libgrf_core.a libgrf_dds.a libgrf_idl.a
+#   lib/cmake/grf-swarm/                   grf-swarmConfig.cmake: find_package(grf-swarm CONFIG)
 include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
 
 install(TARGETS grf-world grf-agent grf-monitor grf-launch grf-sim grf-experiment
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
@@ -44,7 +50,35 @@ install(CODE "
   endforeach()
 " COMPONENT runtime)
 
-# cpack -G DEB: one package, its library dependencies found by dpkg-shlibdeps.
+# The libraries, exported as grf::core (no DDS), grf::idl (the generated DDS types) and grf::dds
+# (the DDS layer), static as in the build. Their headers come from the source tree (and the build
+# tree for the generated ones); tests/install/find_package_test.sh builds a project against them.
+set_target_properties(grf_core PROPERTIES EXPORT_NAME core)
+set_target_properties(grf_idl PROPERTIES EXPORT_NAME idl)
+set_target_properties(grf_dds PROPERTIES EXPORT_NAME dds)
+install(TARGETS grf_core grf_dds EXPORT grf-swarm-targets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS grf_idl EXPORT grf-swarm-targets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/grf/idl)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/common/core/include/ ${PROJECT_SOURCE_DIR}/common/dds/include/
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY ${PROJECT_BINARY_DIR}/idl/generated/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/grf/idl
+        COMPONENT dev FILES_MATCHING PATTERN "*.h")
+set(GRF_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/grf-swarm)
+install(EXPORT grf-swarm-targets NAMESPACE grf:: DESTINATION ${GRF_CMAKE_DIR} COMPONENT dev)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/deploy/grf-swarmConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/grf-swarmConfig.cmake INSTALL_DESTINATION ${GRF_CMAKE_DIR})
+# 0.x: a minor version may break the interface.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/grf-swarmConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/grf-swarmConfig.cmake ${PROJECT_BINARY_DIR}/grf-swarmConfigVersion.cmake
+        DESTINATION ${GRF_CMAKE_DIR} COMPONENT dev)
+
+# cpack -G DEB: two packages, one per component. grf-swarm (runtime: the programs and their data,
+# library dependencies found by dpkg-shlibdeps) and grf-swarm-dev (dev: static libraries, headers,
+# CMake package; the -dev packages its exported targets name).
 set(CPACK_PACKAGE_NAME grf-swarm)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_VENDOR "grf-swarm")
@@ -55,9 +89,20 @@ set(CPACK_PACKAGE_DESCRIPTION "A distributed runtime (world, one agent per robot
 set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_COMPONENTS_ALL runtime dev)
+set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME grf-swarm)
+set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION}")
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_SECTION science)
 # grf-launch starts /usr/bin/fast-discovery-server for run.transport discovery.
-set(CPACK_DEBIAN_PACKAGE_SUGGESTS "fastdds-tools")
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_SUGGESTS "fastdds-tools")
+set(CPACK_DEBIAN_DEV_PACKAGE_NAME grf-swarm-dev)
+set(CPACK_COMPONENT_DEV_DESCRIPTION "The static libraries grf::core, grf::idl and grf::dds, their headers and a
+ CMake package: find_package(grf-swarm CONFIG).")
+set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
+# What grf-swarmConfig.cmake finds (deploy/grf-swarmConfig.cmake.in).
+set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "libeigen3-dev (>= 3.4), libyaml-cpp-dev, nlohmann-json3-dev, libspdlog-dev, \
+libfmt-dev, libfastrtps-dev, libfastcdr-dev")
 include(CPack)
