@@ -40,3 +40,9 @@ add_test(NAME install.fresh-root COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/instal
 set_tests_properties(install.fresh-root PROPERTIES
   ENVIRONMENT "GRF_BUILD_DIR=${PROJECT_BINARY_DIR};GRF_TEST_WORK=${CMAKE_CURRENT_BINARY_DIR}/work;GRF_TEST_DOMAIN=179"
   LABELS "system;install" TIMEOUT 900 SKIP_RETURN_CODE 77)
+# The CMake package: cmake --install into a temporary prefix, then a downstream project built with
+# find_package(grf-swarm CONFIG) against grf::core and grf::dds (install/find_package_test.sh).
+add_test(NAME install.find-package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/find_package_test.sh)
+set_tests_properties(install.find-package PROPERTIES
+  ENVIRONMENT "GRF_BUILD_DIR=${PROJECT_BINARY_DIR};GRF_SOURCE_DIR=${PROJECT_SOURCE_DIR};GRF_TEST_WORK=${CMAKE_CURRENT_BINARY_DIR}/work"
+  LABELS "install" TIMEOUT 600)
