@@ -10,6 +10,7 @@ PACKAGES=(
   libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy procps iproute2 nftables debootstrap
+  clang-format clang-tidy
 )
 
 missing=()
