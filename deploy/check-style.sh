@@ -35,7 +35,10 @@ failed=()
 if [ "$mode" != tidy ]; then
   command -v "$clang_format" >/dev/null || { echo "check-style: no $clang_format (apt-get install clang-format)" >&2; exit 2; }
   echo "== clang-format ($("$clang_format" --version | sed 's/.*version \([0-9.]*\).*/\1/')): ${#files[@]} files"
-  printf '%s\0' "${files[@]}" | xargs -0 -n 8 -P "$jobs" "$clang_format" --dry-run --Werror 2>"$tmp/format.out" || true
+  # One output per file, so that parallel runs do not interleave their lines.
+  printf '%s\0' "${files[@]}" | xargs -0 -n 1 -P "$jobs" sh -c \
+    '"$0" --dry-run --Werror "$2" 2>"$1/format.$(echo "$2" | md5sum | cut -c1-12).out"; true' "$clang_format" "$tmp"
+  cat "$tmp"/format.*.out >"$tmp/format.out"
   # Each finding reads "FILE:LINE:COL: error: code should be clang-formatted [-Wclang-format-violations]".
   grep -E '^[^ ]+:[0-9]+:[0-9]+: error: ' "$tmp/format.out" | cut -d: -f1 | sort | uniq -c | sort -rn >"$tmp/format.files" || true
   if [ -s "$tmp/format.files" ]; then
