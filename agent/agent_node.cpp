@@ -1,10 +1,10 @@
 #include "agent_node.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <map>
-#include <atomic>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -25,9 +25,9 @@
 #include "grf/dds/qos.hpp"
 #include "grf/dds/topics.hpp"
 #include "grf/dds/validate.hpp"
+#include "grf/dds/world_follower.hpp"
 #include "grf/obstacles.hpp"
 #include "grf/world.hpp"
-#include "grf/dds/world_follower.hpp"
 
 namespace grf::agent {
 
@@ -37,7 +37,6 @@ namespace fdds = eprosima::fastdds::dds;
 namespace msg = grf_msgs;
 using Clock = std::chrono::steady_clock;
 using dds::Reject;
-
 
 class AgentNode {
  public:
@@ -69,8 +68,9 @@ class AgentNode {
     group_ = shape_.group_of[id_];
     source_ = o_.source.value_or(scenario_.run.source);
     if (source_ == NeighbourSource::Peer && scenario_.run.transport == transport::kStar) {
-      spdlog::error("--source peer needs agents to reach each other, and run.transport 'star' lets them discover only "
-                    "the world and the monitor: run with --set run.transport=udp (or shm, discovery)");
+      spdlog::error(
+          "--source peer needs agents to reach each other, and run.transport 'star' lets them discover only "
+          "the world and the monitor: run with --set run.transport=udp (or shm, discovery)");
       return finish(2);
     }
     realtime_ = scenario_.run.mode == RunMode::RealTime;
@@ -128,11 +128,10 @@ class AgentNode {
           p, dds::topics::kState, dds::writerQos(dds::TopicKind::State, qs), &notifier_);
       // The range-limited neighbourhood, filtered by the middleware: a box of half side
       // lambda + margin around the pose (first guess: the scenario's initial pose).
-      peers_ = std::make_unique<PeerNeighbourhood>(
-          scenario_.model, world_obstacles_,
-          PeerSettings{id_, group_, scenario_.robotCount(), o_.box_margin, o_.peer_wait_s, realtime_,
-                       scenario_.run.rate_hz},
-          initialState(scenario_).robots[id_].position);
+      peers_ = std::make_unique<PeerNeighbourhood>(scenario_.model, world_obstacles_,
+                                                   PeerSettings{id_, group_, scenario_.robotCount(), o_.box_margin,
+                                                                o_.peer_wait_s, realtime_, scenario_.run.rate_hz},
+                                                   initialState(scenario_).robots[id_].position);
       state_cft_ = p.filteredTopic(p.topic<msg::RobotStatePubSubType>(dds::topics::kState), "grf/state/near" + me,
                                    "x > %0 AND x < %1 AND y > %2 AND y < %3", boxParameters(peers_->box()));
       state_r_ = std::make_unique<dds::Reader<msg::RobotStatePubSubType>>(
@@ -206,7 +205,8 @@ class AgentNode {
       checkStale(now);
       if (now >= next_status || lifecycle_.changed()) {
         publishStatus();
-        next_status = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o_.status_period_s));
+        next_status =
+            now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o_.status_period_s));
       }
       const auto wait = untilNextDuty(next_status);
       lock.unlock();
@@ -225,7 +225,8 @@ class AgentNode {
     auto until = next_status;
     if (const auto stale_at = lifecycle_.staleAt()) until = std::min(until, *stale_at + std::chrono::milliseconds(1));
     auto wait = std::max<Clock::duration>(until - now, Clock::duration::zero());
-    if (follower_->watch().lost() || source_ == NeighbourSource::Peer) wait = std::min<Clock::duration>(wait, std::chrono::milliseconds(100));
+    if (follower_->watch().lost() || source_ == NeighbourSource::Peer)
+      wait = std::min<Clock::duration>(wait, std::chrono::milliseconds(100));
     if (peers_ && peers_->pending()) wait = std::min<Clock::duration>(wait, std::chrono::milliseconds(1));
     return wait;
   }
@@ -293,9 +294,11 @@ class AgentNode {
   void answer(std::uint8_t transmission = 0, int copies = 1) {
     if (spdlog::should_log(spdlog::level::trace)) {
       std::string ids;
-      for (const auto& n : nb_.neighbours) ids += fmt::format(" {}({:.17g},{:.17g})", n.id, n.rel_position.x, n.rel_position.y);
+      for (const auto& n : nb_.neighbours)
+        ids += fmt::format(" {}({:.17g},{:.17g})", n.id, n.rel_position.x, n.rel_position.y);
       spdlog::trace("step {} own v ({:.17g},{:.17g}) neighbours:{} obstacles {} segments {} circles", nb_.step,
-                    nb_.own_velocity.x, nb_.own_velocity.y, ids, nb_.obstacles.segments.size(), nb_.obstacles.circles.size());
+                    nb_.own_velocity.x, nb_.own_velocity.y, ids, nb_.obstacles.segments.size(),
+                    nb_.obstacles.circles.size());
     }
     const auto t0 = Clock::now();
     const Vec2 v = controller_->nextVelocity(nb_);
@@ -368,10 +371,13 @@ class AgentNode {
       if (r == Reject::None && !peers_->onPeer(state_in_.id(), state_in_.step(), dds::fromMsg(state_in_))) {
         r = Reject::StaleStep;
       }
-      if (!state_guard_.check(r, [&] { return "robot " + std::to_string(state_in_.id()) + " step " + std::to_string(state_in_.step()); })) {
+      if (!state_guard_.check(r, [&] {
+            return "robot " + std::to_string(state_in_.id()) + " step " + std::to_string(state_in_.step());
+          })) {
         continue;
       }
-      spdlog::trace("state of {} step {} ({:.17g},{:.17g})", state_in_.id(), state_in_.step(), state_in_.x(), state_in_.y());
+      spdlog::trace("state of {} step {} ({:.17g},{:.17g})", state_in_.id(), state_in_.step(), state_in_.x(),
+                    state_in_.y());
     }
   }
 
@@ -479,7 +485,8 @@ class AgentNode {
     spdlog::info(
         "summary: id {} last_step {} commands {} sampler_mean_us {:.1f} sampler_max_us {:.1f} received {} rejected {} "
         "non_finite {} unknown_id {} unknown_group {} oversize {} stale_step {} duplicate {} invalid {} "
-        "states_published {} peer_received {} peer_outside_box {} peer_in_range {} box_updates {} repeats {} copies_ignored {}",
+        "states_published {} peer_received {} peer_outside_box {} peer_in_range {} box_updates {} repeats {} "
+        "copies_ignored {}",
         id_, inputs_.lastStep() ? std::to_string(*inputs_.lastStep()) : std::string("none"), commands_published_,
         sampler_calls_ ? sampler_total_us_ / static_cast<double>(sampler_calls_) : 0.0, sampler_max_us_, c.received,
         c.rejected, c.non_finite, c.unknown_id, c.unknown_group, c.oversize, c.stale_step, c.duplicate, c.invalid,
@@ -514,8 +521,8 @@ class AgentNode {
   bool run_over_ = false;
 
   dds::Notifier notifier_;
-  std::mutex mu_;                    // everything below, between the main loop and input callbacks
-  std::atomic<bool> ready_{false};   // the input callbacks may run
+  std::mutex mu_;                   // everything below, between the main loop and input callbacks
+  std::atomic<bool> ready_{false};  // the input callbacks may run
   std::unique_ptr<dds::Participant> participant_;
   std::unique_ptr<dds::WorldFollower> follower_;
   std::unique_ptr<dds::Writer<msg::AgentStatusPubSubType>> status_w_;

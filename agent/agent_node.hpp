@@ -14,15 +14,15 @@ namespace grf::agent {
 
 struct AgentOptions {
   std::uint32_t id = 0;
-  std::string scenario_file;               ///< empty: the scenario comes from grf/world
-  std::optional<NeighbourSource> source;   ///< default: the scenario's run.source
-  std::vector<std::string> overrides;      ///< --set, applied to the file or to grf/world's scenario
-  double status_lease_s = 1.5;             ///< liveliness lease offered on grf/status
-  double status_period_s = 0.5;            ///< AgentStatus publication period
-  bool state_reliable = false;             ///< peer mode: grf/state written RELIABLE (else best-effort)
-  double box_margin = 0.25;                ///< peer mode: the filter box is lambda + margin around the pose
-  double peer_wait_s = 0.05;               ///< peer mode: longest wait for the current step's peer states
-  double world_wait_s = 10.0;              ///< how long a lost world (killed, cut off) may take to come back
+  std::string scenario_file;              ///< empty: the scenario comes from grf/world
+  std::optional<NeighbourSource> source;  ///< default: the scenario's run.source
+  std::vector<std::string> overrides;     ///< --set, applied to the file or to grf/world's scenario
+  double status_lease_s = 1.5;            ///< liveliness lease offered on grf/status
+  double status_period_s = 0.5;           ///< AgentStatus publication period
+  bool state_reliable = false;            ///< peer mode: grf/state written RELIABLE (else best-effort)
+  double box_margin = 0.25;               ///< peer mode: the filter box is lambda + margin around the pose
+  double peer_wait_s = 0.05;              ///< peer mode: longest wait for the current step's peer states
+  double world_wait_s = 10.0;             ///< how long a lost world (killed, cut off) may take to come back
 };
 
 /// Runs until the world ends the run (grf/world says so, or a new run id appears), or

@@ -16,22 +16,28 @@
 int main(int argc, char** argv) {
   constexpr const char* kProgram = "grf-agent";
   CLI::App app{"grf-agent: the GRF controller of one robot over DDS"};
-  app.footer("Exit code: 0 the run ended, 2 bad arguments, scenario or setup, 3 the world was lost (--world-wait-s),\n"
-             "130 or 143 stopped by SIGINT or SIGTERM.");
+  app.footer(
+      "Exit code: 0 the run ended, 2 bad arguments, scenario or setup, 3 the world was lost (--world-wait-s),\n"
+      "130 or 143 stopped by SIGINT or SIGTERM.");
   app.set_version_flag("--version", grf::versionLine(kProgram));
   grf::agent::AgentOptions o;
   std::string source, log_level;
   grf::cli::addCount(app, "--id", o.id, "Robot id (0 .. robots-1)")->required();
-  app.add_option("--scenario", o.scenario_file, "Scenario YAML file (default: the one the world publishes on grf/world)")
+  app.add_option("--scenario", o.scenario_file,
+                 "Scenario YAML file (default: the one the world publishes on grf/world)")
       ->check(CLI::ExistingFile);
   app.add_option("--source", source, "Where neighbours come from (default: the scenario's run.source)")
       ->check(CLI::IsMember(grf::neighbourSourceNames()));
   app.add_option("--set", o.overrides, "Override one scenario key: --set run.domain=7");
-  app.add_option("--status-lease-s", o.status_lease_s, "Liveliness lease offered on grf/status")->check(CLI::PositiveNumber);
+  app.add_option("--status-lease-s", o.status_lease_s, "Liveliness lease offered on grf/status")
+      ->check(CLI::PositiveNumber);
   app.add_option("--status-period-s", o.status_period_s, "AgentStatus period")->check(CLI::PositiveNumber);
   app.add_flag("--state-reliable", o.state_reliable, "Peer mode: publish grf/state reliably (default best-effort)");
-  app.add_option("--box-margin", o.box_margin, "Peer mode: filter box half side is lambda + this (m)")->check(CLI::PositiveNumber);
-  app.add_option("--world-wait-s", o.world_wait_s, "How long a lost world (killed, cut off) may take to come back before this agent exits 3")->check(CLI::NonNegativeNumber);
+  app.add_option("--box-margin", o.box_margin, "Peer mode: filter box half side is lambda + this (m)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--world-wait-s", o.world_wait_s,
+                 "How long a lost world (killed, cut off) may take to come back before this agent exits 3")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--peer-wait-s", o.peer_wait_s, "Peer mode: longest wait for the step's peer states")
       ->check(CLI::NonNegativeNumber);
   grf::app::addLogLevelOption(app, log_level);

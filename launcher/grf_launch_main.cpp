@@ -34,9 +34,10 @@ int main(int argc, char** argv) {
       "grf-world and one grf-agent process per robot, talking over Fast DDS. Outputs (metrics.csv,\n"
       "summary.json, trajectory.csv) go to --out, each process's output to OUT/logs/<name>.log. The\n"
       "run's summary line goes to stdout, the launcher's messages and status line to stderr."};
-  app.footer("Exit code: 0 all went well, 1 a process failed, 2 bad arguments or scenario, 128 + the signal when\n"
-             "stopped by one (130 SIGINT, 143 SIGTERM, 129 SIGHUP), as every grf program. Children the launcher\n"
-             "stopped may exit that way too: it is their clean stop.");
+  app.footer(
+      "Exit code: 0 all went well, 1 a process failed, 2 bad arguments or scenario, 128 + the signal when\n"
+      "stopped by one (130 SIGINT, 143 SIGTERM, 129 SIGHUP), as every grf program. Children the launcher\n"
+      "stopped may exit that way too: it is their clean stop.");
   app.set_version_flag("--version", grf::versionLine(kProgram));
   grf::launch::LaunchOptions o;
   std::uint64_t seed = 0, steps = 0;
@@ -61,15 +62,18 @@ int main(int argc, char** argv) {
 
   auto* adv = "Distribution and timing";
   app.add_option("--run-id", o.run_id, "Run id (default: <scenario>-<UTC time>-<pid>)")->group(adv);
-  app.add_option("--only", only, "Start only these: world, monitor, agents (comma-separated; for runs split over hosts)")
+  app.add_option("--only", only,
+                 "Start only these: world, monitor, agents (comma-separated; for runs split over hosts)")
       ->delimiter(',')
       ->check(CLI::IsMember(grf::launch::onlyNames()))
       ->group(adv);
-  grf::cli::addCountRange(app, "--agents", agents, "Start only the agents of these robot ids: N or FIRST-LAST", UINT32_MAX)
+  grf::cli::addCountRange(app, "--agents", agents, "Start only the agents of these robot ids: N or FIRST-LAST",
+                          UINT32_MAX)
       ->group(adv);
-  app.add_option("--profiles", o.profiles_dir,
-                 "Folder of the Fast DDS XML profiles, for every child (GRF_FASTDDS_PROFILES; default: inherited, "
-                 "else each program's own: an installed tree's share/grf-swarm/fastdds or the source tree's deploy/fastdds)")
+  app.add_option(
+         "--profiles", o.profiles_dir,
+         "Folder of the Fast DDS XML profiles, for every child (GRF_FASTDDS_PROFILES; default: inherited, "
+         "else each program's own: an installed tree's share/grf-swarm/fastdds or the source tree's deploy/fastdds)")
       ->check(CLI::ExistingDirectory)
       ->group(adv);
   app.add_option("--source", o.source, "How agents learn their neighbourhood (default: the scenario's run.source)")
@@ -81,13 +85,16 @@ int main(int argc, char** argv) {
   app.add_option("--timeout", o.timeout_s, "Stop and fail if the run lasts longer (seconds, 0 = no limit)")
       ->check(CLI::Range(0.0, 1e7))
       ->group(adv);
-  app.add_option("--end-grace", o.end_grace_s, "Seconds the others get to end by themselves after the world (default 10)")
+  app.add_option("--end-grace", o.end_grace_s,
+                 "Seconds the others get to end by themselves after the world (default 10)")
       ->check(CLI::Range(0.0, 3600.0))
       ->group(adv);
-  app.add_option("--stop-grace", o.int_grace_s, "Seconds from SIGINT to SIGTERM when stopping the children (default 3; SIGKILL at most 2 s later)")
+  app.add_option("--stop-grace", o.int_grace_s,
+                 "Seconds from SIGINT to SIGTERM when stopping the children (default 3; SIGKILL at most 2 s later)")
       ->check(CLI::Range(0.1, 600.0))
       ->group(adv);
-  app.add_option("--ready-regex", o.ready_regex, "POSIX extended regex of the world's log line saying all agents are present")
+  app.add_option("--ready-regex", o.ready_regex,
+                 "POSIX extended regex of the world's log line saying all agents are present")
       ->group(adv);
   if (const auto rc = grf::cli::parse(app, argc, argv, kProgram)) return *rc;
   // Logging only: the launcher takes its signals through a signalfd (launcher.cpp); until then

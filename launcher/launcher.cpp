@@ -43,7 +43,8 @@ constexpr int kAgentNice = 5;
 using Clock = std::chrono::steady_clock;
 
 // grf-world logs "all N agents and the monitor present after S s" (world_node.cpp).
-const char* const kDefaultReadyRegex = R"(all [0-9]+ agents( and the monitor)? (are )?(present|discovered|joined|ready))";
+const char* const kDefaultReadyRegex =
+    R"(all [0-9]+ agents( and the monitor)? (are )?(present|discovered|joined|ready))";
 // ... and "starting after S s without everyone: ..." when it gave up waiting.
 const char* const kIncompleteRegex = R"(starting after .* without everyone)";
 
@@ -173,8 +174,13 @@ class MetricsTail {
 class Run {
  public:
   Run(const LaunchOptions& o, const Scenario& sc, std::vector<PlannedChild> plan, std::string run_id)
-      : o_(o), sc_(sc), run_id_(std::move(run_id)), status_(!o.quiet), shm_(o.shm_dir),
-        metrics_((fs::path(o.out_dir) / "metrics.csv").string()), ready_re_(o.ready_regex, std::regex::extended) {
+      : o_(o),
+        sc_(sc),
+        run_id_(std::move(run_id)),
+        status_(!o.quiet),
+        shm_(o.shm_dir),
+        metrics_((fs::path(o.out_dir) / "metrics.csv").string()),
+        ready_re_(o.ready_regex, std::regex::extended) {
     for (auto& p : plan) children_.push_back(Child{std::move(p)});
   }
 
@@ -305,9 +311,7 @@ void Run::beginStop(const char* why) {
 void Run::escalate() {
   switch (stage_) {
     case Stage::Running:
-    case Stage::Ending:
-      beginStop(nullptr);
-      return;
+    case Stage::Ending: beginStop(nullptr); return;
     case Stage::Interrupting:
       if (runningCount()) spdlog::warn("{} processes still running after SIGINT: SIGTERM", runningCount());
       signalRunning(SIGTERM);
@@ -320,8 +324,7 @@ void Run::escalate() {
       stage_ = Stage::Killing;
       stage_deadline_ = Clock::now() + std::chrono::seconds(10);
       return;
-    case Stage::Killing:
-      return;
+    case Stage::Killing: return;
   }
 }
 
@@ -380,8 +383,7 @@ void Run::onExit(Child& c) {
     case Role::DiscoveryServer:
       if (!c.clean) beginStop("the Discovery Server failed");
       break;
-    case Role::Agent:
-      break;  // the world stops that robot and goes on; the launch fails at its end
+    case Role::Agent: break;  // the world stops that robot and goes on; the launch fails at its end
   }
 }
 
@@ -425,12 +427,14 @@ void Run::showStatus() {
   if (stage_ >= Stage::Interrupting) {
     std::snprintf(buf, sizeof buf, "stopping: %zu processes left", runningCount());
   } else if (!discovery_s_ && world_log_) {
-    std::snprintf(buf, sizeof buf, "waiting for %u agents to be discovered  %.1f s", sc_.robotCount(), secondsSince(t0_, now));
+    std::snprintf(buf, sizeof buf, "waiting for %u agents to be discovered  %.1f s", sc_.robotCount(),
+                  secondsSince(t0_, now));
   } else if (metrics_.rows() > 0) {
     const double elapsed = secondsSince(run_start_, now);
     const double rate = elapsed > 0.5 ? (metrics_.step() - run_start_step_) / elapsed : 0.0;
     const double left = rate > 0 ? (static_cast<double>(sc_.steps) - metrics_.step()) / rate : 0.0;
-    std::snprintf(buf, sizeof buf, "step %.0f/%llu  clusters %.0f  cohesion %.3f  %.0f steps/s  %.1f s left  [%zu processes]",
+    std::snprintf(buf, sizeof buf,
+                  "step %.0f/%llu  clusters %.0f  cohesion %.3f  %.0f steps/s  %.1f s left  [%zu processes]",
                   metrics_.step(), static_cast<unsigned long long>(sc_.steps), metrics_.clusters(), metrics_.cohesion(),
                   rate, left, runningCount());
   } else {
@@ -619,8 +623,10 @@ int Run::execute() {
   checkOutputs();
 
   int code = 0;
-  if (interrupted_by_) code = 128 + interrupted_by_;
-  else if (failed_) code = 1;
+  if (interrupted_by_)
+    code = 128 + interrupted_by_;
+  else if (failed_)
+    code = 1;
   if (!o_.quiet || code != 0) printSummary();  // the result: stdout
   if (failed_ && !interrupted_by_) spdlog::error("run failed: {}", join(failures_, "; "));
   writeLaunchJson(code);
@@ -709,7 +715,8 @@ std::vector<PlannedChild> buildPlan(const LaunchOptions& o, const Scenario& sc, 
     // ones overflowed when 300 clients started together.
     std::string profiles = o.profiles_dir;
     for (const auto& e : env)
-      if (profiles.empty() && e.rfind("GRF_FASTDDS_PROFILES=", 0) == 0) profiles = e.substr(std::strlen("GRF_FASTDDS_PROFILES="));
+      if (profiles.empty() && e.rfind("GRF_FASTDDS_PROFILES=", 0) == 0)
+        profiles = e.substr(std::strlen("GRF_FASTDDS_PROFILES="));
     if (profiles.empty()) {
       try {
         profiles = grf::fastddsProfileDirectory().string();
@@ -814,7 +821,8 @@ int runLaunch(const LaunchOptions& o, const std::string& self_exe) {
     spdlog::error("cannot create {}: {}", logs.string(), ec.message());
     return 2;
   }
-  for (const char* f : {"metrics.csv", "summary.json", "trajectory.csv", "launch.json", "scenario.yaml", "snapshot.svg"})
+  for (const char* f :
+       {"metrics.csv", "summary.json", "trajectory.csv", "launch.json", "scenario.yaml", "snapshot.svg"})
     fs::remove(out / f, ec);
   for (const auto& e : fs::directory_iterator(logs, ec))
     if (e.path().extension() == ".log") fs::remove(e.path(), ec);

@@ -39,17 +39,17 @@ struct LaunchOptions {
   std::string out_dir = "out";
   bool trajectory = false;
   bool quiet = false;
-  std::string bin_dir;                 // where grf-world/-agent/-monitor are; "" = next to grf-launch
-  std::string run_id;                  // "" = a fresh one
+  std::string bin_dir;  // where grf-world/-agent/-monitor are; "" = next to grf-launch
+  std::string run_id;   // "" = a fresh one
   bool start_world = true, start_monitor = true, start_agents = true;  // --only
   std::optional<std::pair<std::uint32_t, std::uint32_t>> agent_range;  // --agents FIRST-LAST
-  std::string source;                  // grf-agent --source; "" = the scenario's run.source
-  std::string profiles_dir;            // GRF_FASTDDS_PROFILES for the children; "" = inherited
-  double discovery_timeout_s = 120;    // the world gives up waiting for agents after this
-  double end_grace_s = 10;             // after the world's end, for the others to end by themselves
-  double int_grace_s = 3;              // after SIGINT, before SIGTERM
-  double term_grace_s = 2;             // after SIGTERM, before SIGKILL
-  double timeout_s = 0;                // the whole run; 0 = none
+  std::string source;                            // grf-agent --source; "" = the scenario's run.source
+  std::string profiles_dir;                      // GRF_FASTDDS_PROFILES for the children; "" = inherited
+  double discovery_timeout_s = 120;              // the world gives up waiting for agents after this
+  double end_grace_s = 10;                       // after the world's end, for the others to end by themselves
+  double int_grace_s = 3;                        // after SIGINT, before SIGTERM
+  double term_grace_s = 2;                       // after SIGTERM, before SIGKILL
+  double timeout_s = 0;                          // the whole run; 0 = none
   std::string ready_regex = kDefaultReadyRegex;  // a line of the world's log: all agents are there
   std::string shm_dir = "/dev/shm";
 };
@@ -78,7 +78,8 @@ Binaries findBinaries(const std::string& bin_dir, const std::string& self_exe, c
 
 // True when the launch starts its own Discovery Server: run.transport "discovery", the world is
 // started here, and ROS_DISCOVERY_SERVER is unset or empty in `base_env`.
-bool needsDiscoveryServer(const LaunchOptions& options, const Scenario& scenario, const std::vector<std::string>& base_env);
+bool needsDiscoveryServer(const LaunchOptions& options, const Scenario& scenario,
+                          const std::vector<std::string>& base_env);
 
 // "<scenario name>-<UTC yyyymmddThhmmss>-<pid>".
 std::string freshRunId(const Scenario& scenario);

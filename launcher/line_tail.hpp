@@ -28,7 +28,8 @@ class LineTail {
       partial_.clear();
     }
     if (size == offset_) return false;
-    const auto want = static_cast<std::size_t>(std::min<std::streamoff>(size - offset_, static_cast<std::streamoff>(max_bytes)));
+    const auto want =
+        static_cast<std::size_t>(std::min<std::streamoff>(size - offset_, static_cast<std::streamoff>(max_bytes)));
     std::string chunk(want, '\0');
     in.seekg(offset_);
     in.read(chunk.data(), static_cast<std::streamsize>(want));

@@ -15,14 +15,16 @@
 int main(int argc, char** argv) {
   constexpr const char* kProgram = "grf-monitor";
   CLI::App app{"grf-monitor: swarm metrics of a distributed run, live, published and written as grf-sim does"};
-  app.footer("Exit code: 0 the run ended, 2 bad arguments, scenario or outputs, 3 the world was lost (--world-wait-s)\n"
-             "or sent nothing, 130 or 143 stopped by SIGINT or SIGTERM (what was recorded is written).");
+  app.footer(
+      "Exit code: 0 the run ended, 2 bad arguments, scenario or outputs, 3 the world was lost (--world-wait-s)\n"
+      "or sent nothing, 130 or 143 stopped by SIGINT or SIGTERM (what was recorded is written).");
   app.set_version_flag("--version", grf::versionLine(kProgram));
   grf::monitor::MonitorOptions o;
   std::string log_level;
   app.add_option("--out", o.out_dir, "Output directory (metrics.csv, summary.json, ...; default out)");
   app.add_flag("--trajectory", o.trajectory, "Also write trajectory.csv");
-  app.add_option("--scenario", o.scenario_file, "Scenario YAML file (default: the one the world publishes on grf/world)")
+  app.add_option("--scenario", o.scenario_file,
+                 "Scenario YAML file (default: the one the world publishes on grf/world)")
       ->check(CLI::ExistingFile);
   app.add_option("--set", o.overrides, "Override one scenario key: --set run.domain=7");
   app.add_flag("-q,--quiet", o.quiet, "No live status line");

@@ -1,9 +1,9 @@
 #include "monitor_node.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <map>
-#include <atomic>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -46,7 +46,8 @@ class MonitorNode {
                                                    : loadScenario(o_.scenario_file, o_.overrides);
     hubs_ = std::make_unique<dds::ParticipantHubs>(
         dds::ParticipantOptions{boot.run.transport, boot.run.domain, dds::participantName(dds::Role::Monitor), -1,
-                                dds::Role::Monitor}, 0);
+                                dds::Role::Monitor},
+        0);
     follower_ = std::make_unique<dds::WorldFollower>(hubs_->main(), &notifier_, o_.overrides, o_.world_wait_s);
     if (o_.scenario_file.empty()) {
       if (!follower_->waitForWorld(app::stopFlag(), onChange())) return 0;
@@ -196,7 +197,8 @@ class MonitorNode {
         if (it != status_instances_.end()) agents_[it->second] = AgentState::Stopping;
         continue;
       }
-      if (!status_guard_.check(dds::checkStatus(status_in_, shape_), [&] { return "agent " + std::to_string(status_in_.id()); })) {
+      if (!status_guard_.check(dds::checkStatus(status_in_, shape_),
+                               [&] { return "agent " + std::to_string(status_in_.id()); })) {
         continue;
       }
       status_instances_[info.instance_handle] = status_in_.id();
@@ -220,11 +222,11 @@ class MonitorNode {
     }
     if (!first_frame_ || !live_.due()) return;
     const double elapsed = std::chrono::duration<double>(Clock::now() - *first_frame_).count();
-    live_.show(fmt::format("step {}/{}  clusters {} (min {})  cohesion {:.3f}  collisions {}  agents {}/{}  "
-                           "{:.0f} steps/s",
-                           state_.step, scenario_.steps, metrics_.clusters, recorder_->tracker().minClusters(),
-                           metrics_.cohesion, metrics_.collisions, agentsUp(), n_,
-                           elapsed > 0 ? static_cast<double>(frames_.recorded()) / elapsed : 0.0));
+    live_.show(fmt::format(
+        "step {}/{}  clusters {} (min {})  cohesion {:.3f}  collisions {}  agents {}/{}  "
+        "{:.0f} steps/s",
+        state_.step, scenario_.steps, metrics_.clusters, recorder_->tracker().minClusters(), metrics_.cohesion,
+        metrics_.collisions, agentsUp(), n_, elapsed > 0 ? static_cast<double>(frames_.recorded()) / elapsed : 0.0));
   }
 
   int finish() {
@@ -248,12 +250,12 @@ class MonitorNode {
     const RunSummary::Recording& rec = *s.recording;
     std::uint64_t agent_rejected = 0;
     for (const auto& [id, v] : agent_rejected_) agent_rejected += v;
-    spdlog::info("summary: steps {} recorded {} first_step {} missing_poses {} stale_steps {} republished {} "
-                 "min_clusters {} first_step_at_groups {} swarm samples: {}; agents reported {} rejected inputs{}",
-                 s.steps, frames_.recorded(), rec.first_step, rec.missing_poses, rec.stale_steps,
-                 frames_.republished(), s.min_clusters,
-                 s.first_step_at_groups ? std::to_string(*s.first_step_at_groups) : std::string("null"),
-                 swarm_guard_.counters().summary(), agent_rejected, interrupted ? " [interrupted]" : "");
+    spdlog::info(
+        "summary: steps {} recorded {} first_step {} missing_poses {} stale_steps {} republished {} "
+        "min_clusters {} first_step_at_groups {} swarm samples: {}; agents reported {} rejected inputs{}",
+        s.steps, frames_.recorded(), rec.first_step, rec.missing_poses, rec.stale_steps, frames_.republished(),
+        s.min_clusters, s.first_step_at_groups ? std::to_string(*s.first_step_at_groups) : std::string("null"),
+        swarm_guard_.counters().summary(), agent_rejected, interrupted ? " [interrupted]" : "");
     if (metrics_w_) metrics_w_->waitForAcknowledgments(0.5);  // the world may wait for the last metrics
     status_r_.reset();
     metrics_w_.reset();

@@ -12,8 +12,8 @@
 
 #include "grf/app/app.hpp"
 #include "grf/cli_counts.hpp"
-#include "grf/run_recorder.hpp"
 #include "grf/install_paths.hpp"
+#include "grf/run_recorder.hpp"
 #include "grf/scenario.hpp"
 #include "grf/sim_run.hpp"
 
@@ -45,8 +45,9 @@ class Progress {
 int main(int argc, char** argv) {
   constexpr const char* kProgram = "grf-sim";
   CLI::App app{"grf-sim: run a GRF swarm scenario in one process (no DDS)"};
-  app.footer("Exit code: 0 the run is done, 2 bad arguments or scenario, 130 or 143 stopped by SIGINT or SIGTERM\n"
-             "(what was run so far is written).");
+  app.footer(
+      "Exit code: 0 the run is done, 2 bad arguments or scenario, 130 or 143 stopped by SIGINT or SIGTERM\n"
+      "(what was run so far is written).");
   app.set_version_flag("--version", grf::versionLine(kProgram));
   std::string scenario_path, log_level;
   std::vector<std::string> overrides;

@@ -17,8 +17,9 @@
 int main(int argc, char** argv) {
   constexpr const char* kProgram = "grf-world";
   CLI::App app{"grf-world: integrates the swarm and emulates its sensing over DDS (lock-step or real time)"};
-  app.footer("Exit code: 0 the run is done, 2 bad arguments, scenario or setup, 130 or 143 stopped by SIGINT or\n"
-             "SIGTERM.");
+  app.footer(
+      "Exit code: 0 the run is done, 2 bad arguments, scenario or setup, 130 or 143 stopped by SIGINT or\n"
+      "SIGTERM.");
   app.set_version_flag("--version", grf::versionLine(kProgram));
   std::string scenario_path, mode, log_level;
   std::vector<std::string> overrides;
@@ -26,8 +27,10 @@ int main(int argc, char** argv) {
   double rate = 0.0;
   grf::world::WorldOptions options;
   app.add_option("scenario", scenario_path, "Scenario YAML file")->required()->check(CLI::ExistingFile);
-  auto* mode_opt = app.add_option("--mode", mode, "Run mode (overrides run.mode)")->check(CLI::IsMember(grf::runModeNames()));
-  auto* rate_opt = app.add_option("--rate", rate, "Real-time tick rate in Hz (overrides run.rate_hz)")->check(CLI::PositiveNumber);
+  auto* mode_opt =
+      app.add_option("--mode", mode, "Run mode (overrides run.mode)")->check(CLI::IsMember(grf::runModeNames()));
+  auto* rate_opt =
+      app.add_option("--rate", rate, "Real-time tick rate in Hz (overrides run.rate_hz)")->check(CLI::PositiveNumber);
   auto* seed_opt = grf::cli::addCount(app, "--seed", seed, "Run seed (overrides the scenario's)");
   auto* steps_opt = grf::cli::addCount(app, "--steps", steps, "Number of steps (overrides the scenario's)");
   app.add_option("--set", overrides, "Override one scenario key: --set run.domain=7");

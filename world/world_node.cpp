@@ -18,6 +18,8 @@
 
 #include "GrfTypesPubSubTypes.h"
 #include "grf/app/signals.hpp"
+#include "grf/checkpoint.hpp"
+#include "grf/copy_policy.hpp"
 #include "grf/dds/convert.hpp"
 #include "grf/dds/hubs.hpp"
 #include "grf/dds/participant.hpp"
@@ -25,8 +27,6 @@
 #include "grf/dds/qos.hpp"
 #include "grf/dds/robot_writer.hpp"
 #include "grf/dds/topics.hpp"
-#include "grf/checkpoint.hpp"
-#include "grf/copy_policy.hpp"
 #include "grf/dds/validate.hpp"
 #include "grf/resend_timer.hpp"
 #include "grf/sensing.hpp"
@@ -92,7 +92,8 @@ class WorldNode {
     qs.status_lease_s = options.status_lease_s;
     hubs_ = std::make_unique<dds::ParticipantHubs>(
         dds::ParticipantOptions{scenario.run.transport, scenario.run.domain, dds::participantName(dds::Role::World), -1,
-                                dds::Role::World}, n_);
+                                dds::Role::World},
+        n_);
     auto& p = hubs_->main();
     world_w_ = std::make_unique<dds::HubWriter<msg::WorldInfoPubSubType>>(
         *hubs_, dds::topics::kWorld, dds::writerQos(dds::TopicKind::World, qs), &notifier_);
@@ -184,15 +185,16 @@ class WorldNode {
                  runModeLabel(scenario_.run.mode), n_, report_.wall_s,
                  report_.wall_s > 0 ? static_cast<double>(report_.steps) / report_.wall_s : 0.0,
                  report_.interrupted ? " [interrupted]" : "");
-    spdlog::info("stopped robot-steps {}, timeouts {}, deadline stops {}, rejoins {}, monitor timeouts {}, "
-                 "re-sent samples {} in {} rounds; resend after {:.2f} ms of silence or {:.2f} ms (smoothed step round trip {:.2f} ms)",
-                 report_.stopped_robot_steps, report_.timeouts, report_.deadline_stops, report_.rejoins,
-                 report_.monitor_timeouts, report_.resent_samples, report_.resend_rounds,
-                 1e3 * resend_timer.silenceTimeout(), 1e3 * resend_timer.roundTripTimeout(),
-                 1e3 * resend_timer.smoothedRoundTrip());
+    spdlog::info(
+        "stopped robot-steps {}, timeouts {}, deadline stops {}, rejoins {}, monitor timeouts {}, "
+        "re-sent samples {} in {} rounds; resend after {:.2f} ms of silence or {:.2f} ms (smoothed step round trip "
+        "{:.2f} ms)",
+        report_.stopped_robot_steps, report_.timeouts, report_.deadline_stops, report_.rejoins,
+        report_.monitor_timeouts, report_.resent_samples, report_.resend_rounds, 1e3 * resend_timer.silenceTimeout(),
+        1e3 * resend_timer.roundTripTimeout(), 1e3 * resend_timer.smoothedRoundTrip());
     if (lockstep_ && sensing_source_) {
-      spdlog::info("copies of each input and answer at the end: {} (one-way loss learnt {:.1f} %)", copy_policy_.copies(),
-                   100.0 * copy_policy_.loss());
+      spdlog::info("copies of each input and answer at the end: {} (one-way loss learnt {:.1f} %)",
+                   copy_policy_.copies(), 100.0 * copy_policy_.loss());
     }
     if (report_.duplicate_agents > 0) {
       spdlog::error("{} robot(s) were commanded by two agents at once", report_.duplicate_agents);
@@ -288,7 +290,8 @@ class WorldNode {
     if (metrics_r_) {
       while (metrics_r_->take(metrics_in_, info)) {
         if (!info.valid_data) continue;
-        if (!metrics_guard_.check(dds::checkMetrics(metrics_in_, shape_), [&] { return "step " + std::to_string(metrics_in_.step()); })) {
+        if (!metrics_guard_.check(dds::checkMetrics(metrics_in_, shape_),
+                                  [&] { return "step " + std::to_string(metrics_in_.step()); })) {
           continue;
         }
         last_metrics_step_ = metrics_in_.step();
@@ -304,7 +307,8 @@ class WorldNode {
   void handleCommand(const msg::VelocityCommand& c, const fdds::InstanceHandle_t& writer) {
     const Reject r = dds::checkCommand(c, shape_);
     if (r != Reject::None) {
-      cmd_guard_.check(r, [&] { return "robot " + std::to_string(c.robot_id()) + " step " + std::to_string(c.step()); });
+      cmd_guard_.check(r,
+                       [&] { return "robot " + std::to_string(c.robot_id()) + " step " + std::to_string(c.step()); });
       return;
     }
     CommandSample sample{c.robot_id(), c.step(), c.transmission(), {c.vx(), c.vy()}, {}};
@@ -354,12 +358,11 @@ class WorldNode {
       if (now >= deadline || now >= next_log) {
         std::vector<std::uint32_t> missing;
         everyoneThere(&missing);
-        const std::string what =
-            fmt::format("{}/{} agents present{}{}; matched: cmd writers {}, {} readers {}{}", n_ - missing.size(), n_,
-                        missing.empty() ? "" : " (missing ", missing.empty() ? "" : idList(missing) + ")",
-                        cmd_r_->matched(), sensing_source_ ? "sensing" : "pose",
-                        sensing_source_ ? sensing_w_->matched() : pose_w_->matched(),
-                        options_.monitor ? fmt::format(", monitor {}", metrics_r_->matched() > 0 ? "yes" : "no") : "");
+        const std::string what = fmt::format(
+            "{}/{} agents present{}{}; matched: cmd writers {}, {} readers {}{}", n_ - missing.size(), n_,
+            missing.empty() ? "" : " (missing ", missing.empty() ? "" : idList(missing) + ")", cmd_r_->matched(),
+            sensing_source_ ? "sensing" : "pose", sensing_source_ ? sensing_w_->matched() : pose_w_->matched(),
+            options_.monitor ? fmt::format(", monitor {}", metrics_r_->matched() > 0 ? "yes" : "no") : "");
         if (now >= deadline) {
           spdlog::warn("starting after {:.0f} s without everyone: {} (robots join when their agent appears)",
                        options_.wait_agents_s, what);
@@ -426,9 +429,7 @@ class WorldNode {
   // Waits for the commands of step t from every Active robot and, with --monitor, for the
   // metrics of step t. Returns false when interrupted.
   bool commandsDone() const { return roster_.commandsDone(); }
-  bool metricsDone(std::uint64_t t) const {
-    return !monitor_sync_ || (last_metrics_step_ && *last_metrics_step_ >= t);
-  }
+  bool metricsDone(std::uint64_t t) const { return !monitor_sync_ || (last_metrics_step_ && *last_metrics_step_ >= t); }
   bool stepDone(std::uint64_t t) const { return commandsDone() && metricsDone(t); }
 
   // The lock-step repair of lost samples (the per-step topics are best-effort, see qos.cpp):
@@ -567,7 +568,7 @@ class WorldNode {
     }
     // The monitor's metrics of the final poses.
     if (monitor_sync_) {
-      roster_.awaitNothing();  // no commands are awaited for the final step
+      roster_.awaitNothing();                            // no commands are awaited for the final step
       waitStep(state_.step, lock, Clock::now(), false);  // the monitor alone: no step round trip
     }
   }
@@ -575,7 +576,8 @@ class WorldNode {
   // ---- real-time --------------------------------------------------------------------------------
 
   void runRealTime() {
-    const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / scenario_.run.rate_hz));
+    const auto period =
+        std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / scenario_.run.rate_hz));
     std::unique_lock<std::mutex> lock(mu_);
     publishPoses();
     publishSensing();
@@ -634,8 +636,8 @@ class WorldNode {
   CopyPolicy copy_policy_;  // lock-step: copies of each input and answer (lossy links)
 
   dds::Notifier notifier_;
-  std::mutex mu_;                   // the run's state, between the main thread and input callbacks
-  std::atomic<bool> ready_{false};  // input callbacks may run
+  std::mutex mu_;                              // the run's state, between the main thread and input callbacks
+  std::atomic<bool> ready_{false};             // input callbacks may run
   std::optional<std::uint64_t> waiting_step_;  // lock-step: the step whose inputs are awaited
   std::unique_ptr<dds::ParticipantHubs> hubs_;
   std::unique_ptr<dds::HubWriter<msg::WorldInfoPubSubType>> world_w_;

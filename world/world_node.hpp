@@ -25,17 +25,17 @@ struct WorldOptions {
 
 /// What the run did, for the closing report and tests.
 struct WorldReport {
-  std::uint64_t steps = 0;            ///< steps integrated
+  std::uint64_t steps = 0;                ///< steps integrated
   std::uint64_t stopped_robot_steps = 0;  ///< robot-steps integrated with zero velocity (no command)
-  std::uint64_t timeouts = 0;         ///< lock-step: robots that missed the command timeout
-  std::uint64_t deadline_stops = 0;   ///< real-time: robots stopped because their command got too old
-  std::uint64_t rejoins = 0;          ///< robots whose agent answered again after being stopped
-  std::uint64_t monitor_timeouts = 0; ///< lock-step --monitor: steps whose metrics did not come in time
-  std::uint64_t resent_samples = 0;   ///< lock-step: inputs sent again to robots (or the monitor) that had not answered
-  std::uint64_t resend_rounds = 0;    ///< lock-step: times the world re-sent a step's missing inputs
-  std::uint64_t duplicate_agents = 0; ///< robots commanded by two live agents at once (two processes with one --id)
+  std::uint64_t timeouts = 0;             ///< lock-step: robots that missed the command timeout
+  std::uint64_t deadline_stops = 0;       ///< real-time: robots stopped because their command got too old
+  std::uint64_t rejoins = 0;              ///< robots whose agent answered again after being stopped
+  std::uint64_t monitor_timeouts = 0;     ///< lock-step --monitor: steps whose metrics did not come in time
+  std::uint64_t resent_samples = 0;  ///< lock-step: inputs sent again to robots (or the monitor) that had not answered
+  std::uint64_t resend_rounds = 0;   ///< lock-step: times the world re-sent a step's missing inputs
+  std::uint64_t duplicate_agents = 0;  ///< robots commanded by two live agents at once (two processes with one --id)
   double wall_s = 0.0;
-  double discovery_s = 0.0;           ///< from start until every agent (and the monitor) was present
+  double discovery_s = 0.0;  ///< from start until every agent (and the monitor) was present
   bool interrupted = false;
   std::optional<std::uint64_t> resumed_at;  ///< the step a restarted world resumed the run at
 };

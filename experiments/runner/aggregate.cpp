@@ -174,7 +174,8 @@ void aggregate(const Experiment& e, const std::vector<RunSpec>& runs, const fs::
       std::ofstream csv(out / c.name / m / "curve.csv");
       csv << "step,runs";
       for (const char* q : {"clusters", "cohesion", "velocity_error"})
-        csv << ',' << q << "_mean," << q << "_ci95_low," << q << "_ci95_high," << q << "_ci99_low," << q << "_ci99_high";
+        csv << ',' << q << "_mean," << q << "_ci95_low," << q << "_ci95_high," << q << "_ci99_low," << q
+            << "_ci99_high";
       csv << '\n';
       std::vector<std::size_t> cursor(curves.size(), 0);
       for (std::uint64_t step : steps) {

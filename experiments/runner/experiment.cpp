@@ -108,8 +108,8 @@ Experiment loadExperiment(const std::string& path) {
   const YAML::Node root = yaml::loadDocument(yaml::readTextFile(path, kind), path, kind);
   if (!root.IsMap()) throw ScenarioError(path + ": expected a map of experiment keys");
   const yaml::Section top(src, root, "", root.Mark(),
-                          {"name", "description", "runs", "first_seed", "stop_at_groups",
-                           "metrics_every", "snapshot_steps", "methods", "configurations"});
+                          {"name", "description", "runs", "first_seed", "stop_at_groups", "metrics_every",
+                           "snapshot_steps", "methods", "configurations"});
   Experiment e;
   e.source = path;
   if (auto v = top.get("name")) e.name = v->string();
@@ -153,8 +153,7 @@ Experiment loadExperiment(const std::string& path) {
     for (const auto& c : v->node()) {
       const Configuration conf = readConfiguration(itemOf(*v, c), base);
       if (!names.insert(conf.name).second) {
-        yaml::fail(src, v->key() + ".name", c.Mark(),
-                   "duplicate configuration '" + conf.name + "'");
+        yaml::fail(src, v->key() + ".name", c.Mark(), "duplicate configuration '" + conf.name + "'");
       }
       e.configurations.push_back(conf);
     }
@@ -182,8 +181,13 @@ std::vector<RunSpec> planRuns(const Experiment& e, const fs::path& out) {
         overrides.push_back("controller=" + m.controller);
         overrides.insert(overrides.end(), m.overrides.begin(), m.overrides.end());
         overrides.push_back("seed=" + std::to_string(seed));
-        RunSpec spec{c.name, m.name, seed, loadScenario(c.scenario_path, overrides),
-                     out / c.name / m.name / ("seed-" + std::to_string(seed)), e.stop_at_groups, e.metrics_every,
+        RunSpec spec{c.name,
+                     m.name,
+                     seed,
+                     loadScenario(c.scenario_path, overrides),
+                     out / c.name / m.name / ("seed-" + std::to_string(seed)),
+                     e.stop_at_groups,
+                     e.metrics_every,
                      e.snapshot_steps};
         runs.push_back(std::move(spec));
       }

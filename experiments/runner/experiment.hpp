@@ -60,8 +60,8 @@ struct RunSpec {
   std::string configuration;
   std::string method;
   std::uint64_t seed = 0;
-  Scenario scenario;              // method and seed applied
-  std::filesystem::path dir;      // OUT/<configuration>/<method>/seed-<seed>
+  Scenario scenario;          // method and seed applied
+  std::filesystem::path dir;  // OUT/<configuration>/<method>/seed-<seed>
   bool stop_at_groups = false;
   std::uint64_t metrics_every = 1;
   std::vector<std::uint64_t> snapshot_steps;

@@ -18,8 +18,9 @@
 int main(int argc, char** argv) {
   constexpr const char* kProgram = "grf-experiment";
   CLI::App app{"grf-experiment: run an experiment (configurations x methods x seeds) with grf-sim's core"};
-  app.footer("Exit code: 0 done, 2 bad arguments or experiment file, 130 or 143 stopped by SIGINT or SIGTERM\n"
-             "(the finished runs are kept and aggregated: run again to resume).");
+  app.footer(
+      "Exit code: 0 done, 2 bad arguments or experiment file, 130 or 143 stopped by SIGINT or SIGTERM\n"
+      "(the finished runs are kept and aggregated: run again to resume).");
   app.set_version_flag("--version", grf::versionLine(kProgram));
   std::string path, out, log_level;
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());

@@ -22,8 +22,10 @@ grf::Neighbourhood cluster(int n, bool wall) {
   grf::RandomStream rs(1, 0, 0, grf::Purpose::InitialState);
   for (int j = 0; j < n; ++j) {
     const double a = rs.uniform(0, 2 * std::numbers::pi), r = rs.uniform(0.2, 0.45);
-    nb.neighbours.push_back({static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(j % 2),
-                             {r * std::cos(a), r * std::sin(a)}, {rs.uniform(-0.3, 0.3), rs.uniform(-0.3, 0.3)}});
+    nb.neighbours.push_back({static_cast<std::uint32_t>(j),
+                             static_cast<std::uint32_t>(j % 2),
+                             {r * std::cos(a), r * std::sin(a)},
+                             {rs.uniform(-0.3, 0.3), rs.uniform(-0.3, 0.3)}});
   }
   if (wall) nb.obstacles.segments.push_back({{0.2, -5.0}, {0.2, 5.0}, true});
   return nb;
@@ -48,7 +50,8 @@ BENCHMARK(BM_SamplerRobotStep)->ArgsProduct({{0, 5, 10, 20}, {0, 1}})->ArgNames(
 double naivePhi(double r, double c) {
   const double eps = 0.04, alpha = 1.0, r0 = 0.8;
   r += 1e-9;
-  return eps * (6.0 / (alpha - 6.0) * std::exp(alpha) * (1.0 - r / r0) - alpha / (alpha - 6.0) * std::pow(r0 / r, 6.0)) +
+  return eps *
+             (6.0 / (alpha - 6.0) * std::exp(alpha) * (1.0 - r / r0) - alpha / (alpha - 6.0) * std::pow(r0 / r, 6.0)) +
          c / (4.0 * std::numbers::pi * 0.04 * r);
 }
 
@@ -76,7 +79,9 @@ double naiveEnergy(const grf::Neighbourhood& nb, double ux, double uy) {
 void BM_NaiveBaselineRobotStep(benchmark::State& state) {
   grf::Neighbourhood nb = cluster(static_cast<int>(state.range(0)), false);
   grf::RandomStream rs(2, 0, 0, grf::Purpose::Proposal);
-  auto gauss = [&] { return std::sqrt(-2.0 * std::log(1.0 - rs.uniform())) * std::cos(2 * std::numbers::pi * rs.uniform()); };
+  auto gauss = [&] {
+    return std::sqrt(-2.0 * std::log(1.0 - rs.uniform())) * std::cos(2 * std::numbers::pi * rs.uniform());
+  };
   for (auto _ : state) {
     const double vx = nb.own_velocity.x, vy = nb.own_velocity.y;
     double cx = vx, cy = vy, ce = naiveEnergy(nb, vx, vy), sx = 0, sy = 0;

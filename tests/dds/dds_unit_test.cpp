@@ -3,8 +3,8 @@
 // QoS table and the participant profiles.
 #include <gtest/gtest.h>
 
-#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/rtps/common/SerializedPayload.h>
+#include <fastdds/dds/core/LoanableSequence.hpp>
 
 #include <cmath>
 #include <cstdint>
@@ -431,7 +431,8 @@ struct Params {
   eprosima::fastdds::dds::LoanableSequence<const char*> seq;
   explicit Params(std::vector<const char*> v) : values(std::move(v)) {
     seq.length(static_cast<eprosima::fastdds::dds::LoanableCollection::size_type>(values.size()));
-    for (std::size_t i = 0; i < values.size(); ++i) seq[static_cast<eprosima::fastdds::dds::LoanableCollection::size_type>(i)] = values[i];
+    for (std::size_t i = 0; i < values.size(); ++i)
+      seq[static_cast<eprosima::fastdds::dds::LoanableCollection::size_type>(i)] = values[i];
   }
 };
 
@@ -475,8 +476,8 @@ TEST(DdsContentFilter, KeyEqualityOnSerializedSamples) {
 }
 
 TEST(DdsContentFilter, BoxOnRobotStatePositions) {
-  auto* f = makeFilter("grf_msgs::RobotState", "x > %0 AND x < %1 AND y > %2 AND y < %3",
-                       {"-0.75", "0.25", "-1e-1", "1.5"});
+  auto* f =
+      makeFilter("grf_msgs::RobotState", "x > %0 AND x < %1 AND y > %2 AND y < %3", {"-0.75", "0.25", "-1e-1", "1.5"});
   ASSERT_NE(f, nullptr);
   eprosima::fastdds::dds::IContentFilter::FilterSampleInfo info;
   msg::RobotState r;
@@ -487,8 +488,8 @@ TEST(DdsContentFilter, BoxOnRobotStatePositions) {
   const struct {
     double x, y;
     bool in;
-  } cases[] = {{0, 0, true}, {-0.75, 0, false}, {0.2499, 1.4999, true}, {0.26, 0, false}, {0, -0.2, false},
-               {-0.7, -0.09, true}, {0, 1.5, false}};
+  } cases[] = {{0, 0, true},     {-0.75, 0, false},   {0.2499, 1.4999, true}, {0.26, 0, false},
+               {0, -0.2, false}, {-0.7, -0.09, true}, {0, 1.5, false}};
   for (const auto& c : cases) {
     r.x(c.x);
     r.y(c.y);
@@ -503,7 +504,8 @@ TEST(DdsContentFilter, RefusesWhatItDoesNotUnderstand) {
   EXPECT_EQ(makeFilter("grf_msgs::Sensing", "robot_id = %0", {"x"}), nullptr);
   EXPECT_EQ(makeFilter("grf_msgs::Sensing", "x > %0 AND x < %1 AND y > %2 AND y < %3", {"0", "1", "0", "1"}), nullptr);
   EXPECT_EQ(makeFilter("grf_msgs::RobotState", "x > %0 AND x < %1 AND y > %2 AND y < %3", {"0", "1", "0"}), nullptr);
-  EXPECT_EQ(makeFilter("grf_msgs::RobotState", "x > %0 OR x < %1 AND y > %2 AND y < %3", {"0", "1", "0", "1"}), nullptr);
+  EXPECT_EQ(makeFilter("grf_msgs::RobotState", "x > %0 OR x < %1 AND y > %2 AND y < %3", {"0", "1", "0", "1"}),
+            nullptr);
 }
 
 // ---- QoS and profiles ------------------------------------------------------------------------
@@ -574,11 +576,12 @@ TEST(DdsParticipant, ShmProfileAndFilteredTopic) {
   QosSettings qs;
   qs.robots = 4;
   Notifier n;
-  auto* cft = p.filteredTopic(p.topic<msg::SensingPubSubType>(topics::kSensing), "grf/sensing/robot2", "robot_id = %0",
-                              {"2"});
+  auto* cft =
+      p.filteredTopic(p.topic<msg::SensingPubSubType>(topics::kSensing), "grf/sensing/robot2", "robot_id = %0", {"2"});
   Reader<msg::SensingPubSubType> reader(p, cft, readerQos(TopicKind::Sensing, qs), &n);
   Writer<msg::SensingPubSubType> writer(p, topics::kSensing, writerQos(TopicKind::Sensing, qs), &n);
-  for (int i = 0; i < 100 && (writer.matched() < 1 || reader.matched() < 1); ++i) n.wait(n.generation(), std::chrono::milliseconds(20));
+  for (int i = 0; i < 100 && (writer.matched() < 1 || reader.matched() < 1); ++i)
+    n.wait(n.generation(), std::chrono::milliseconds(20));
   ASSERT_GE(writer.matched(), 1);
   msg::Sensing s;
   for (std::uint32_t id = 0; id < 4; ++id) {

@@ -86,8 +86,11 @@ TEST(RobotWriter, EachRobotsSampleReachesItsPartitionOnly) {
   RobotWriter<msg::SensingPubSubType> writer(hubs, topics::kSensing, writerQos(TopicKind::Sensing, qs), robots, &n);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
   // Both sides: a reader drops a best-effort sample of a writer it has not matched yet.
-  auto matched = [&] { return writer.matched() == 4 && ra.reader.matched() == 1 && rb.reader.matched() == 1 && rc.reader.matched() == 1; };
-  while (!matched() && std::chrono::steady_clock::now() < deadline) n.wait(n.generation(), std::chrono::milliseconds(20));
+  auto matched = [&] {
+    return writer.matched() == 4 && ra.reader.matched() == 1 && rb.reader.matched() == 1 && rc.reader.matched() == 1;
+  };
+  while (!matched() && std::chrono::steady_clock::now() < deadline)
+    n.wait(n.generation(), std::chrono::milliseconds(20));
   ASSERT_EQ(writer.matched(), 4) << "one reader per partition, and the misplaced one in a's";
   ASSERT_TRUE(matched()) << "readers matched: " << ra.reader.matched() << rb.reader.matched() << rc.reader.matched();
   msg::Sensing s;

@@ -82,8 +82,8 @@ TEST(ParticipantHubs, OneParticipantPerBlockWithStarOnly) {
 
 // An agent's participant as grf-agent makes it in star mode.
 Participant agentParticipant(std::uint32_t robot, std::uint32_t domain) {
-  return Participant({"star", domain, "grf-agent-" + std::to_string(robot), participantIdFor(Role::Agent, robot, domain),
-                      Role::Agent, robot});
+  return Participant({"star", domain, "grf-agent-" + std::to_string(robot),
+                      participantIdFor(Role::Agent, robot, domain), Role::Agent, robot});
 }
 
 template <class Pred>
@@ -113,20 +113,24 @@ TEST(ParticipantHubs, StarAgentsMeetOnlyTheirBlocksWorldParticipant) {
   Participant pb = agentParticipant(b, domain);
   Reader<msg::WorldInfoPubSubType> info_a(pa, topics::kWorld, readerQos(TopicKind::World, qs), &n);
   Reader<msg::WorldInfoPubSubType> info_b(pb, topics::kWorld, readerQos(TopicKind::World, qs), &n);
-  auto* cft_b = pb.filteredTopic(pb.topic<msg::SensingPubSubType>(topics::kSensing), "grf/sensing/robot" + std::to_string(b),
-                                 "robot_id = %0", {std::to_string(b)});
-  Reader<msg::SensingPubSubType> sensing_b(pb, cft_b, readerQos(TopicKind::Sensing, qs), &n, {}, topics::robotPartition(b));
+  auto* cft_b = pb.filteredTopic(pb.topic<msg::SensingPubSubType>(topics::kSensing),
+                                 "grf/sensing/robot" + std::to_string(b), "robot_id = %0", {std::to_string(b)});
+  Reader<msg::SensingPubSubType> sensing_b(pb, cft_b, readerQos(TopicKind::Sensing, qs), &n, {},
+                                           topics::robotPartition(b));
   Writer<msg::VelocityCommandPubSubType> cmd_b(pb, topics::kCmd, writerQos(TopicKind::Cmd, qs), &n);
   // Would match if the agents discovered each other.
   Writer<msg::RobotStatePubSubType> state_a(pa, topics::kState, writerQos(TopicKind::State, qs), &n);
   Reader<msg::RobotStatePubSubType> state_b(pb, topics::kState, readerQos(TopicKind::State, qs), &n);
 
-  ASSERT_TRUE(waitFor(n, [&] {
-    // Both sides of every match: a best-effort sample written before its writer knows the
-    // reader goes nowhere.
-    return info_w.matched() == 2 && sensing_w.matched() == 1 && cmd_r.matched() == 1 && info_a.matched() >= 1 &&
-           info_b.matched() >= 1 && sensing_b.matched() == 1 && cmd_b.matched() == 1;
-  })) << "world info " << info_w.matched() << ", sensing " << sensing_w.matched() << ", cmd " << cmd_r.matched();
+  ASSERT_TRUE(waitFor(n,
+                      [&] {
+                        // Both sides of every match: a best-effort sample written before its writer knows the
+                        // reader goes nowhere.
+                        return info_w.matched() == 2 && sensing_w.matched() == 1 && cmd_r.matched() == 1 &&
+                               info_a.matched() >= 1 && info_b.matched() >= 1 && sensing_b.matched() == 1 &&
+                               cmd_b.matched() == 1;
+                      }))
+      << "world info " << info_w.matched() << ", sensing " << sensing_w.matched() << ", cmd " << cmd_r.matched();
   // Each agent reads grf/world from one world participant: its block's.
   EXPECT_EQ(info_a.matched(), 1);
   EXPECT_EQ(info_b.matched(), 1);

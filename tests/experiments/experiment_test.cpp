@@ -18,10 +18,12 @@ class ExperimentTest : public ::testing::Test {
  protected:
   fs::path dir;
   void SetUp() override {
-    dir = fs::path(::testing::TempDir()) / ("grf_experiment_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir = fs::path(::testing::TempDir()) /
+          ("grf_experiment_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir);
     fs::create_directories(dir);
-    std::ofstream(dir / "small.yaml") << "name: small\nsteps: 60\narena: {half_width: 1.0}\ngroups: {count: 2, size: 3}\n";
+    std::ofstream(dir / "small.yaml")
+        << "name: small\nsteps: 60\narena: {half_width: 1.0}\ngroups: {count: 2, size: 3}\n";
   }
   fs::path write(const std::string& name, const std::string& text) {
     std::ofstream(dir / name) << text;
@@ -42,9 +44,11 @@ TEST_F(ExperimentTest, ErrorsNameFileKeyAndLine) {
   } catch (const ScenarioError& e) {
     EXPECT_EQ(std::string(e.what()), p.string() + ":2: runs: must be >= 1");
   }
-  const auto q = write("bad2.yaml", "name: x\nmethods: [grf, magic]\nconfigurations:\n  - {name: a, scenario: small.yaml}\n");
+  const auto q =
+      write("bad2.yaml", "name: x\nmethods: [grf, magic]\nconfigurations:\n  - {name: a, scenario: small.yaml}\n");
   EXPECT_THROW(loadExperiment(q.string()), ScenarioError);
-  const auto r = write("bad3.yaml", "name: x\nconfigurations:\n  - {name: a, scenario: small.yaml, set: [model.dt=-1]}\n");
+  const auto r =
+      write("bad3.yaml", "name: x\nconfigurations:\n  - {name: a, scenario: small.yaml, set: [model.dt=-1]}\n");
   try {
     loadExperiment(r.string());
     FAIL() << "no error";
@@ -54,9 +58,10 @@ TEST_F(ExperimentTest, ErrorsNameFileKeyAndLine) {
 }
 
 TEST_F(ExperimentTest, MethodVariantsOfOneController) {
-  const auto e = loadExperiment(write("v.yaml", "name: v\nruns: 1\nmethods:\n  - gradient\n"
-                                                "  - {name: gradient-energy, controller: gradient, set: [gradient.energy=full]}\n"
-                                                "configurations:\n  - {name: small, scenario: small.yaml}\n"));
+  const auto e = loadExperiment(write("v.yaml",
+                                      "name: v\nruns: 1\nmethods:\n  - gradient\n"
+                                      "  - {name: gradient-energy, controller: gradient, set: [gradient.energy=full]}\n"
+                                      "configurations:\n  - {name: small, scenario: small.yaml}\n"));
   ASSERT_EQ(e.methods.size(), 2u);
   const auto runs = planRuns(e, dir / "out");
   ASSERT_EQ(runs.size(), 2u);
@@ -72,7 +77,8 @@ TEST_F(ExperimentTest, MethodVariantsOfOneController) {
            {"  - {name: a, controller: grf, colour: red}\n", ":5: methods.colour: unknown key"},
            {"  - grf\n  - {name: grf, controller: gradient}\n", ":6: methods: duplicate method 'grf'"},
            {"  - {name: a, controller: grf, set: [gradient.energy=sideways]}\n", "gradient.energy"}}) {
-    const auto p = write("bad-method.yaml", "name: x\nconfigurations:\n  - {name: a, scenario: small.yaml}\nmethods:\n" + text);
+    const auto p =
+        write("bad-method.yaml", "name: x\nconfigurations:\n  - {name: a, scenario: small.yaml}\nmethods:\n" + text);
     try {
       loadExperiment(p.string());
       ADD_FAILURE() << "no error for " << text;
@@ -93,8 +99,7 @@ TEST_F(ExperimentTest, MalformedFilesNameFileKeyAndLine) {
            {"name: x\nsnapshot_steps: [0, 99999999999999999999999]\n" + conf,
             ":2: snapshot_steps: expected a step (integer >= 0), got '99999999999999999999999'"},
            {"name: x\nruns: [1]\n" + conf, ":2: runs: expected a positive integer, got a list"},
-           {"name: x\nstop_at_groups: maybe\n" + conf,
-            ":2: stop_at_groups: expected true or false, got 'maybe'"},
+           {"name: x\nstop_at_groups: maybe\n" + conf, ":2: stop_at_groups: expected true or false, got 'maybe'"},
            {"name: x\n" + conf + "---\nname: y\n", ":5: an experiment file holds one YAML document"}}) {
     const auto p = write("malformed.yaml", text);
     try {
@@ -134,7 +139,7 @@ TEST_F(ExperimentTest, ResumesWithoutRedoingFinishedRuns) {
   for (const auto& r : runs) EXPECT_TRUE(runFinished(r.dir));
   const auto stamp = fs::last_write_time(runs[1].dir / "summary.json");
   EXPECT_EQ(runBatch(runs, 2, nullptr, {}), 0u);  // nothing left to do
-  fs::remove_all(runs[3].dir);                     // as if it had been interrupted
+  fs::remove_all(runs[3].dir);                    // as if it had been interrupted
   fs::create_directories(runs[3].dir.string() + ".partial");
   std::size_t reported = 0;
   EXPECT_EQ(runBatch(runs, 2, nullptr, [&](const BatchProgress& p) { reported = p.done; }), 1u);
@@ -154,8 +159,8 @@ TEST_F(ExperimentTest, StoppedBatchKeepsNoPartialRun) {
 // Hand-written run outputs, so the aggregate can be checked exactly.
 void fakeRun(const RunSpec& r, int min_clusters, std::uint64_t at_min, bool reached, const std::string& metrics) {
   fs::create_directories(r.dir);
-  nlohmann::json s{{"robots", 6},       {"groups", 2},         {"min_clusters", min_clusters},
-                   {"first_step_at_min", at_min}, {"wall_s", 0.5}, {"steps", 100}, {"interrupted", false}};
+  nlohmann::json s{{"robots", 6},   {"groups", 2},  {"min_clusters", min_clusters}, {"first_step_at_min", at_min},
+                   {"wall_s", 0.5}, {"steps", 100}, {"interrupted", false}};
   s["first_step_at_groups"] = reached ? nlohmann::json(at_min) : nlohmann::json(nullptr);
   std::ofstream(r.dir / "summary.json") << s.dump();
   std::ofstream(r.dir / "metrics.csv") << "step,clusters,cohesion,velocity_error,collisions\n" << metrics;
@@ -164,9 +169,9 @@ void fakeRun(const RunSpec& r, int min_clusters, std::uint64_t at_min, bool reac
 TEST_F(ExperimentTest, AggregatesKnownInputs) {
   const Experiment e = tiny(2);
   const auto runs = planRuns(e, dir / "out");
-  fakeRun(runs[0], 2, 40, true, "0,6,1.0,0.5,0\n50,2,0.5,0.1,0\n");            // grf seed 1: stopped at 50
+  fakeRun(runs[0], 2, 40, true, "0,6,1.0,0.5,0\n50,2,0.5,0.1,0\n");                    // grf seed 1: stopped at 50
   fakeRun(runs[1], 3, 80, false, "0,6,1.0,0.5,0\n50,4,0.7,0.3,0\n100,3,0.6,0.2,0\n");  // grf seed 2
-  fakeRun(runs[2], 5, 10, false, "0,6,1.0,0.5,0\n100,5,0.9,0.4,0\n");          // gradient seed 1
+  fakeRun(runs[2], 5, 10, false, "0,6,1.0,0.5,0\n100,5,0.9,0.4,0\n");                  // gradient seed 1
   // gradient seed 2 missing: not finished, left out
   aggregate(e, runs, dir / "out", 12.5);
   std::ifstream in(dir / "out" / "aggregate.json");

@@ -210,13 +210,13 @@ TEST(ShmCleaner, RemovesOnlyTheRunsUnusedFiles) {
 
   EXPECT_EQ(cleaner.newFiles().size(), 12u);  // "fastrtps_other" is no Fast DDS name
   const auto removed = cleaner.cleanNew({5});
-  EXPECT_EQ(removed, (std::vector<std::string>{"fastrtps_0123456789abcdef", "fastrtps_0123456789abcdef_el",
-                                               "fastrtps_port8650", "fastrtps_port8650_sl", "fastrtps_port8661",
-                                               "fastrtps_port8661_el", "sem.fastrtps_port8650_mutex",
-                                               "sem.fastrtps_port8661_mutex"}));
-  for (const char* kept : {"fastrtps_00000000000000aa", "fastrtps_00000000000000aa_el", "unrelated",
-                           "fastrtps_fedcba9876543210", "fastrtps_fedcba9876543210_el", "fastrtps_port8900",
-                           "fastrtps_port8900_el", "fastrtps_other"})
+  EXPECT_EQ(removed,
+            (std::vector<std::string>{"fastrtps_0123456789abcdef", "fastrtps_0123456789abcdef_el", "fastrtps_port8650",
+                                      "fastrtps_port8650_sl", "fastrtps_port8661", "fastrtps_port8661_el",
+                                      "sem.fastrtps_port8650_mutex", "sem.fastrtps_port8661_mutex"}));
+  for (const char* kept :
+       {"fastrtps_00000000000000aa", "fastrtps_00000000000000aa_el", "unrelated", "fastrtps_fedcba9876543210",
+        "fastrtps_fedcba9876543210_el", "fastrtps_port8900", "fastrtps_port8900_el", "fastrtps_other"})
     EXPECT_TRUE(fs::exists(p(kept))) << kept;
   close(held);
   // Once its owner is gone the segment goes too; any domain when none is named.
@@ -228,9 +228,9 @@ TEST(ShmCleaner, RemovesOnlyTheRunsUnusedFiles) {
 namespace {
 
 grf::Scenario smallScenario(const std::string& transport = "shm") {
-  return grf::parseScenario("name: t\nsteps: 10\ngroups:\n  count: 2\n  size: 3\nrun:\n  transport: " + transport +
-                                "\n  domain: 7\n",
-                            "<test>");
+  return grf::parseScenario(
+      "name: t\nsteps: 10\ngroups:\n  count: 2\n  size: 3\nrun:\n  transport: " + transport + "\n  domain: 7\n",
+      "<test>");
 }
 
 std::vector<std::string> argsOf(const std::vector<PlannedChild>& plan, const std::string& name) {
@@ -239,7 +239,9 @@ std::vector<std::string> argsOf(const std::vector<PlannedChild>& plan, const std
   return {};
 }
 
-bool has(const std::vector<std::string>& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); }
+bool has(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
 
 }  // namespace
 
@@ -311,7 +313,8 @@ TEST(BuildPlan, SplitOverHostsAndDiscoveryServer) {
   EXPECT_TRUE(needsDiscoveryServer(all, sc, {"ROS_DISCOVERY_SERVER="}));
   EXPECT_FALSE(needsDiscoveryServer(all, sc, {"ROS_DISCOVERY_SERVER=10.0.0.5:11811"}));
   EXPECT_FALSE(needsDiscoveryServer(all, smallScenario("udp"), {}));
-  plan = buildPlan(all, sc, Binaries{"/w", "/a", "/m", "/usr/bin/fast-discovery-server"}, "r", {"ROS_DISCOVERY_SERVER="});
+  plan =
+      buildPlan(all, sc, Binaries{"/w", "/a", "/m", "/usr/bin/fast-discovery-server"}, "r", {"ROS_DISCOVERY_SERVER="});
   ASSERT_EQ(plan.size(), 9u);
   EXPECT_EQ(plan[0].role, Role::DiscoveryServer);
   // The server gets the profile with large socket buffers of the profile folder in use.
@@ -338,7 +341,8 @@ TEST(AgentRange, ParsesNOrFirstLastOfNonNegativeIds) {
   EXPECT_EQ(ok("010-011"), (std::pair<std::uint64_t, std::uint64_t>{10, 11}));  // decimal, not octal
   EXPECT_EQ(ok("4294967295"), (std::pair<std::uint64_t, std::uint64_t>{UINT32_MAX, UINT32_MAX}));
   const std::string syntax = "must be N or FIRST-LAST of non-negative integers";
-  for (const char* bad : {"-5", "-1-3", "3--5", "3-", "-", "", "+3", " 3", "3- 5", "3-+5", "0x3", "1.5", "a", "1-2-3"}) {
+  for (const char* bad :
+       {"-5", "-1-3", "3--5", "3-", "-", "", "+3", " 3", "3- 5", "3-+5", "0x3", "1.5", "a", "1-2-3"}) {
     EXPECT_EQ(parseCountRange(bad, UINT32_MAX).problem, syntax) << bad;
   }
   EXPECT_EQ(parseCountRange("5-3", UINT32_MAX).problem, "FIRST must be <= LAST");
@@ -349,8 +353,8 @@ TEST(AgentRange, ParsesNOrFirstLastOfNonNegativeIds) {
 // The count options of every command line (grf::cli::addCount): "-5" must not wrap around to
 // 2^64 - 5 as CLI11's own conversion does, and the error names the option and the value.
 TEST(CountOptions, NegativeFractionalAndOutOfRangeValuesAreErrors) {
-  const auto run = [](std::vector<std::string> args, std::uint64_t* steps_out = nullptr, unsigned* threads_out = nullptr,
-                      std::string* agents_out = nullptr) -> std::string {
+  const auto run = [](std::vector<std::string> args, std::uint64_t* steps_out = nullptr,
+                      unsigned* threads_out = nullptr, std::string* agents_out = nullptr) -> std::string {
     CLI::App app{"t"};
     std::uint64_t steps = 0;
     unsigned threads = 1;
@@ -374,7 +378,8 @@ TEST(CountOptions, NegativeFractionalAndOutOfRangeValuesAreErrors) {
   std::uint64_t steps = 0;
   unsigned threads = 0;
   std::string agents;
-  EXPECT_EQ(run({"--steps", "18446744073709551615", "--threads", "1024", "--agents", "2-5"}, &steps, &threads, &agents), "");
+  EXPECT_EQ(run({"--steps", "18446744073709551615", "--threads", "1024", "--agents", "2-5"}, &steps, &threads, &agents),
+            "");
   EXPECT_EQ(steps, 18446744073709551615u);
   EXPECT_EQ(threads, 1024u);
   EXPECT_EQ(agents, "2-5");

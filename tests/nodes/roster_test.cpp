@@ -41,7 +41,7 @@ TEST(Roster, AgentsPresentBeforeTheStartAreActiveAtOnce) {
   EXPECT_FALSE(r.allActive(&missing));
   EXPECT_EQ(missing, (std::vector<std::uint32_t>{0, 1, 2}));
   r.onStatus(0, AgentState::Running, t0);
-  r.onStatus(2, AgentState::Stale, t0);  // stale is alive too
+  r.onStatus(2, AgentState::Stale, t0);     // stale is alive too
   r.onStatus(1, AgentState::Starting, t0);  // not yet
   missing.clear();
   EXPECT_FALSE(r.allActive(&missing));

@@ -53,9 +53,7 @@ TEST(StepInputs, RestartedWorldIsAnsweredFromAnEarlierStep) {
   EXPECT_EQ(in.onSensing(8, 0), InputAction::Answer);
 }
 
-TEST(StepInputs, ActionsHaveNames) {
-  EXPECT_STREQ(inputActionName(InputAction::IgnoreCopy), "ignore-copy");
-}
+TEST(StepInputs, ActionsHaveNames) { EXPECT_STREQ(inputActionName(InputAction::IgnoreCopy), "ignore-copy"); }
 
 }  // namespace
 }  // namespace grf::agent

@@ -50,7 +50,8 @@ std::string json(const msg::AgentStatus& a) {
     << ", \"samples_rejected\": " << a.samples_rejected() << ", \"rejected_nan\": " << a.rejected_nan()
     << ", \"rejected_unknown_group\": " << a.rejected_unknown_group()
     << ", \"rejected_oversize\": " << a.rejected_oversize() << ", \"rejected_stale_step\": " << a.rejected_stale_step()
-    << ", \"rejected_duplicate\": " << a.rejected_duplicate() << ", \"rejected_unknown_id\": " << a.rejected_unknown_id()
+    << ", \"rejected_duplicate\": " << a.rejected_duplicate()
+    << ", \"rejected_unknown_id\": " << a.rejected_unknown_id()
     << ", \"commands_published\": " << a.commands_published() << ", \"states_published\": " << a.states_published()
     << ", \"peer_received\": " << a.peer_received() << ", \"peer_outside_box\": " << a.peer_outside_box()
     << ", \"peer_in_range\": " << a.peer_in_range() << "}";
@@ -72,7 +73,8 @@ struct Session {
   bool join(const Common& c) {
     const grf::Scenario boot = grf::parseScenario("", "--set", c.overrides);
     participant = std::make_unique<dds::Participant>(
-        dds::ParticipantOptions{boot.run.transport, boot.run.domain, "grf-probe", dds::participantIdFor(dds::Role::Tool, 0, boot.run.domain), dds::Role::Tool});
+        dds::ParticipantOptions{boot.run.transport, boot.run.domain, "grf-probe",
+                                dds::participantIdFor(dds::Role::Tool, 0, boot.run.domain), dds::Role::Tool});
     world_r = std::make_unique<dds::Reader<msg::WorldInfoPubSubType>>(
         *participant, dds::topics::kWorld, dds::readerQos(dds::TopicKind::World, {}), &notifier);
     auto info = std::make_unique<msg::WorldInfo>();
@@ -128,11 +130,12 @@ int inject(const Common& c, std::uint32_t id, const std::vector<std::string>& ki
   qs.command_deadline_s = sc.run.command_deadline_s;
   dds::Notifier n;
   // In robot `id`'s partition (topics.hpp), where its agent's Sensing reader is.
-  dds::Writer<msg::SensingPubSubType> sensing_w(p, dds::topics::kSensing, dds::writerQos(dds::TopicKind::Sensing, qs), &n,
-                                                dds::topics::robotPartition(id));
+  dds::Writer<msg::SensingPubSubType> sensing_w(p, dds::topics::kSensing, dds::writerQos(dds::TopicKind::Sensing, qs),
+                                                &n, dds::topics::robotPartition(id));
   dds::Writer<msg::VelocityCommandPubSubType> cmd_w(p, dds::topics::kCmd, dds::writerQos(dds::TopicKind::Cmd, qs), &n);
   dds::Writer<msg::SwarmStatePubSubType> swarm_w(p, dds::topics::kSwarm, dds::writerQos(dds::TopicKind::Swarm, qs), &n);
-  dds::Reader<msg::AgentStatusPubSubType> status_r(p, dds::topics::kStatus, dds::readerQos(dds::TopicKind::Status, qs), &n);
+  dds::Reader<msg::AgentStatusPubSubType> status_r(p, dds::topics::kStatus, dds::readerQos(dds::TopicKind::Status, qs),
+                                                   &n);
 
   const auto deadline = Clock::now() + std::chrono::duration<double>(c.timeout_s);
   // Matched to every filtered Sensing reader of K's partition (agent K's among them: which one

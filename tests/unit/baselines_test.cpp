@@ -135,9 +135,9 @@ TEST(GradientController, PotentialSettlesAPairAtTheMinimumOfPhi) {
 }
 
 double finalDistance(const std::string& groups, const std::string& extra = "") {
-  Scenario s = parseScenario("controller: global-potential\nsteps: 4000\narena: {half_width: 2.0}\ngroups: " + groups +
-                                 "\n" + extra,
-                             "<baseline>");
+  Scenario s = parseScenario(
+      "controller: global-potential\nsteps: 4000\narena: {half_width: 2.0}\ngroups: " + groups + "\n" + extra,
+      "<baseline>");
   Simulation sim(s, 1);
   for (std::uint64_t t = 0; t < s.steps; ++t) sim.step();
   const auto& r = sim.state().robots;

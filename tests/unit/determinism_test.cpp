@@ -43,8 +43,8 @@ TEST(Determinism, ThreadCountDoesNotChangeTheTrajectory) {
 }
 
 TEST(Determinism, WithNoiseAndObstaclesToo) {
-  const Scenario s = small("noise: {level: 0.06}\n",
-                           "{half_width: 1.5, obstacles: [{circle: {x: 0.0, y: 0.0, radius: 0.3}}]}");
+  const Scenario s =
+      small("noise: {level: 0.06}\n", "{half_width: 1.5, obstacles: [{circle: {x: 0.0, y: 0.0, radius: 0.3}}]}");
   EXPECT_EQ(runTrajectory(s, 1, "n1"), runTrajectory(s, 2, "n2"));
 }
 

@@ -24,7 +24,8 @@ class EnergyTest : public ::testing::Test {
   }
   // The kinetic terms for consensus vector g (already limited) and mass.
   double kinetic(Vec2 u, Vec2 g, double mass) const {
-    return 0.5 * mass * (g.x * g.x + g.y * g.y + mp.kinetic_floor) + 0.5 * mass * (mp.max_speed - (u.x * u.x + u.y * u.y));
+    return 0.5 * mass * (g.x * g.x + g.y * g.y + mp.kinetic_floor) +
+           0.5 * mass * (mp.max_speed - (u.x * u.x + u.y * u.y));
   }
 };
 
@@ -141,7 +142,8 @@ TEST_F(EnergyTest, NeighbourOrderDoesNotChangeTheResult) {
   Neighbourhood a = alone({0.2, 0.1});
   RandomStream rs(5, 0, 0, Purpose::Proposal);
   for (std::uint32_t j = 1; j <= 12; ++j)
-    a.neighbours.push_back({j, j % 3, {rs.uniform(-0.5, 0.5), rs.uniform(-0.5, 0.5)}, {rs.uniform(-1, 1), rs.uniform(-1, 1)}});
+    a.neighbours.push_back(
+        {j, j % 3, {rs.uniform(-0.5, 0.5), rs.uniform(-0.5, 0.5)}, {rs.uniform(-1, 1), rs.uniform(-1, 1)}});
   Neighbourhood b = a;
   std::reverse(b.neighbours.begin(), b.neighbours.end());
   em.prepare(a);
@@ -155,7 +157,8 @@ TEST_F(EnergyTest, BatchEqualsOneByOne) {
   Neighbourhood nb = alone({0.2, 0.1});
   RandomStream rs(9, 0, 0, Purpose::Proposal);
   for (std::uint32_t j = 1; j <= 9; ++j)
-    nb.neighbours.push_back({j, j % 2, {rs.uniform(-0.5, 0.5), rs.uniform(-0.5, 0.5)}, {rs.uniform(-1, 1), rs.uniform(-1, 1)}});
+    nb.neighbours.push_back(
+        {j, j % 2, {rs.uniform(-0.5, 0.5), rs.uniform(-0.5, 0.5)}, {rs.uniform(-1, 1), rs.uniform(-1, 1)}});
   nb.obstacles.segments.push_back({{0.25, -1.0}, {0.25, 1.0}, true});
   em.prepare(nb);
   std::vector<double> ux(37), uy(37), batch(37);
@@ -174,8 +177,8 @@ TEST_F(EnergyTest, PaperProfileInteractsAtEveryDistance) {
   EnergyModel em(paper);
   const Potential pphi(paper.potential);
   Neighbourhood nb = alone();
-  nb.neighbours.push_back({1, 1, {0.0, 0.45}, {0.0, 0.0}});   // other group, far: still counts
-  nb.neighbours.push_back({2, 0, {0.49, 0.0}, {0.5, 0.0}});   // same group leaving: no E_break
+  nb.neighbours.push_back({1, 1, {0.0, 0.45}, {0.0, 0.0}});  // other group, far: still counts
+  nb.neighbours.push_back({2, 0, {0.49, 0.0}, {0.5, 0.0}});  // same group leaving: no E_break
   em.prepare(nb);
   const Vec2 u{-1.0, 0.0};
   const double d1 = std::hypot(u.x * paper.dt, 0.45);

@@ -117,8 +117,8 @@ TEST(MetricsTest, CohesionAndVelocityErrorByHand) {
   // Group 0: two robots 5 apart, velocities (1,0), (0,1). Group 1: a 3-4-5 triangle,
   // velocities (0,0), (1,0), (0,2). Group 2: one robot.
   const std::vector<R> rs = {
-      {0, 0.0, 0.0, 1.0, 0.0},    {0, 3.0, 4.0, 0.0, 1.0},   {1, 10.0, 0.0, 0.0, 0.0},
-      {1, 13.0, 0.0, 1.0, 0.0},   {1, 10.0, 4.0, 0.0, 2.0},  {2, -8.0, -8.0, 0.5, 0.5},
+      {0, 0.0, 0.0, 1.0, 0.0},  {0, 3.0, 4.0, 0.0, 1.0},  {1, 10.0, 0.0, 0.0, 0.0},
+      {1, 13.0, 0.0, 1.0, 0.0}, {1, 10.0, 4.0, 0.0, 2.0}, {2, -8.0, -8.0, 0.5, 0.5},
   };
   const SwarmMetrics m = computeOnce(rs, 3);
   EXPECT_DOUBLE_EQ(m.group_cohesion[0], 5.0);
@@ -129,8 +129,7 @@ TEST(MetricsTest, CohesionAndVelocityErrorByHand) {
   EXPECT_EQ(m.group_velocity_error[2], 0.0);
   // Pooled over the 2 + 6 ordered pairs.
   EXPECT_DOUBLE_EQ(m.cohesion, (2 * 5.0 + 2 * 12.0) / 8.0);
-  EXPECT_DOUBLE_EQ(m.velocity_error,
-                   (2 * std::sqrt(2.0) + 2 * (3.0 + std::sqrt(5.0))) / 8.0);
+  EXPECT_DOUBLE_EQ(m.velocity_error, (2 * std::sqrt(2.0) + 2 * (3.0 + std::sqrt(5.0))) / 8.0);
   EXPECT_EQ(m.clusters, 2 + 3 + 1);  // nobody is within 0.3 of a group mate
 }
 

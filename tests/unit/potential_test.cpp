@@ -87,8 +87,8 @@ TEST(SpeedLimit, HugeAndNonFiniteNeverNaN) {
   const double big = std::numeric_limits<double>::max();
   for (SpeedLimit kind : {SpeedLimit::Box, SpeedLimit::Euclidean}) {
     SCOPED_TRACE(kind == SpeedLimit::Box ? "box" : "euclidean");
-    for (Vec2 in : {Vec2{big, big}, Vec2{-big, 1.0}, Vec2{inf, 0.0}, Vec2{-inf, inf}, Vec2{nan, 0.5},
-                    Vec2{nan, nan}, Vec2{inf, nan}, Vec2{1e-300, -1e-300}, Vec2{big, -inf}}) {
+    for (Vec2 in : {Vec2{big, big}, Vec2{-big, 1.0}, Vec2{inf, 0.0}, Vec2{-inf, inf}, Vec2{nan, 0.5}, Vec2{nan, nan},
+                    Vec2{inf, nan}, Vec2{1e-300, -1e-300}, Vec2{big, -inf}}) {
       const Vec2 u = limitSpeed(in, 1.0, kind);
       ASSERT_TRUE(std::isfinite(u.x) && std::isfinite(u.y)) << in.x << "," << in.y;
       EXPECT_LE(std::max(std::fabs(u.x), std::fabs(u.y)), 1.0);

@@ -34,11 +34,11 @@ const SpecConstants kSpec;
 
 // How often each branch of the energy ran: a test must exercise what it claims to check.
 struct Branches {
-  long wall_chords = 0;   // a chord cut from a wall line
-  long corners = 0;       // one candidate with chords on two walls
-  long breaks = 0;        // E_break (a group mate would be lost)
-  long other_close = 0;   // another group's robot within r_safe
-  long consensus = 0;     // a group mate between r_safe and lambda
+  long wall_chords = 0;  // a chord cut from a wall line
+  long corners = 0;      // one candidate with chords on two walls
+  long breaks = 0;       // E_break (a group mate would be lost)
+  long other_close = 0;  // another group's robot within r_safe
+  long consensus = 0;    // a group mate between r_safe and lambda
 };
 
 // "The pair potential Phi".
@@ -100,8 +100,7 @@ std::vector<std::size_t> neighbourSet(const SwarmState& s, std::size_t i) {
 }
 
 // "The energy of one candidate velocity": obstacle + pair + kinetic terms, or E_break.
-double energy(const SwarmState& s, std::size_t i, const std::vector<std::size_t>& nbrs, Vec2 u, double W,
-              Branches& n) {
+double energy(const SwarmState& s, std::size_t i, const std::vector<std::size_t>& nbrs, Vec2 u, double W, Branches& n) {
   const RobotState& me = s.robots[i];
   const Vec2 p = me.position + u * kSpec.dt;
   const double u_obs = wallTerm(p, W, n);
@@ -189,15 +188,29 @@ void expectSpecParameters(const Scenario& sc) {
   ASSERT_EQ(m.speed_limit, SpeedLimit::Box);
   ASSERT_EQ(sc.noise.level, 0.0);
   ASSERT_TRUE(sc.obstacles.empty());
-  const double model[][2] = {
-      {m.dt, kSpec.dt}, {m.max_speed, kSpec.vmax}, {m.sensing_range, kSpec.lambda},
-      {m.potential.epsilon, kSpec.eps}, {m.potential.epsilon0, kSpec.eps0}, {m.potential.r0, kSpec.r0},
-      {m.potential.alpha, kSpec.alpha}, {m.potential.distance_floor, kSpec.floor},
-      {m.obstacle_scale, kSpec.k_obs}, {m.charge_obstacle, kSpec.c_obs}, {m.obstacle_range, kSpec.r_obs},
-      {m.obstacle_spacing, kSpec.spacing}, {m.pair_scale, kSpec.k_pair}, {m.charge_same, kSpec.c_same},
-      {m.charge_other, kSpec.c_other}, {m.safe_range, kSpec.r_safe}, {m.break_energy, kSpec.e_break},
-      {m.mass, kSpec.m}, {m.consensus_limit, kSpec.g_limit}, {m.kinetic_floor, kSpec.g_floor},
-      {sc.sampler.sigma, kSpec.sigma}, {sc.sampler.temperature, kSpec.T}, {sc.sampler.burn_in, kSpec.burn_in}};
+  const double model[][2] = {{m.dt, kSpec.dt},
+                             {m.max_speed, kSpec.vmax},
+                             {m.sensing_range, kSpec.lambda},
+                             {m.potential.epsilon, kSpec.eps},
+                             {m.potential.epsilon0, kSpec.eps0},
+                             {m.potential.r0, kSpec.r0},
+                             {m.potential.alpha, kSpec.alpha},
+                             {m.potential.distance_floor, kSpec.floor},
+                             {m.obstacle_scale, kSpec.k_obs},
+                             {m.charge_obstacle, kSpec.c_obs},
+                             {m.obstacle_range, kSpec.r_obs},
+                             {m.obstacle_spacing, kSpec.spacing},
+                             {m.pair_scale, kSpec.k_pair},
+                             {m.charge_same, kSpec.c_same},
+                             {m.charge_other, kSpec.c_other},
+                             {m.safe_range, kSpec.r_safe},
+                             {m.break_energy, kSpec.e_break},
+                             {m.mass, kSpec.m},
+                             {m.consensus_limit, kSpec.g_limit},
+                             {m.kinetic_floor, kSpec.g_floor},
+                             {sc.sampler.sigma, kSpec.sigma},
+                             {sc.sampler.temperature, kSpec.T},
+                             {sc.sampler.burn_in, kSpec.burn_in}};
   for (const auto& pair : model) EXPECT_EQ(pair[0], pair[1]);
   ASSERT_EQ(sc.sampler.proposals, kSpec.K);
   ASSERT_EQ(sc.sampler.schedule, TemperatureSchedule::Constant);
@@ -282,9 +295,10 @@ TEST(ReferenceModel, Segregation15x10MatchesBitForBit) {
 TEST(ReferenceModel, CrowdedCornersMatchBitForBit) {
   // 20 robots of 4 groups spread over a 1.6 x 1.6 m arena: walls and corners in range of
   // most robots, other groups within r_safe, group mates drifting apart (E_break).
-  const Scenario sc = parseScenario("name: crowded\nseed: 7\nsteps: 600\narena: {half_width: 0.8}\n"
-                                    "groups: {count: 4, size: 5}\ninit: {spread: 1.0}\n",
-                                    "<reference_model_test>");
+  const Scenario sc = parseScenario(
+      "name: crowded\nseed: 7\nsteps: 600\narena: {half_width: 0.8}\n"
+      "groups: {count: 4, size: 5}\ninit: {spread: 1.0}\n",
+      "<reference_model_test>");
   ASSERT_NO_FATAL_FAILURE(expectSpecParameters(sc));
   expectBranchesExercised(compareRuns(sc, 600), /*corners=*/true);
 }

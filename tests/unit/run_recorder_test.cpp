@@ -159,12 +159,14 @@ TEST(SummaryLine, SaysWhatTheRunDid) {
   s.first_step_at_groups = 812;
   s.wall_s = 1.5;
   s.robot_steps_per_s = 24000;
-  EXPECT_EQ(summaryLine(s, false), "default seed 3: 2000 steps, 18 robots, 3 groups, min clusters 3, groups reached at step 812, 1.50 s");
+  EXPECT_EQ(summaryLine(s, false),
+            "default seed 3: 2000 steps, 18 robots, 3 groups, min clusters 3, groups reached at step 812, 1.50 s");
   s.interrupted = true;
   s.first_step_at_groups.reset();
-  EXPECT_EQ(summaryLine(s, true),
-            "default seed 3: 2000 steps, 18 robots, 3 groups, min clusters 3, 1.50 s, 2.4e+04 robot-steps/s (41.667 us per "
-            "robot-step) [interrupted]");
+  EXPECT_EQ(
+      summaryLine(s, true),
+      "default seed 3: 2000 steps, 18 robots, 3 groups, min clusters 3, 1.50 s, 2.4e+04 robot-steps/s (41.667 us per "
+      "robot-step) [interrupted]");
 }
 
 }  // namespace

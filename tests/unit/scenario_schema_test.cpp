@@ -28,8 +28,10 @@ const std::vector<Sample>& samples() {
       {"steps", "123", "steps: 123\n", {}},
       {"controller", "gradient", "controller: gradient\n", {}},
       {"arena.half_width", "3.5", "  half_width: 3.5\n", {}},
-      {"arena.obstacles", "[{circle: {x: 1, y: 2, radius: 0.5}}]",
-       "  obstacles:\n    - circle: {x: 1, y: 2, radius: 0.5}\n", {}},
+      {"arena.obstacles",
+       "[{circle: {x: 1, y: 2, radius: 0.5}}]",
+       "  obstacles:\n    - circle: {x: 1, y: 2, radius: 0.5}\n",
+       {}},
       {"groups.count", "3", "  count: 3\n", {}},
       {"groups.size", "4", "  size: 4\n", {}},
       {"groups.sizes", "[2, 3]", "  sizes: [2, 3]\n", {}},
@@ -137,8 +139,7 @@ TEST(ScenarioSchema, EveryKeyIsReadFromFileAndSetWrittenAndReadBack) {
     EXPECT_EQ(defaults.find(sample.written), std::string::npos) << "the sample is the default";
 
     std::string by_file;
-    ASSERT_NO_THROW(by_file = scenarioToYaml(
-                        parseScenario(fileFor(sample.key, sample.value), "<test>", sample.also)));
+    ASSERT_NO_THROW(by_file = scenarioToYaml(parseScenario(fileFor(sample.key, sample.value), "<test>", sample.also)));
     EXPECT_EQ(by_file, by_set);
 
     // What is written reads back to the same text.
@@ -165,8 +166,7 @@ TEST(ScenarioSchema, AllowedKeysOfEverySectionAreTheTables) {
       msg = e.what();
     }
     const std::string known = s.empty() ? "known keys: " : "known keys in " + s + ": ";
-    EXPECT_EQ(msg, "--set " + key + "=1: " + key + ": unknown key (" + known + joined(namesIn(s)) +
-                       ")");
+    EXPECT_EQ(msg, "--set " + key + "=1: " + key + ": unknown key (" + known + joined(namesIn(s)) + ")");
   }
 }
 

@@ -26,8 +26,7 @@ std::string errorOf(const std::string& yaml, const std::vector<std::string>& ove
 }
 
 // Asserts that parsing fails with a message starting "origin:line: key:" and containing `what`.
-void expectError(const std::string& yaml, int line, const std::string& key,
-                 const std::string& what = "") {
+void expectError(const std::string& yaml, int line, const std::string& key, const std::string& what = "") {
   std::string msg = errorOf(yaml);
   SCOPED_TRACE(yaml);
   ASSERT_FALSE(msg.empty()) << "no error";
@@ -36,8 +35,8 @@ void expectError(const std::string& yaml, int line, const std::string& key,
   EXPECT_NE(msg.find(what), std::string::npos) << "message: " << msg << "\nexpected: " << what;
 }
 
-void expectOverrideError(const std::string& yaml, const std::string& override_text,
-                         const std::string& key, const std::string& what = "") {
+void expectOverrideError(const std::string& yaml, const std::string& override_text, const std::string& key,
+                         const std::string& what = "") {
   std::string msg = errorOf(yaml, {override_text});
   ASSERT_FALSE(msg.empty()) << "no error for " << override_text;
   std::string prefix = "--set " + override_text + ": " + key;
@@ -278,12 +277,9 @@ TEST(ScenarioParse, EveryKey) {
 }
 
 TEST(ScenarioParse, GroupsCountOrSizeAlone) {
-  EXPECT_EQ(parseScenario("groups: {count: 3}", "").group_sizes,
-            std::vector<std::uint32_t>(3, 10));
-  EXPECT_EQ(parseScenario("groups: {size: 4}", "").group_sizes,
-            std::vector<std::uint32_t>(5, 4));
-  EXPECT_EQ(parseScenario("groups:\n  sizes:\n    - 2\n    - 3\n", "").group_sizes,
-            (std::vector<std::uint32_t>{2, 3}));
+  EXPECT_EQ(parseScenario("groups: {count: 3}", "").group_sizes, std::vector<std::uint32_t>(3, 10));
+  EXPECT_EQ(parseScenario("groups: {size: 4}", "").group_sizes, std::vector<std::uint32_t>(5, 4));
+  EXPECT_EQ(parseScenario("groups:\n  sizes:\n    - 2\n    - 3\n", "").group_sizes, (std::vector<std::uint32_t>{2, 3}));
 }
 
 TEST(ScenarioParse, Obstacles) {
@@ -314,15 +310,13 @@ TEST(ScenarioParse, Obstacles) {
 // Errors: each names the file, the dotted key and the (1-based) line
 
 TEST(ScenarioErrors, OutOfRange) {
-  expectError("name: a\nmodel:\n  dt: 0.02\n  sensing_range: -1\n", 4, "model.sensing_range",
-              "must be > 0, got -1");
+  expectError("name: a\nmodel:\n  dt: 0.02\n  sensing_range: -1\n", 4, "model.sensing_range", "must be > 0, got -1");
   expectError("noise:\n  level: 1.5\n", 2, "noise.level", "must be in [0, 1], got 1.5");
   expectError("noise: {level: -0.1}\n", 1, "noise.level", "[0, 1]");
   expectError("\n\nsampler:\n  burn_in: 1\n", 4, "sampler.burn_in", "must be in [0, 1), got 1");
   expectError("sampler:\n  proposals: 0\n", 2, "sampler.proposals", "got 0");
   expectError("sampler:\n  proposals: 100001\n", 2, "sampler.proposals", "100000");
-  expectError("model:\n  potential:\n    alpha: 6\n", 3, "model.potential.alpha",
-              "must not be 6");
+  expectError("model:\n  potential:\n    alpha: 6\n", 3, "model.potential.alpha", "must not be 6");
   expectError("model:\n  potential:\n    alpha: 6.0\n", 3, "model.potential.alpha");
   expectError("arena:\n  half_width: 0\n", 2, "arena.half_width", "must be > 0");
   expectError("steps: 0\n", 1, "steps", "got 0");
@@ -343,20 +337,17 @@ TEST(ScenarioErrors, Groups) {
   expectError("groups:\n  sizes: [3, 0, 2]\n", 2, "groups.sizes[1]", "got 0");
   expectError("groups:\n  sizes:\n    - 3\n    - 0\n", 4, "groups.sizes[1]", "got 0");
   expectError("groups:\n  sizes: []\n", 2, "groups.sizes", "non-empty");
-  expectError("groups:\n  count: 2\n  sizes: [1, 2]\n", 3, "groups.sizes",
-              "cannot be combined");
+  expectError("groups:\n  count: 2\n  sizes: [1, 2]\n", 3, "groups.sizes", "cannot be combined");
   expectError("groups:\n  count: 1000\n  size: 101\n", 3, "groups.size", "100000");
   expectError("groups:\n  sizes: [60000, 50000]\n", 2, "groups.sizes[1]", "100000");
   EXPECT_EQ(parseScenario("groups: {count: 1000, size: 100}", "").robotCount(), 100000u);
 }
 
 TEST(ScenarioErrors, WrongTypes) {
-  expectError("model:\n  sensing_range: abc\n", 2, "model.sensing_range",
-              "expected a number, got 'abc'");
+  expectError("model:\n  sensing_range: abc\n", 2, "model.sensing_range", "expected a number, got 'abc'");
   expectError("model:\n  sensing_range: \"0.5\"\n", 2, "model.sensing_range",
               "expected a number, got the string \"0.5\"");
-  expectError("model:\n  sensing_range: {a: 1}\n", 2, "model.sensing_range",
-              "expected a number, got a map");
+  expectError("model:\n  sensing_range: {a: 1}\n", 2, "model.sensing_range", "expected a number, got a map");
   expectError("model:\n  sensing_range: [1]\n", 2, "model.sensing_range", "got a list");
   expectError("model:\n  sensing_range:\n", 2, "model.sensing_range", "got null");
   expectError("steps: 1.5\n", 1, "steps", "must be an integer, got 1.5");
@@ -377,8 +368,7 @@ TEST(ScenarioErrors, WrongTypes) {
 
 TEST(ScenarioErrors, UnknownKeys) {
   expectError("name: a\nsensing_range: 0.3\n", 2, "sensing_range", "unknown key");
-  expectError("model:\n  dt: 0.02\n  sensing_rang: 0.3\n", 3, "model.sensing_rang",
-              "unknown key");
+  expectError("model:\n  dt: 0.02\n  sensing_rang: 0.3\n", 3, "model.sensing_rang", "unknown key");
   expectError("model:\n  potential:\n    beta: 1\n", 3, "model.potential.beta", "unknown key");
   expectError("run: {mode: lockstep, speed: 1}\n", 1, "run.speed", "unknown key");
   expectError("model:\n  dt: 0.02\n  dt: 0.03\n", 3, "model.dt", "duplicate key");
@@ -400,34 +390,30 @@ TEST(ScenarioErrors, UnknownEnumValues) {
 
 TEST(ScenarioErrors, Obstacles) {
   const std::string head = "arena:\n  half_width: 2\n  obstacles:\n";
-  expectError(head + "    - circle: {x: 1.8, y: 0, radius: 0.5}\n", 4,
-              "arena.obstacles[0].circle", "inside the arena");
-  expectError(head + "    - circle: {x: 0, y: 0, radius: -1}\n", 4,
-              "arena.obstacles[0].circle.radius", "> 0");
-  expectError(head + "    - circle: {x: 0, y: 0}\n", 4, "arena.obstacles[0].circle",
-              "missing key 'radius'");
-  expectError(head + "    - circle: {x: 0, y: 0, r: 1}\n", 4, "arena.obstacles[0].circle.r",
-              "unknown key");
-  expectError(head + "    - circle: {x: 0, y: 0, radius: 0.1}\n    - polygon: [[0, 0], [1, 0]]\n",
-              5, "arena.obstacles[1].polygon", "at least 3 points");
+  expectError(head + "    - circle: {x: 1.8, y: 0, radius: 0.5}\n", 4, "arena.obstacles[0].circle", "inside the arena");
+  expectError(head + "    - circle: {x: 0, y: 0, radius: -1}\n", 4, "arena.obstacles[0].circle.radius", "> 0");
+  expectError(head + "    - circle: {x: 0, y: 0}\n", 4, "arena.obstacles[0].circle", "missing key 'radius'");
+  expectError(head + "    - circle: {x: 0, y: 0, r: 1}\n", 4, "arena.obstacles[0].circle.r", "unknown key");
+  expectError(head + "    - circle: {x: 0, y: 0, radius: 0.1}\n    - polygon: [[0, 0], [1, 0]]\n", 5,
+              "arena.obstacles[1].polygon", "at least 3 points");
   expectError(head + "    - polygon:\n        - [0, 0]\n        - [3, 0]\n        - [1, 1]\n", 6,
               "arena.obstacles[0].polygon[1]", "inside the arena");
-  expectError(head + "    - polygon: [[0, 0], [1], [1, 1]]\n", 4,
-              "arena.obstacles[0].polygon[1]", "expected a point [x, y]");
-  expectError(head + "    - polygon: [[0, 0], [1, x], [1, 1]]\n", 4,
-              "arena.obstacles[0].polygon[1][1]", "expected a number");
-  expectError(head + "    - polygon: [[0, 0], [1, 0], [1, 1], [0, 0]]\n", 4,
-              "arena.obstacles[0].polygon[3]", "closed automatically");
-  expectError(head + "    - polygon: [[0, 0], [1, 0], [1, 0]]\n", 4,
-              "arena.obstacles[0].polygon[2]", "zero-length");
+  expectError(head + "    - polygon: [[0, 0], [1], [1, 1]]\n", 4, "arena.obstacles[0].polygon[1]",
+              "expected a point [x, y]");
+  expectError(head + "    - polygon: [[0, 0], [1, x], [1, 1]]\n", 4, "arena.obstacles[0].polygon[1][1]",
+              "expected a number");
+  expectError(head + "    - polygon: [[0, 0], [1, 0], [1, 1], [0, 0]]\n", 4, "arena.obstacles[0].polygon[3]",
+              "closed automatically");
+  expectError(head + "    - polygon: [[0, 0], [1, 0], [1, 0]]\n", 4, "arena.obstacles[0].polygon[2]", "zero-length");
   expectError(head + "    - square: [[0, 0], [1, 0], [1, 1]]\n", 4, "arena.obstacles[0].square",
               "unknown obstacle kind");
-  expectError(head + "    - circle: {x: 0, y: 0, radius: 1}\n      polygon: [[0, 0], [1, 0], "
-                     "[1, 1]]\n",
+  expectError(head +
+                  "    - circle: {x: 0, y: 0, radius: 1}\n      polygon: [[0, 0], [1, 0], "
+                  "[1, 1]]\n",
               4, "arena.obstacles[0]", "exactly one of");
   // The arena check uses the final half width, wherever it appears in the section.
-  expectError("arena:\n  obstacles:\n    - circle: {x: 0.9, y: 0, radius: 0.2}\n  half_width: 1\n",
-              3, "arena.obstacles[0].circle", "arena.half_width 1");
+  expectError("arena:\n  obstacles:\n    - circle: {x: 0.9, y: 0, radius: 0.2}\n  half_width: 1\n", 3,
+              "arena.obstacles[0].circle", "arena.half_width 1");
 }
 
 TEST(ScenarioErrors, InvalidYamlSyntax) {
@@ -464,8 +450,7 @@ TEST(ScenarioErrors, LoadScenarioNamesThePath) {
     loadScenario(path.string());
     FAIL() << "no error";
   } catch (const ScenarioError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              path.string() + ":5: model.sensing_range: must be > 0, got -1");
+    EXPECT_EQ(std::string(e.what()), path.string() + ":5: model.sensing_range: must be > 0, got -1");
   }
   {
     std::ofstream out(path);
@@ -482,10 +467,10 @@ TEST(ScenarioErrors, LoadScenarioNamesThePath) {
 // Overrides
 
 TEST(ScenarioOverrides, Apply) {
-  Scenario s = parseScenario("seed: 3\nmodel:\n  sensing_range: 0.5\n", "<string>",
-                             {"model.sensing_range=0.3", "groups.count=3", "seed=7",
-                              "model.potential.alpha=2", "run.mode=realtime", "name=other",
-                              "arena.obstacles=[{circle: {x: 0, y: 0, radius: 1}}]"});
+  Scenario s =
+      parseScenario("seed: 3\nmodel:\n  sensing_range: 0.5\n", "<string>",
+                    {"model.sensing_range=0.3", "groups.count=3", "seed=7", "model.potential.alpha=2",
+                     "run.mode=realtime", "name=other", "arena.obstacles=[{circle: {x: 0, y: 0, radius: 1}}]"});
   EXPECT_EQ(s.model.sensing_range, 0.3);
   EXPECT_EQ(s.group_sizes, std::vector<std::uint32_t>(3, 10));
   EXPECT_EQ(s.seed, 7u);
@@ -520,16 +505,14 @@ TEST(ScenarioOverrides, GroupShapeReplacesTheFilesOtherShape) {
 
 TEST(ScenarioOverrides, ErrorsNameTheOverride) {
   const std::string file = "model:\n  sensing_range: 0.5\n";
-  expectOverrideError(file, "model.sensing_range=abc", "model.sensing_range",
-                      "expected a number, got 'abc'");
+  expectOverrideError(file, "model.sensing_range=abc", "model.sensing_range", "expected a number, got 'abc'");
   expectOverrideError(file, "model.sensing_range=-1", "model.sensing_range", "must be > 0");
   expectOverrideError(file, "model.sensing_rang=0.3", "model.sensing_rang", "unknown key");
   expectOverrideError(file, "modle.dt=0.3", "modle", "unknown key");
   expectOverrideError(file, "groups.count=1.5", "groups.count", "must be an integer");
   expectOverrideError(file, "noise.mode=loud", "noise.mode", "allowed: per_observation");
   expectOverrideError(file, "model.sensing_range=", "model.sensing_range", "got null");
-  expectOverrideError(file, "model.potential={alpha: 6}", "model.potential.alpha",
-                      "must not be 6");
+  expectOverrideError(file, "model.potential={alpha: 6}", "model.potential.alpha", "must not be 6");
   expectOverrideError(file, "model.sensing_range.x=1", "model.sensing_range", "not a map");
   expectOverrideError(file, "model.sensing_range", "expected dotted.key=value");
   expectOverrideError(file, "model..dt=1", "invalid key");
@@ -539,9 +522,7 @@ TEST(ScenarioOverrides, ErrorsNameTheOverride) {
   std::string msg = errorOf("model:\n  sensing_range: -1\n", {"model.dt=0.01"});
   EXPECT_EQ(msg.rfind(kOrigin + ":2: model.sensing_range:", 0), 0u) << msg;
   // An override can fix a bad value of the file.
-  EXPECT_EQ(parseScenario("model:\n  sensing_range: -1\n", "", {"model.sensing_range=0.4"})
-                .model.sensing_range,
-            0.4);
+  EXPECT_EQ(parseScenario("model:\n  sensing_range: -1\n", "", {"model.sensing_range=0.4"}).model.sensing_range, 0.4);
 }
 
 // A negative value of an unsigned key (grf-sim --steps -5 becomes steps=-5 ... or the user's own
@@ -604,9 +585,8 @@ TEST(ScenarioPaperProfile, Defaults) {
 }
 
 TEST(ScenarioPaperProfile, ExplicitKeysWin) {
-  Scenario s = parseScenario(
-      "model:\n  pair_scale: 0.9\n  profile: paper\n  speed_limit: box\n  sensing_range: 0.3\n",
-      "");
+  Scenario s =
+      parseScenario("model:\n  pair_scale: 0.9\n  profile: paper\n  speed_limit: box\n  sensing_range: 0.3\n", "");
   EXPECT_EQ(s.model.profile, Profile::Paper);
   EXPECT_EQ(s.model.pair_scale, 0.9);
   EXPECT_EQ(s.model.obstacle_scale, 1.0);
@@ -669,8 +649,7 @@ TEST(ScenarioRoundTrip, EveryFieldChanged) {
   s.model.consensus_limit = 1.1;
   s.model.kinetic_floor = 2e-9;
   s.model.speed_limit = SpeedLimit::Box;  // differs from the paper default
-  s.sampler = {77, 0.21, 1.1, TemperatureSchedule::Geometric, 0.9995, 2e-3, 0.55,
-               SamplerOutput::Sample};
+  s.sampler = {77, 0.21, 1.1, TemperatureSchedule::Geometric, 0.9995, 2e-3, 0.55, SamplerOutput::Sample};
   s.noise = {0.02, NoiseMode::PerRobot};
   s.init.spread = 0.8;
   s.metrics = {0.31, 0.071};
@@ -740,16 +719,12 @@ TEST(ScenarioFiles, PaperConfigurations) {
     std::uint64_t steps;
     double noise;
   };
-  for (const Expect& e : {Expect{"segregation-5x10", 5, 10, 20000, 0.0},
-                          Expect{"segregation-5x30", 5, 30, 20000, 0.0},
-                          Expect{"segregation-5x60", 5, 60, 20000, 0.0},
-                          Expect{"segregation-15x10", 15, 10, 20000, 0.0},
-                          Expect{"segregation-30x10", 30, 10, 20000, 0.0},
-                          Expect{"flocking-5x30-noise0", 5, 30, 20000, 0.0},
-                          Expect{"flocking-5x30-noise2", 5, 30, 20000, 0.02},
-                          Expect{"flocking-5x30-noise6", 5, 30, 20000, 0.06},
-                          Expect{"flocking-5x30-noise10", 5, 30, 20000, 0.10},
-                          Expect{"snapshot-5x100", 5, 100, 3500, 0.0}}) {
+  for (const Expect& e :
+       {Expect{"segregation-5x10", 5, 10, 20000, 0.0}, Expect{"segregation-5x30", 5, 30, 20000, 0.0},
+        Expect{"segregation-5x60", 5, 60, 20000, 0.0}, Expect{"segregation-15x10", 15, 10, 20000, 0.0},
+        Expect{"segregation-30x10", 30, 10, 20000, 0.0}, Expect{"flocking-5x30-noise0", 5, 30, 20000, 0.0},
+        Expect{"flocking-5x30-noise2", 5, 30, 20000, 0.02}, Expect{"flocking-5x30-noise6", 5, 30, 20000, 0.06},
+        Expect{"flocking-5x30-noise10", 5, 30, 20000, 0.10}, Expect{"snapshot-5x100", 5, 100, 3500, 0.0}}) {
     SCOPED_TRACE(e.file);
     Scenario s = loadScenario(dir + e.file + ".yaml");
     EXPECT_EQ(s.group_sizes, std::vector<std::uint32_t>(e.groups, e.size));

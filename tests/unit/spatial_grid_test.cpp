@@ -45,8 +45,7 @@ void expectQueriesMatch(const std::vector<Vec2>& pts, double cell, const std::ve
       const auto got = gridWithin(g, q, r);
       EXPECT_TRUE(std::adjacent_find(got.begin(), got.end()) == got.end())
           << "a point was visited twice (cell " << cell << ", r " << r << ")";
-      EXPECT_EQ(got, bruteWithin(pts, q, r))
-          << "query (" << q.x << ", " << q.y << ") r " << r << " cell " << cell;
+      EXPECT_EQ(got, bruteWithin(pts, q, r)) << "query (" << q.x << ", " << q.y << ") r " << r << " cell " << cell;
     }
   }
 }
@@ -70,7 +69,7 @@ TEST(SpatialGridTest, RandomSetsMatchBruteForceForVariousCells) {
     pts.push_back({5.0, -5.0});
     pts.push_back({0.0, 5.0});
 
-    std::vector<Vec2> queries = randomPoints(rng, 60, -6.0, 6.0);  // some outside the box
+    std::vector<Vec2> queries = randomPoints(rng, 60, -6.0, 6.0);         // some outside the box
     for (std::size_t k = 0; k < 40; ++k) queries.push_back(pts[k * 10]);  // on points
     for (Vec2 q : {Vec2{-5.0, -5.0}, Vec2{5.0, 5.0}, Vec2{5.0 + cell, 0.0}, Vec2{-5.0 - 0.5 * cell, 2.0},
                    Vec2{100.0, 100.0}, Vec2{-1e6, 3.0}}) {

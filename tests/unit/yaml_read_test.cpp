@@ -52,14 +52,11 @@ TEST(YamlRead, DescribeSaysWhatWasFound) {
 TEST(YamlRead, Numbers) {
   const Source src{"f.yaml", {}};
   EXPECT_EQ(valueOf(src, "+2.5").number(kPositive), 2.5);
-  EXPECT_EQ(errorOf([&] { valueOf(src, "0").number(kPositive); }),
-            "f.yaml:2: k: must be > 0, got 0");
+  EXPECT_EQ(errorOf([&] { valueOf(src, "0").number(kPositive); }), "f.yaml:2: k: must be > 0, got 0");
   EXPECT_EQ(errorOf([&] { valueOf(src, "\"1\"").number(kAny); }),
             "f.yaml:2: k: expected a number, got the string \"1\"");
-  EXPECT_EQ(errorOf([&] { valueOf(src, ".inf").number(kAny); }),
-            "f.yaml:2: k: must be a finite number, got .inf");
-  EXPECT_EQ(errorOf([&] { valueOf(src, "1").number(kUnitHalfOpen); }),
-            "f.yaml:2: k: must be in [0, 1), got 1");
+  EXPECT_EQ(errorOf([&] { valueOf(src, ".inf").number(kAny); }), "f.yaml:2: k: must be a finite number, got .inf");
+  EXPECT_EQ(errorOf([&] { valueOf(src, "1").number(kUnitHalfOpen); }), "f.yaml:2: k: must be in [0, 1), got 1");
   EXPECT_EQ(parseDouble("1e3"), 1000.0);
   EXPECT_FALSE(parseDouble("++1"));
   EXPECT_FALSE(parseDouble("1x"));
@@ -69,12 +66,9 @@ TEST(YamlRead, Integers) {
   const Source src{"f.yaml", {}};
   EXPECT_EQ(valueOf(src, "+010").unsignedInt(0, 100), 10u);
   EXPECT_EQ(valueOf(src, "-0").unsignedInt(0, 100), 0u);
-  EXPECT_EQ(errorOf([&] { valueOf(src, "-1").unsignedInt(0, 100); }),
-            "f.yaml:2: k: must be in [0, 100], got -1");
-  EXPECT_EQ(errorOf([&] { valueOf(src, "1.5").unsignedInt(0, 100); }),
-            "f.yaml:2: k: must be an integer, got 1.5");
-  EXPECT_EQ(errorOf([&] { valueOf(src, "0x10").unsignedInt(0, 100); }),
-            "f.yaml:2: k: expected an integer, got '0x10'");
+  EXPECT_EQ(errorOf([&] { valueOf(src, "-1").unsignedInt(0, 100); }), "f.yaml:2: k: must be in [0, 100], got -1");
+  EXPECT_EQ(errorOf([&] { valueOf(src, "1.5").unsignedInt(0, 100); }), "f.yaml:2: k: must be an integer, got 1.5");
+  EXPECT_EQ(errorOf([&] { valueOf(src, "0x10").unsignedInt(0, 100); }), "f.yaml:2: k: expected an integer, got '0x10'");
   EXPECT_EQ(parseDigits("18446744073709551615"), 18446744073709551615ull);
   EXPECT_FALSE(parseDigits("18446744073709551616"));
   EXPECT_FALSE(parseDigits("+1"));
@@ -84,16 +78,13 @@ TEST(YamlRead, Integers) {
 TEST(YamlRead, StringsAndBooleans) {
   const Source src{"f.yaml", {}};
   EXPECT_EQ(valueOf(src, "abc").string(), "abc");
-  EXPECT_EQ(errorOf([&] { valueOf(src, "[a]").string("a path"); }),
-            "f.yaml:2: k: expected a path, got a list");
+  EXPECT_EQ(errorOf([&] { valueOf(src, "[a]").string("a path"); }), "f.yaml:2: k: expected a path, got a list");
   for (const char* yes : {"true", "True", "TRUE", "yes", "on", "y"}) {
     EXPECT_TRUE(valueOf(src, yes).boolean()) << yes;
   }
   for (const char* no : {"false", "no", "Off", "n"}) EXPECT_FALSE(valueOf(src, no).boolean()) << no;
-  EXPECT_EQ(errorOf([&] { valueOf(src, "maybe").boolean(); }),
-            "f.yaml:2: k: expected true or false, got 'maybe'");
-  EXPECT_EQ(errorOf([&] { valueOf(src, "{a: 1}").boolean(); }),
-            "f.yaml:2: k: expected true or false, got a map");
+  EXPECT_EQ(errorOf([&] { valueOf(src, "maybe").boolean(); }), "f.yaml:2: k: expected true or false, got 'maybe'");
+  EXPECT_EQ(errorOf([&] { valueOf(src, "{a: 1}").boolean(); }), "f.yaml:2: k: expected true or false, got a map");
 }
 
 TEST(YamlRead, SectionChecksItsKeys) {
@@ -108,11 +99,9 @@ TEST(YamlRead, SectionChecksItsKeys) {
   EXPECT_EQ(ok.markOf("b").line, 0);  // a scalar: its own line
   EXPECT_EQ(ok.markOf("a").line, 1);  // a list: its key's line
   EXPECT_FALSE(ok.get("c"));
-  EXPECT_EQ(errorOf([&] { section("a: 1\nc: 2\n"); }),
-            "f.yaml:2: s.c: unknown key (known keys in s: a, b)");
+  EXPECT_EQ(errorOf([&] { section("a: 1\nc: 2\n"); }), "f.yaml:2: s.c: unknown key (known keys in s: a, b)");
   EXPECT_EQ(errorOf([&] { section("a: 1\na: 2\n"); }), "f.yaml:2: s.a: duplicate key");
-  EXPECT_EQ(errorOf([&] { section("? [a]\n: 1\n"); }),
-            "f.yaml:1: s: keys must be plain names, got a list");
+  EXPECT_EQ(errorOf([&] { section("? [a]\n: 1\n"); }), "f.yaml:1: s: keys must be plain names, got a list");
   EXPECT_EQ(errorOf([&] { section("[1]"); }), "f.yaml:1: s: expected a map of keys, got a list");
   EXPECT_FALSE(section("~").has("a"));  // null: an empty section
 }
@@ -122,17 +111,16 @@ TEST(YamlRead, OneDocument) {
   EXPECT_EQ(loadDocument("a: 1\n", "f.yaml", "scenario file")["a"].Scalar(), "1");
   EXPECT_EQ(errorOf([] { loadDocument("a: 1\n---\nb: 2\n", "f.yaml", "experiment file"); }),
             "f.yaml:3: an experiment file holds one YAML document, this is the second");
-  EXPECT_EQ(errorOf([] { loadDocument("a: 1\n  b: 2\n", "f.yaml", "scenario file"); })
-                .rfind("f.yaml:2: invalid YAML: ", 0),
-            0u);
+  EXPECT_EQ(
+      errorOf([] { loadDocument("a: 1\n  b: 2\n", "f.yaml", "scenario file"); }).rfind("f.yaml:2: invalid YAML: ", 0),
+      0u);
 }
 
 TEST(YamlRead, Files) {
   const auto dir = std::filesystem::temp_directory_path() / "grf_yaml_read_test";
   std::filesystem::create_directories(dir);
   const std::string missing = (dir / "missing.yaml").string();
-  EXPECT_EQ(errorOf([&] { readTextFile(missing, "scenario file"); }),
-            missing + ": scenario file not found");
+  EXPECT_EQ(errorOf([&] { readTextFile(missing, "scenario file"); }), missing + ": scenario file not found");
   EXPECT_EQ(errorOf([&] { readTextFile(dir.string(), "experiment file"); }),
             dir.string() + ": is a directory, not an experiment file");
   std::ofstream(dir / "x.yaml") << "a: 1\n";

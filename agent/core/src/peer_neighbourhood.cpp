@@ -65,7 +65,8 @@ std::optional<std::uint64_t> PeerNeighbourhood::due(Clock::time_point now) {
   if (!pending_) return std::nullopt;
   const std::uint64_t t = *pending_;
   const double waited = std::chrono::duration<double>(now - pending_since_).count();
-  const double cap = settings_.realtime ? std::min(settings_.peer_wait_s, 0.25 / settings_.rate_hz) : settings_.peer_wait_s;
+  const double cap =
+      settings_.realtime ? std::min(settings_.peer_wait_s, 0.25 / settings_.rate_hz) : settings_.peer_wait_s;
   // Nothing is known before the first step: give every peer time (its first samples open
   // shared-memory ports, which is slow). In lock-step, half a second once.
   if (first_step_ && waited < (settings_.realtime ? cap : std::max(cap, 0.5))) return std::nullopt;

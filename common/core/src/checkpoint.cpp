@@ -61,7 +61,8 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (f == nullptr) throw std::runtime_error("cannot write checkpoint '" + tmp + "': " + std::strerror(errno));
   const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  if (std::fclose(f) != 0 || !ok) throw std::runtime_error("cannot write checkpoint '" + tmp + "': " + std::strerror(errno));
+  if (std::fclose(f) != 0 || !ok)
+    throw std::runtime_error("cannot write checkpoint '" + tmp + "': " + std::strerror(errno));
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) throw std::runtime_error("cannot rename checkpoint '" + tmp + "' to '" + path + "': " + ec.message());

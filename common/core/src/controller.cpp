@@ -9,12 +9,9 @@ namespace grf {
 
 std::unique_ptr<VelocityController> makeController(const Scenario& s) {
   switch (s.controller) {
-    case Controller::Grf:
-      return std::make_unique<GrfSampler>(s.model, s.sampler, s.seed);
-    case Controller::Gradient:
-      return std::make_unique<GradientController>(s.model, s.gradient);
-    case Controller::GlobalPotential:
-      return std::make_unique<GlobalPotentialController>(s.model, s.global_potential);
+    case Controller::Grf: return std::make_unique<GrfSampler>(s.model, s.sampler, s.seed);
+    case Controller::Gradient: return std::make_unique<GradientController>(s.model, s.gradient);
+    case Controller::GlobalPotential: return std::make_unique<GlobalPotentialController>(s.model, s.global_potential);
   }
   throw ScenarioError(s.source + ": controller: unknown controller");
 }

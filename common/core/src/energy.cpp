@@ -1,10 +1,9 @@
-#include "candidate_loop.hpp"
 #include "grf/energy.hpp"
+#include "candidate_loop.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-
 
 namespace grf {
 namespace {
@@ -35,8 +34,8 @@ GRF_CANDIDATE_LOOP void sameGroupTerms(const Potential phi, std::size_t n, const
 
 // One robot of another group: repulsion only within r_safe, skipped beyond.
 GRF_CANDIDATE_LOOP void otherGroupTerms(const Potential phi, std::size_t n, const double* __restrict ox,
-                                        const double* __restrict oy, double qx, double qy, double r_safe,
-                                        double k_pair, double c, double* __restrict pair) {
+                                        const double* __restrict oy, double qx, double qy, double r_safe, double k_pair,
+                                        double c, double* __restrict pair) {
   for (std::size_t k = 0; k < n; ++k) {
     const double dx = ox[k] - qx, dy = oy[k] - qy;
     const double d = std::sqrt(dx * dx + dy * dy);
@@ -237,7 +236,8 @@ void EnergyModel::pairTermsReference(std::size_t padded) {
     const double qx = px_[j], qy = py_[j], wx = vx_[j], wy = vy_[j];
     if (same_[j]) {
       const double c = params_.charge_same;
-      sameGroupTerms(phi, padded, ox, oy, ux, uy, qx, qy, wx, wy, lambda, r_safe, k_pair, c, m, broken, pair, gx, gy, mass);
+      sameGroupTerms(phi, padded, ox, oy, ux, uy, qx, qy, wx, wy, lambda, r_safe, k_pair, c, m, broken, pair, gx, gy,
+                     mass);
     } else {
       const double c = params_.charge_other;
       otherGroupTerms(phi, padded, ox, oy, qx, qy, r_safe, k_pair, c, pair);

@@ -5,7 +5,8 @@
 
 #if !defined(GRF_VERSION) || !defined(GRF_SOURCE_PROFILES_DIR) || !defined(GRF_INSTALL_BINDIR) || \
     !defined(GRF_INSTALL_DATADIR)
-#error "GRF_VERSION, GRF_SOURCE_PROFILES_DIR, GRF_INSTALL_BINDIR and GRF_INSTALL_DATADIR come from common/CMakeLists.txt"
+#error \
+    "GRF_VERSION, GRF_SOURCE_PROFILES_DIR, GRF_INSTALL_BINDIR and GRF_INSTALL_DATADIR come from common/CMakeLists.txt"
 #endif
 
 namespace grf {
@@ -46,10 +47,11 @@ fs::path fastddsProfileDirectory() {
   if (!installed.empty() && fs::is_directory(installed / "fastdds", ec)) return installed / "fastdds";
   const fs::path source = GRF_SOURCE_PROFILES_DIR;
   if (fs::is_directory(source, ec)) return source;
-  throw InstallPathError("no Fast DDS profile directory: GRF_FASTDDS_PROFILES is not set, this program is not in an "
-                         "installed tree (<prefix>/" GRF_INSTALL_BINDIR "/ with <prefix>/" GRF_INSTALL_DATADIR
-                         "/grf-swarm/fastdds), and the source tree's '" +
-                         source.string() + "' it was built from does not exist");
+  throw InstallPathError(
+      "no Fast DDS profile directory: GRF_FASTDDS_PROFILES is not set, this program is not in an "
+      "installed tree (<prefix>/" GRF_INSTALL_BINDIR "/ with <prefix>/" GRF_INSTALL_DATADIR
+      "/grf-swarm/fastdds), and the source tree's '" +
+      source.string() + "' it was built from does not exist");
 }
 
 }  // namespace grf

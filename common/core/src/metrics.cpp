@@ -34,7 +34,6 @@ void unite(std::vector<std::uint32_t>& parent, std::uint32_t a, std::uint32_t b)
   }
 }
 
-
 // out[b] = |(xs[b], ys[b]) - (x, y)| for b < n.
 GRF_CANDIDATE_LOOP void pairNorms(std::size_t n, double x, double y, const double* __restrict xs,
                                   const double* __restrict ys, double* __restrict out) {
@@ -76,8 +75,7 @@ void MetricsComputer::compute(const SwarmState& state, SwarmMetrics& out) {
     const RobotState& r = robots[i];
     if (r.group >= groups_) {
       throw std::invalid_argument("MetricsComputer: robot " + std::to_string(r.id) + " has group " +
-                                  std::to_string(r.group) + " but there are " +
-                                  std::to_string(groups_) + " groups");
+                                  std::to_string(r.group) + " but there are " + std::to_string(groups_) + " groups");
     }
     positions_[i] = r.position;
     parent_[i] = static_cast<std::uint32_t>(i);

@@ -51,8 +51,7 @@ void PreparedObstacles::prepare(const ObstacleSet& set) {
   circles_ = set.circles;
 }
 
-void sampleObstaclePoints(const ObstacleSet& obstacles, Vec2 p, double range, double spacing,
-                          std::vector<Vec2>& out) {
+void sampleObstaclePoints(const ObstacleSet& obstacles, Vec2 p, double range, double spacing, std::vector<Vec2>& out) {
   PreparedObstacles prepared;
   prepared.prepare(obstacles);
   prepared.sample(p, range, spacing, [&](Vec2 o) { out.push_back(o); });

@@ -1,10 +1,9 @@
-#include "candidate_loop.hpp"
 #include "grf/potential.hpp"
+#include "candidate_loop.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-
 
 namespace grf {
 

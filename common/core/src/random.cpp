@@ -47,10 +47,10 @@ ExponentialZigguratTables makeExponentialZiggurat() {
 }  // namespace
 
 const ExponentialZigguratTables kExponentialZiggurat = makeExponentialZiggurat();  // extern in random.hpp
-const ZigguratTables kZiggurat = makeZiggurat();  // declared extern in random.hpp
+const ZigguratTables kZiggurat = makeZiggurat();                                   // declared extern in random.hpp
 
-RandomStream::RandomStream(std::uint64_t seed, std::uint64_t robot, std::uint64_t step,
-                           Purpose purpose, std::uint64_t extra) {
+RandomStream::RandomStream(std::uint64_t seed, std::uint64_t robot, std::uint64_t step, Purpose purpose,
+                           std::uint64_t extra) {
   // Each key part passes through the mixer, so nearby keys give unrelated streams.
   std::uint64_t z = mix(seed + 0x9e3779b97f4a7c15ULL);
   z = mix(z ^ (robot + 0x632be59bd9b4e019ULL));

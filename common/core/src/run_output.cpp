@@ -196,9 +196,7 @@ void TrajectoryCsvWriter::flush() { std::fflush(f_); }
 
 void writeSummaryJson(const std::string& path, const RunSummary& s) {
   using Json = nlohmann::ordered_json;
-  const auto optional = [](const std::optional<std::uint64_t>& v) {
-    return v ? Json(*v) : Json(nullptr);
-  };
+  const auto optional = [](const std::optional<std::uint64_t>& v) { return v ? Json(*v) : Json(nullptr); };
   Json j;
   j["scenario"] = s.scenario;
   j["seed"] = s.seed;
@@ -267,9 +265,9 @@ RunSummary readSummaryJson(const std::string& path) {
     s.controller = j.at("controller").get<std::string>();
     if (j.contains("recorded")) {
       const auto& r = j["recorded"];
-      s.recording = RunSummary::Recording{r.at("first_step").get<std::uint64_t>(), r.at("missing_poses").get<std::uint64_t>(),
-                                          r.at("stale_steps").get<std::uint64_t>(),
-                                          r.at("rejected_samples").get<std::uint64_t>()};
+      s.recording = RunSummary::Recording{
+          r.at("first_step").get<std::uint64_t>(), r.at("missing_poses").get<std::uint64_t>(),
+          r.at("stale_steps").get<std::uint64_t>(), r.at("rejected_samples").get<std::uint64_t>()};
     }
     return s;
   } catch (const nlohmann::json::exception& e) {
@@ -281,9 +279,9 @@ RunSummary readSummaryJson(const std::string& path) {
 
 void writeSnapshotSvg(const std::string& path, const SwarmState& s, const Scenario& scenario) {
   // Twelve distinct colours (a qualitative palette); group g uses palette[g % 12].
-  static constexpr std::array<const char*, 12> kPalette = {
-      "#e6194b", "#3cb44b", "#4363d8", "#f58231", "#911eb4", "#42d4f4",
-      "#f032e6", "#bfef45", "#469990", "#9a6324", "#800000", "#000075"};
+  static constexpr std::array<const char*, 12> kPalette = {"#e6194b", "#3cb44b", "#4363d8", "#f58231",
+                                                           "#911eb4", "#42d4f4", "#f032e6", "#bfef45",
+                                                           "#469990", "#9a6324", "#800000", "#000075"};
 
   const double w = scenario.arena_half_width;
   const double margin = 0.05 * w;
@@ -301,25 +299,25 @@ void writeSnapshotSvg(const std::string& path, const SwarmState& s, const Scenar
   out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"800\" height=\"";
   appendDouble(out, std::round(800.0 * view_h / view_w));
-  out += "\" viewBox=\"" + X(-w - margin) + ' ' + formatDouble(-w - margin) + ' ' +
-         formatDouble(view_w) + ' ' + formatDouble(view_h) + "\">\n";
-  out += "<rect x=\"" + X(-w - margin) + "\" y=\"" + formatDouble(-w - margin) + "\" width=\"" +
-         formatDouble(view_w) + "\" height=\"" + formatDouble(view_h) + "\" fill=\"white\"/>\n";
+  out += "\" viewBox=\"" + X(-w - margin) + ' ' + formatDouble(-w - margin) + ' ' + formatDouble(view_w) + ' ' +
+         formatDouble(view_h) + "\">\n";
+  out += "<rect x=\"" + X(-w - margin) + "\" y=\"" + formatDouble(-w - margin) + "\" width=\"" + formatDouble(view_w) +
+         "\" height=\"" + formatDouble(view_h) + "\" fill=\"white\"/>\n";
   // Arena square.
-  out += "<rect x=\"" + X(-w) + "\" y=\"" + Y(w) + "\" width=\"" + formatDouble(2.0 * w) +
-         "\" height=\"" + formatDouble(2.0 * w) + "\" fill=\"none\" stroke=\"black\" stroke-width=\"" +
-         formatDouble(2.0 * stroke) + "\"/>\n";
+  out += "<rect x=\"" + X(-w) + "\" y=\"" + Y(w) + "\" width=\"" + formatDouble(2.0 * w) + "\" height=\"" +
+         formatDouble(2.0 * w) + "\" fill=\"none\" stroke=\"black\" stroke-width=\"" + formatDouble(2.0 * stroke) +
+         "\"/>\n";
   // Scenario obstacles (the walls are the arena square). Circles are drawn as <ellipse> so
   // that the <circle> elements are exactly the robots.
   out += "<g fill=\"#888888\" stroke=\"#444444\" stroke-width=\"" + formatDouble(2.0 * stroke) +
          "\" stroke-linecap=\"round\">\n";
   for (const Segment& seg : scenario.obstacles.segments) {
-    out += "<line x1=\"" + X(seg.a.x) + "\" y1=\"" + Y(seg.a.y) + "\" x2=\"" + X(seg.b.x) +
-           "\" y2=\"" + Y(seg.b.y) + "\"/>\n";
+    out += "<line x1=\"" + X(seg.a.x) + "\" y1=\"" + Y(seg.a.y) + "\" x2=\"" + X(seg.b.x) + "\" y2=\"" + Y(seg.b.y) +
+           "\"/>\n";
   }
   for (const Circle& c : scenario.obstacles.circles) {
-    out += "<ellipse cx=\"" + X(c.centre.x) + "\" cy=\"" + Y(c.centre.y) + "\" rx=\"" +
-           formatDouble(c.radius) + "\" ry=\"" + formatDouble(c.radius) + "\"/>\n";
+    out += "<ellipse cx=\"" + X(c.centre.x) + "\" cy=\"" + Y(c.centre.y) + "\" rx=\"" + formatDouble(c.radius) +
+           "\" ry=\"" + formatDouble(c.radius) + "\"/>\n";
   }
   out += "</g>\n";
   // Robots.

@@ -33,8 +33,8 @@ void RunRecorder::record(const SwarmState& state, const SwarmMetrics& metrics, c
     last_written_ = metrics.step;
   }
   if (trajectory_csv_) trajectory_csv_->write(state, stale);
-  if (!dir_.empty() &&
-      std::find(options_.snapshot_steps.begin(), options_.snapshot_steps.end(), metrics.step) != options_.snapshot_steps.end()) {
+  if (!dir_.empty() && std::find(options_.snapshot_steps.begin(), options_.snapshot_steps.end(), metrics.step) !=
+                           options_.snapshot_steps.end()) {
     writeSnapshotSvg((dir_ / ("snapshot-" + std::to_string(metrics.step) + ".svg")).string(), state, scenario_);
   }
 }
@@ -68,7 +68,8 @@ void RunRecorder::finish(const RunSummary& summary, const SwarmState& final_stat
   if (metrics_csv_) metrics_csv_->flush();
   if (trajectory_csv_) trajectory_csv_->flush();
   writeSummaryJson((dir_ / "summary.json").string(), summary);
-  if (options_.final_snapshot && recorded_ > 0) writeSnapshotSvg((dir_ / "snapshot.svg").string(), final_state, scenario_);
+  if (options_.final_snapshot && recorded_ > 0)
+    writeSnapshotSvg((dir_ / "snapshot.svg").string(), final_state, scenario_);
 }
 
 std::string summaryLine(const RunSummary& s, bool with_speed) {
@@ -79,7 +80,8 @@ std::string summaryLine(const RunSummary& s, bool with_speed) {
                 s.min_clusters);
   line += buf;
   if (s.first_step_at_groups) {
-    std::snprintf(buf, sizeof buf, ", groups reached at step %llu", static_cast<unsigned long long>(*s.first_step_at_groups));
+    std::snprintf(buf, sizeof buf, ", groups reached at step %llu",
+                  static_cast<unsigned long long>(*s.first_step_at_groups));
     line += buf;
   }
   if (with_speed) {

@@ -24,9 +24,8 @@ inline double select(bool a, double x, double y) {
 
 }  // namespace
 
-Vec2 runChain(Vec2 x0, double e0, const double* ux, const double* uy, const double* energies,
-              const double* exp_draws, int k_max, double temperature, double burn_in,
-              SamplerOutput output) {
+Vec2 runChain(Vec2 x0, double e0, const double* ux, const double* uy, const double* energies, const double* exp_draws,
+              int k_max, double temperature, double burn_in, SamplerOutput output) {
   // States x_0 .. x_K; the output averages x_b .. x_K.
   const int b = std::min(static_cast<int>(std::floor(burn_in * (k_max + 1))), k_max);
   double cx = x0.x, cy = x0.y, e_current = e0;

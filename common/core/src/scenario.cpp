@@ -96,8 +96,7 @@ Scenario readScenario(const YAML::Node& root, const yaml::Source& src) {
 }
 
 // Writes `spec`'s keys and subsections in table order, `indent` deep.
-void writeSection(std::ostringstream& o, const schema::Section& spec, const Scenario& s,
-                  const std::string& indent) {
+void writeSection(std::ostringstream& o, const schema::Section& spec, const Scenario& s, const std::string& indent) {
   for (const auto& e : spec.entries) {
     if (e.section) {
       o << indent << e.name << ":\n";

@@ -40,8 +40,8 @@ bool sameSegments(const std::vector<Segment>& a, const std::vector<Segment>& b, 
 
 ObstacleSet readObstacles(const yaml::Value& list, double w) {
   const yaml::Source& src = list.source();
-  const std::string arena = "[-" + formatDouble(w) + ", " + formatDouble(w) +
-                            "]^2 (arena.half_width " + formatDouble(w) + ")";
+  const std::string arena =
+      "[-" + formatDouble(w) + ", " + formatDouble(w) + "]^2 (arena.half_width " + formatDouble(w) + ")";
   ObstacleSet obstacles;
   if (list.node().IsNull()) return obstacles;
   if (!list.node().IsSequence()) {
@@ -54,7 +54,8 @@ ObstacleSet readObstacles(const yaml::Value& list, double w) {
     if (!item.IsMap() || item.size() != 1) {
       yaml::fail(src, key, item.Mark(),
                  "expected exactly one of circle: {x, y, radius}, polygon: [[x, y], ...] or "
-                 "segment: [[x, y], [x, y]], got " + yaml::describe(item));
+                 "segment: [[x, y], [x, y]], got " +
+                     yaml::describe(item));
     }
     const YAML::Node kind_node = item.begin()->first;
     const YAML::Node body = item.begin()->second;
@@ -73,8 +74,7 @@ ObstacleSet readObstacles(const yaml::Value& list, double w) {
       circle.centre.x = c.get("x")->number(yaml::kAny);
       circle.centre.y = c.get("y")->number(yaml::kAny);
       circle.radius = c.get("radius")->number(yaml::kPositive);
-      if (std::abs(circle.centre.x) + circle.radius > w ||
-          std::abs(circle.centre.y) + circle.radius > w) {
+      if (std::abs(circle.centre.x) + circle.radius > w || std::abs(circle.centre.y) + circle.radius > w) {
         yaml::fail(src, bkey, bmark, "the circle must lie inside the arena " + arena);
       }
       obstacles.circles.push_back(circle);

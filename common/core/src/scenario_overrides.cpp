@@ -11,8 +11,7 @@ namespace {
 
 bool validKeyPart(const std::string& part) {
   return !part.empty() && std::all_of(part.begin(), part.end(), [](char ch) {
-    return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
-           ch == '_' || ch == '-';
+    return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '-';
   });
 }
 
@@ -64,8 +63,7 @@ void applyOverride(YAML::Node& root, const std::string& text, yaml::Source& src)
   }
   if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) {
-    throw ScenarioError(src.origin + ": a scenario must be a map of keys, got " +
-                        yaml::describe(root));
+    throw ScenarioError(src.origin + ": a scenario must be a map of keys, got " + yaml::describe(root));
   }
 
   YAML::Node cur(root);
@@ -74,8 +72,7 @@ void applyOverride(YAML::Node& root, const std::string& text, yaml::Source& src)
     path += (path.empty() ? "" : ".") + parts[i];
     YAML::Node next = cur[parts[i]];
     if (next.IsDefined() && !next.IsNull() && !next.IsMap()) {
-      throw ScenarioError(where + ": " + path + ": is not a map (it is " + yaml::describe(next) +
-                          ")");
+      throw ScenarioError(where + ": " + path + ": is not a map (it is " + yaml::describe(next) + ")");
     }
     if (!next.IsDefined() || next.IsNull()) {
       cur[parts[i]] = YAML::Node(YAML::NodeType::Map);

@@ -27,9 +27,7 @@ constexpr std::uint64_t kMaxU64 = std::numeric_limits<std::uint64_t>::max();
 template <typename Get>
 Key number(const char* path, Get get, const Range& range = yaml::kAny) {
   return {path,
-          [get, range](const yaml::Value& v, const yaml::Section&, Scenario& s) {
-            get(s) = v.number(range);
-          },
+          [get, range](const yaml::Value& v, const yaml::Section&, Scenario& s) { get(s) = v.number(range); },
           [get](const Scenario& s) { return formatDouble(get(s)); },
           {},
           {}};
@@ -50,16 +48,15 @@ Key integer(const char* path, Get get, std::uint64_t lo, std::uint64_t hi) {
 template <typename Get, typename E, std::size_t N>
 Key choice(const char* path, Get get, const yaml::EnumTable<E, N>& table) {
   return {path,
-          [get, &table](const yaml::Value& v, const yaml::Section&, Scenario& s) {
-            get(s) = v.enumeration(table);
-          },
+          [get, &table](const yaml::Value& v, const yaml::Section&, Scenario& s) { get(s) = v.enumeration(table); },
           [get, &table](const Scenario& s) { return std::string(yaml::enumName(table, get(s))); },
           {},
           {}};
 }
 
 // The key's name is the field's path in Scenario, so the two cannot drift apart.
-#define GRF_FIELD(path) #path, [](auto& s) -> auto& { return s.path; }
+#define GRF_FIELD(path) \
+#path, [](auto& s) -> auto& { return s.path; }
 
 // ---------------------------------------------------------------------------------------------
 // Keys with their own checks
@@ -67,12 +64,11 @@ Key choice(const char* path, Get get, const yaml::EnumTable<E, N>& table) {
 void readName(const yaml::Value& v, const yaml::Section&, Scenario& s) {
   s.name = v.string();
   bool ok = !s.name.empty() && std::all_of(s.name.begin(), s.name.end(), [](char ch) {
-    return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
-           ch == '-' || ch == '_' || ch == '.' || ch == '+';
+    return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '-' || ch == '_' ||
+           ch == '.' || ch == '+';
   });
   if (!ok) {
-    v.error("must be a non-empty name of letters, digits, '-', '_', '.', '+', got " +
-            yaml::describe(v.node()));
+    v.error("must be a non-empty name of letters, digits, '-', '_', '.', '+', got " + yaml::describe(v.node()));
   }
 }
 
@@ -110,14 +106,13 @@ void checkGroupTotal(const yaml::Section& sec, const Scenario& s) {
   // Blame the key an override set, if one did, else the group size.
   auto overridden = [&](const std::string& k) {
     const auto& o = sec.source().overrides;
-    return std::any_of(o.begin(), o.end(),
-                       [&](const yaml::Override& x) { return yaml::isUnder(sec.keyOf(k), x.key); });
+    return std::any_of(o.begin(), o.end(), [&](const yaml::Override& x) { return yaml::isUnder(sec.keyOf(k), x.key); });
   };
   std::string which = sec.has("size") ? "size" : "count";
   if (overridden("count") && !overridden("size")) which = "count";
   if (overridden("size")) which = "size";
-  sec.error(which, "the total number of robots (" + formatInt(count) + " x " + formatInt(size) +
-                       " = " + formatInt(count * size) + ") must be <= " + formatInt(kMaxRobots));
+  sec.error(which, "the total number of robots (" + formatInt(count) + " x " + formatInt(size) + " = " +
+                       formatInt(count * size) + ") must be <= " + formatInt(kMaxRobots));
 }
 
 // run.source: peer and run.transport: star cannot work together; the error names whichever the
@@ -125,8 +120,9 @@ void checkGroupTotal(const yaml::Section& sec, const Scenario& s) {
 void readSource(const yaml::Value& v, const yaml::Section& sec, Scenario& s) {
   s.run.source = v.enumeration(kSources);
   if (s.run.source == NeighbourSource::Peer && !sec.has("transport") && s.run.transport == transport::kStar) {
-    v.error("peer needs agents to reach each other, and the default run.transport 'star' lets them "
-            "discover only the world and the monitor: set run.transport to udp, shm or discovery");
+    v.error(
+        "peer needs agents to reach each other, and the default run.transport 'star' lets them "
+        "discover only the world and the monitor: set run.transport to udp, shm or discovery");
   }
 }
 
@@ -137,8 +133,9 @@ void readTransport(const yaml::Value& v, const yaml::Section&, Scenario& s) {
   }
   s.run.transport = t;
   if (t == transport::kStar && s.run.source == NeighbourSource::Peer) {
-    v.error("'star' lets agents discover only the world and the monitor, and run.source: peer "
-            "needs agents to reach each other: use udp, shm or discovery");
+    v.error(
+        "'star' lets agents discover only the world and the monitor, and run.source: peer "
+        "needs agents to reach each other: use udp, shm or discovery");
   }
 }
 
@@ -154,8 +151,8 @@ std::vector<Key> makeKeys() {
       integer(GRF_FIELD(steps), 1, kMaxU64),
       choice(GRF_FIELD(controller), kControllers),
 
-      number("arena.half_width", [](auto& s) -> auto& { return s.arena_half_width; },
-             yaml::kPositive),
+      number(
+          "arena.half_width", [](auto& s) -> auto& { return s.arena_half_width; }, yaml::kPositive),
       {"arena.obstacles",
        // After half_width (the table's order), so the arena check uses the final width.
        [](const yaml::Value& v, const yaml::Section&, Scenario& s) {
@@ -177,8 +174,7 @@ std::vector<Key> makeKeys() {
        {}},
       {"groups.size",
        [](const yaml::Value& v, const yaml::Section&, Scenario& s) {
-         s.group_sizes.assign(s.group_sizes.size(),
-                              static_cast<std::uint32_t>(v.unsignedInt(1, kMaxRobots)));
+         s.group_sizes.assign(s.group_sizes.size(), static_cast<std::uint32_t>(v.unsignedInt(1, kMaxRobots)));
        },
        [](const Scenario& s) -> std::optional<std::string> {
          if (!equalGroups(s)) return std::nullopt;
@@ -186,7 +182,8 @@ std::vector<Key> makeKeys() {
        },
        {},
        {}},
-      {"groups.sizes", readGroupSizes,
+      {"groups.sizes",
+       readGroupSizes,
        [](const Scenario& s) -> std::optional<std::string> {
          if (equalGroups(s)) return std::nullopt;
          std::string out = "[";
@@ -240,11 +237,12 @@ std::vector<Key> makeKeys() {
       number(GRF_FIELD(run.rate_hz), yaml::kPositive),
       number(GRF_FIELD(run.command_timeout_s), yaml::kPositive),
       number(GRF_FIELD(run.command_deadline_s), yaml::kPositive),
-      {"run.source", readSource,
-       [](const Scenario& s) { return std::string(yaml::enumName(kSources, s.run.source)); }, {},
+      {"run.source",
+       readSource,
+       [](const Scenario& s) { return std::string(yaml::enumName(kSources, s.run.source)); },
+       {},
        {}},
-      {"run.transport", readTransport,
-       [](const Scenario& s) { return yaml::quoted(s.run.transport); }, {}, {}},
+      {"run.transport", readTransport, [](const Scenario& s) { return yaml::quoted(s.run.transport); }, {}, {}},
       integer(GRF_FIELD(run.domain), 0, kMaxDomain),
 
       choice(GRF_FIELD(gradient.energy), kGradientEnergies),

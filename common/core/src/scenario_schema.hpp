@@ -58,11 +58,8 @@ const Key* findKey(const std::string& path);
 // The file's names of enum values
 
 inline constexpr yaml::EnumTable<Controller, 3> kControllers{
-    {{"grf", Controller::Grf},
-     {"gradient", Controller::Gradient},
-     {"global-potential", Controller::GlobalPotential}}};
-inline constexpr yaml::EnumTable<Profile, 2> kProfiles{
-    {{"reference", Profile::Reference}, {"paper", Profile::Paper}}};
+    {{"grf", Controller::Grf}, {"gradient", Controller::Gradient}, {"global-potential", Controller::GlobalPotential}}};
+inline constexpr yaml::EnumTable<Profile, 2> kProfiles{{{"reference", Profile::Reference}, {"paper", Profile::Paper}}};
 inline constexpr yaml::EnumTable<SpeedLimit, 2> kSpeedLimits{
     {{"box", SpeedLimit::Box}, {"euclidean", SpeedLimit::Euclidean}}};
 inline constexpr yaml::EnumTable<TemperatureSchedule, 2> kSchedules{

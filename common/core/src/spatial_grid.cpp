@@ -21,8 +21,7 @@ double cellsAlong(double extent, double side) { return std::floor(extent / side)
 
 void SpatialGrid::build(const std::vector<Vec2>& points, double cell) {
   if (!(cell > 0.0) || !std::isfinite(cell)) {
-    throw std::invalid_argument("SpatialGrid::build: cell side must be finite and > 0, got " +
-                                std::to_string(cell));
+    throw std::invalid_argument("SpatialGrid::build: cell side must be finite and > 0, got " + std::to_string(cell));
   }
   if (points.size() >= std::numeric_limits<std::uint32_t>::max()) {
     throw std::length_error("SpatialGrid::build: too many points");
@@ -77,8 +76,7 @@ void SpatialGrid::build(const std::vector<Vec2>& points, double cell) {
   start_.assign(cells + 1, 0);
   order_.resize(n);
   const auto cellOf = [this](const Vec2& p) {
-    return static_cast<std::size_t>(cellY(p.y)) * static_cast<std::size_t>(nx_) +
-           static_cast<std::size_t>(cellX(p.x));
+    return static_cast<std::size_t>(cellY(p.y)) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(cellX(p.x));
   };
   for (const Vec2& p : points) ++start_[cellOf(p) + 1];
   for (std::size_t c = 1; c <= cells; ++c) start_[c] += start_[c - 1];

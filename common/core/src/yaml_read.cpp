@@ -35,8 +35,7 @@ std::string location(const Source& src, const std::string& key, const YAML::Mark
   return src.origin;
 }
 
-void fail(const Source& src, const std::string& key, const YAML::Mark& mark,
-          const std::string& msg) {
+void fail(const Source& src, const std::string& key, const YAML::Mark& mark, const std::string& msg) {
   std::string where = location(src, key, mark);
   throw ScenarioError(where + ": " + (key.empty() ? std::string() : key + ": ") + msg);
 }
@@ -51,8 +50,7 @@ std::string describe(const YAML::Node& n) {
     case YAML::NodeType::Null: return "null";
     case YAML::NodeType::Sequence: return "a list";
     case YAML::NodeType::Map: return "a map";
-    case YAML::NodeType::Scalar:
-      return isQuoted(n) ? "the string \"" + n.Scalar() + "\"" : "'" + n.Scalar() + "'";
+    case YAML::NodeType::Scalar: return isQuoted(n) ? "the string \"" + n.Scalar() + "\"" : "'" + n.Scalar() + "'";
     case YAML::NodeType::Undefined: break;
   }
   return "nothing";
@@ -100,8 +98,8 @@ std::string Range::violation(double v) const {
   if (ok && excluded && v == *excluded) return "must not be " + formatDouble(*excluded);
   if (ok) return {};
   if (lo && hi) {
-    return std::string("must be in ") + (lo_open ? "(" : "[") + formatDouble(*lo) + ", " +
-           formatDouble(*hi) + (hi_open ? ")" : "]");
+    return std::string("must be in ") + (lo_open ? "(" : "[") + formatDouble(*lo) + ", " + formatDouble(*hi) +
+           (hi_open ? ")" : "]");
   }
   if (lo) return std::string("must be ") + (lo_open ? "> " : ">= ") + formatDouble(*lo);
   if (hi) return std::string("must be ") + (hi_open ? "< " : "<= ") + formatDouble(*hi);
@@ -129,9 +127,8 @@ std::uint64_t Value::unsignedInt(std::uint64_t lo, std::uint64_t hi) const {
     negative = digits.front() == '-';
     digits.remove_prefix(1);
   }
-  bool all_digits = !digits.empty() && std::all_of(digits.begin(), digits.end(), [](char ch) {
-    return ch >= '0' && ch <= '9';
-  });
+  bool all_digits =
+      !digits.empty() && std::all_of(digits.begin(), digits.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
   if (!all_digits) {
     // A number, just not an integer, gets the sharper message.
     if (parseDouble(s)) error("must be an integer, got " + std::string(s));
@@ -179,8 +176,8 @@ Section::Section(const Source& src, const YAML::Node& node, std::string path, YA
     std::string full = keyOf(name);
     if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
       fail(src, full, k.Mark(),
-           "unknown key (known keys" + (path_.empty() ? std::string() : " in " + path_) + ": " +
-               joinNames(allowed) + ")");
+           "unknown key (known keys" + (path_.empty() ? std::string() : " in " + path_) + ": " + joinNames(allowed) +
+               ")");
     }
     if (!seen.insert(name).second) fail(src, full, k.Mark(), "duplicate key");
     YAML::Mark m = v.IsScalar() ? v.Mark() : k.Mark();
@@ -188,9 +185,7 @@ Section::Section(const Source& src, const YAML::Node& node, std::string path, YA
   }
 }
 
-std::string Section::keyOf(const std::string& name) const {
-  return path_.empty() ? name : path_ + "." + name;
-}
+std::string Section::keyOf(const std::string& name) const { return path_.empty() ? name : path_ + "." + name; }
 
 std::optional<Value> Section::get(const std::string& name) const {
   const Entry* e = find(name);
@@ -205,8 +200,7 @@ YAML::Mark Section::markOf(const std::string& name) const {
 
 Section Section::section(const std::string& name, std::vector<std::string> allowed) const {
   const Entry* e = find(name);
-  return Section(*src_, e ? e->value : YAML::Node(), keyOf(name), e ? e->mark : mark_,
-                 std::move(allowed));
+  return Section(*src_, e ? e->value : YAML::Node(), keyOf(name), e ? e->mark : mark_, std::move(allowed));
 }
 
 const Section::Entry* Section::find(const std::string& name) const {
@@ -232,8 +226,7 @@ std::string lineOf(const YAML::Mark& mark) {
 
 }  // namespace
 
-YAML::Node loadDocument(const std::string& text, const std::string& origin,
-                        const std::string& kind) {
+YAML::Node loadDocument(const std::string& text, const std::string& origin, const std::string& kind) {
   try {
     std::vector<YAML::Node> docs = YAML::LoadAll(text);
     if (docs.size() > 1) {

@@ -50,7 +50,8 @@ std::vector<std::string> tokens(std::string_view s) {
       ++i;
     } else {
       std::size_t j = i;
-      while (j < s.size() && s[j] != ' ' && s[j] != '\t' && s[j] != '\n' && s[j] != '=' && s[j] != '<' && s[j] != '>') ++j;
+      while (j < s.size() && s[j] != ' ' && s[j] != '\t' && s[j] != '\n' && s[j] != '=' && s[j] != '<' && s[j] != '>')
+        ++j;
       out.emplace_back(s.substr(i, j - i));
       i = j;
     }

@@ -50,7 +50,8 @@ void copySeqBack(const std::vector<Msg>& in, std::vector<Core>& out) {
 
 void toMsg(const Neighbourhood& in, grf_msgs::Sensing& out) {
   checkBound(in.neighbours.size(), grf_msgs::MAX_NEIGHBOURS, "sensed neighbours", "MAX_NEIGHBOURS");
-  checkBound(in.obstacles.segments.size(), grf_msgs::MAX_SENSED_SEGMENTS, "sensed wall segments", "MAX_SENSED_SEGMENTS");
+  checkBound(in.obstacles.segments.size(), grf_msgs::MAX_SENSED_SEGMENTS, "sensed wall segments",
+             "MAX_SENSED_SEGMENTS");
   checkBound(in.obstacles.circles.size(), grf_msgs::MAX_SENSED_CIRCLES, "sensed circles", "MAX_SENSED_CIRCLES");
   out.robot_id(in.self_id);
   out.step(in.step);

@@ -5,10 +5,10 @@
 #include "grf/install_paths.hpp"
 #include "grf/scenario.hpp"
 
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/common/Locator.h>
 #include <fastrtps/utils/IPLocator.h>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include <spdlog/spdlog.h>
 
@@ -16,7 +16,6 @@
 #include <mutex>
 #include <set>
 #include <system_error>
-
 
 namespace grf::dds {
 

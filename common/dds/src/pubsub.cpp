@@ -30,9 +30,10 @@ void WriterListener::on_publication_matched(fdds::DataWriter*, const fdds::Publi
 
 void WriterListener::on_offered_incompatible_qos(fdds::DataWriter*, const fdds::OfferedIncompatibleQosStatus& s) {
   ++counters.incompatible_qos;
-  spdlog::error("{}: a reader requests an incompatible QoS ({}): not matched; check that every process uses the "
-                "same scenario run settings and --status-lease-s",
-                topic_, policyName(s.last_policy_id));
+  spdlog::error(
+      "{}: a reader requests an incompatible QoS ({}): not matched; check that every process uses the "
+      "same scenario run settings and --status-lease-s",
+      topic_, policyName(s.last_policy_id));
 }
 
 void ReaderListener::on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) {
@@ -43,9 +44,10 @@ void ReaderListener::on_subscription_matched(fdds::DataReader*, const fdds::Subs
 
 void ReaderListener::on_requested_incompatible_qos(fdds::DataReader*, const fdds::RequestedIncompatibleQosStatus& s) {
   ++counters.incompatible_qos;
-  spdlog::error("{}: a writer offers an incompatible QoS ({}): not matched; check that every process uses the "
-                "same scenario run settings and --status-lease-s",
-                topic_, policyName(s.last_policy_id));
+  spdlog::error(
+      "{}: a writer offers an incompatible QoS ({}): not matched; check that every process uses the "
+      "same scenario run settings and --status-lease-s",
+      topic_, policyName(s.last_policy_id));
 }
 
 void ReaderListener::on_sample_rejected(fdds::DataReader*, const eprosima::fastrtps::SampleRejectedStatus& s) {
@@ -62,7 +64,8 @@ void ReaderListener::on_sample_lost(fdds::DataReader*, const fdds::SampleLostSta
 
 void ReaderListener::on_liveliness_changed(fdds::DataReader*, const eprosima::fastrtps::LivelinessChangedStatus& s) {
   counters.alive_writers.store(s.alive_count);
-  if (s.not_alive_count_change > 0) counters.liveliness_lost_events += static_cast<std::uint64_t>(s.not_alive_count_change);
+  if (s.not_alive_count_change > 0)
+    counters.liveliness_lost_events += static_cast<std::uint64_t>(s.not_alive_count_change);
   if (notifier_ != nullptr) notifier_->notify();
 }
 

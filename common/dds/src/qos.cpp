@@ -18,10 +18,10 @@
 //   protocol itself (world_node.cpp): the world re-sends a step's Sensing (or poses) to every
 //   robot that has not answered it when grf/resend_timer.hpp says so, an agent answers a
 //   repeated step with the command it already computed, the monitor answers a repeated grf/swarm
-//   sample with the metrics it already published. Measured on this machine with 18 agents (lock-step, shared memory): DDS-reliable
-//   ran at 60-90 steps/s (piggybacked heartbeats and their acknowledgements: ~20 thread
-//   wake-ups per agent per step), 180-210 steps/s without piggyback and without positive acks,
-//   and 430-470 steps/s best-effort. In real time the newest sample is what matters anyway.
+//   sample with the metrics it already published. Measured on this machine with 18 agents (lock-step, shared memory):
+//   DDS-reliable ran at 60-90 steps/s (piggybacked heartbeats and their acknowledgements: ~20 thread wake-ups per agent
+//   per step), 180-210 steps/s without piggyback and without positive acks, and 430-470 steps/s best-effort. In real
+//   time the newest sample is what matters anyway.
 #include "grf/dds/qos.hpp"
 
 #include <algorithm>

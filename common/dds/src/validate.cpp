@@ -141,7 +141,8 @@ Reject checkSwarm(const grf_msgs::SwarmState& s, const SwarmShape& shape) {
   if (s.extra_copies() > grf_msgs::MAX_EXTRA_COPIES) return Reject::Invalid;
   for (std::size_t i = 0; i < rs.size(); ++i) {
     if (!groupOk(shape, static_cast<std::uint32_t>(i), rs[i].group())) return Reject::UnknownGroup;
-    if (!finite(rs[i].x()) || !finite(rs[i].y()) || !finite(rs[i].vx()) || !finite(rs[i].vy())) return Reject::NonFinite;
+    if (!finite(rs[i].x()) || !finite(rs[i].y()) || !finite(rs[i].vx()) || !finite(rs[i].vy()))
+      return Reject::NonFinite;
   }
   return Reject::None;
 }
@@ -188,8 +189,8 @@ bool InputGuard::accept(Reject r, const std::string& detail) {
   const auto now = std::chrono::steady_clock::now();
   if (!logged_once_ || now - last_log_ >= period_) {
     if (suppressed_ > 0) {
-      spdlog::warn("{}: dropped a sample ({}{}{}); {} more dropped since the last report; {}", input_,
-                   rejectName(r), detail.empty() ? "" : ": ", detail, suppressed_, counters_.summary());
+      spdlog::warn("{}: dropped a sample ({}{}{}); {} more dropped since the last report; {}", input_, rejectName(r),
+                   detail.empty() ? "" : ": ", detail, suppressed_, counters_.summary());
     } else {
       spdlog::warn("{}: dropped a sample ({}{}{}); {}", input_, rejectName(r), detail.empty() ? "" : ": ", detail,
                    counters_.summary());

@@ -41,9 +41,10 @@ void Roster::noteWriter(Robot& rb, std::uint32_t id, const WriterId& writer) {
   if (rb.previous_writer && writer == *rb.previous_writer && !rb.duplicate_reported) {
     rb.duplicate_reported = true;
     ++counters_.duplicate_agents;
-    spdlog::error("robot {} is commanded by two agents at once (two grf-agent --id {} running?): its motion "
-                  "mixes both until one stops",
-                  id, id);
+    spdlog::error(
+        "robot {} is commanded by two agents at once (two grf-agent --id {} running?): its motion "
+        "mixes both until one stops",
+        id, id);
   }
   rb.previous_writer = rb.writer;
   rb.writer = writer;
@@ -245,7 +246,8 @@ bool Roster::allActive(std::vector<std::uint32_t>* missing) const {
 }
 
 std::uint32_t Roster::moving() const {
-  return static_cast<std::uint32_t>(std::count_if(robots_.begin(), robots_.end(), [](const Robot& rb) { return !rb.stopped; }));
+  return static_cast<std::uint32_t>(
+      std::count_if(robots_.begin(), robots_.end(), [](const Robot& rb) { return !rb.stopped; }));
 }
 
 }  // namespace grf::world

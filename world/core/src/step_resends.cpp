@@ -27,8 +27,8 @@ void StepResends::noteAnswer(Clock::time_point now, bool first_transmission) {
 
 StepResends::Clock::time_point StepResends::due() const {
   const Clock::time_point reference = std::max(previous_send_, last_answer_);
-  return reference + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
-                         timer_.dueAfter(resends_, seconds(reference - previous_send_))));
+  return reference + std::chrono::duration_cast<Clock::duration>(
+                         std::chrono::duration<double>(timer_.dueAfter(resends_, seconds(reference - previous_send_))));
 }
 
 void StepResends::resent(Clock::time_point now) {

@@ -16,11 +16,11 @@
 namespace grf {
 
 struct CopyPolicySettings {
-  int max_copies = 3;            ///< most copies of one datagram
+  int max_copies = 3;              ///< most copies of one datagram
   double two_copies_from = 0.015;  ///< one-way loss from which 2 copies are sent
   double three_copies_from = 0.2;  ///< ... and 3
-  double gain = 1.0 / 16.0;      ///< smoothing of the answered fraction, per step
-  double hysteresis = 0.7;       ///< fewer copies only once the loss is below this x the threshold
+  double gain = 1.0 / 16.0;        ///< smoothing of the answered fraction, per step
+  double hysteresis = 0.7;         ///< fewer copies only once the loss is below this x the threshold
 };
 
 class CopyPolicy {

@@ -21,9 +21,9 @@ struct Neighbourhood {
   std::uint32_t self_id = 0;
   std::uint32_t self_group = 0;
   std::uint64_t step = 0;
-  Vec2 own_velocity;                   // exact: a robot knows its own velocity
-  std::vector<Neighbour> neighbours;   // canonical order: increasing id
-  ObstacleSet obstacles;               // relative to the robot (it is at the origin)
+  Vec2 own_velocity;                  // exact: a robot knows its own velocity
+  std::vector<Neighbour> neighbours;  // canonical order: increasing id
+  ObstacleSet obstacles;              // relative to the robot (it is at the origin)
 };
 
 }  // namespace grf

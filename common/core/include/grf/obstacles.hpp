@@ -41,8 +41,7 @@ std::vector<Segment> polygonEdges(const std::vector<Vec2>& vertices);
 // end points plus points every `spacing` strictly inside, from `spacing` past its first end;
 // for every circle, the arc of its boundary inside that circle, sampled the same way along the
 // arc. Deterministic order: segments first in order, then circles.
-void sampleObstaclePoints(const ObstacleSet& obstacles, Vec2 p, double range, double spacing,
-                          std::vector<Vec2>& out);
+void sampleObstaclePoints(const ObstacleSet& obstacles, Vec2 p, double range, double spacing, std::vector<Vec2>& out);
 
 // An ObstacleSet with each segment's direction and length computed once, so that sampling
 // around many candidate positions (the sampler's batch) only does the per-position work.

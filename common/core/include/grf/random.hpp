@@ -37,8 +37,7 @@ enum class Purpose : std::uint32_t {
 // xoshiro256++ seeded by mixing the key through SplitMix64.
 class RandomStream {
  public:
-  RandomStream(std::uint64_t seed, std::uint64_t robot, std::uint64_t step, Purpose purpose,
-               std::uint64_t extra = 0);
+  RandomStream(std::uint64_t seed, std::uint64_t robot, std::uint64_t step, Purpose purpose, std::uint64_t extra = 0);
 
   std::uint64_t nextU64() {
     const std::uint64_t result = rotl(s_[0] + s_[3], 23) + s_[0];

@@ -54,7 +54,7 @@ class TrajectoryCsvWriter {
 struct RunSummary {
   std::string scenario;
   std::uint64_t seed = 0;
-  std::uint64_t steps = 0;               // steps actually run
+  std::uint64_t steps = 0;  // steps actually run
   std::uint32_t robots = 0;
   std::uint32_t groups = 0;
   int min_clusters = 0;
@@ -67,9 +67,9 @@ struct RunSummary {
   std::string controller = "grf";
   /// What a monitor saw of a distributed run (absent from grf-sim's summary).
   struct Recording {
-    std::uint64_t first_step = 0;      ///< the first step it recorded (> 0: it joined late)
-    std::uint64_t missing_poses = 0;   ///< robot-steps recorded from an older (stale) pose
-    std::uint64_t stale_steps = 0;     ///< steps with at least one stale pose
+    std::uint64_t first_step = 0;     ///< the first step it recorded (> 0: it joined late)
+    std::uint64_t missing_poses = 0;  ///< robot-steps recorded from an older (stale) pose
+    std::uint64_t stale_steps = 0;    ///< steps with at least one stale pose
     std::uint64_t rejected_samples = 0;
   };
   std::optional<Recording> recording;

@@ -23,8 +23,8 @@ struct RecorderOptions {
   bool stale_column = false;        ///< trajectory.csv has the `stale` column (real-time runs the monitor records)
   std::uint64_t metrics_every = 1;  ///< metrics.csv keeps every Nth step (and always the last)
   std::vector<std::uint64_t> snapshot_steps;  ///< also write snapshot-<step>.svg at these steps
-  bool final_snapshot = true;       ///< write snapshot.svg of the final state
-  bool recording = false;           ///< summary.json says what was recorded (a monitor's view of a distributed run)
+  bool final_snapshot = true;                 ///< write snapshot.svg of the final state
+  bool recording = false;  ///< summary.json says what was recorded (a monitor's view of a distributed run)
 };
 
 class RunRecorder {

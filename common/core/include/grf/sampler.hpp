@@ -16,9 +16,8 @@ namespace grf {
 // Proposals (ux, uy)[k] with their energies; x0 / e0 the chain start; exp_draws[k] the accept
 // draws, standard exponential variates: proposal k is accepted when dE <= T * exp_draws[k],
 // which happens with probability min(1, exp(-dE / T)).
-Vec2 runChain(Vec2 x0, double e0, const double* ux, const double* uy, const double* energies,
-              const double* exp_draws, int k, double temperature, double burn_in,
-              SamplerOutput output);
+Vec2 runChain(Vec2 x0, double e0, const double* ux, const double* uy, const double* energies, const double* exp_draws,
+              int k, double temperature, double burn_in, SamplerOutput output);
 
 class GrfSampler final : public VelocityController {
  public:

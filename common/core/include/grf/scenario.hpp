@@ -34,9 +34,9 @@ struct InitParams {
 
 struct RunParams {
   RunMode mode = RunMode::LockStep;
-  double rate_hz = 20.0;                  // real-time tick rate
-  double command_timeout_s = 2.0;         // lock-step: a silent robot is stopped after this
-  double command_deadline_s = 0.5;        // real-time: an older command stops the robot
+  double rate_hz = 20.0;            // real-time tick rate
+  double command_timeout_s = 2.0;   // lock-step: a silent robot is stopped after this
+  double command_deadline_s = 0.5;  // real-time: an older command stops the robot
   NeighbourSource source = NeighbourSource::Sensing;
   // deploy/fastdds profile: star (the default: UDP, agents discover only the world and the
   // monitor) | udp | shm | discovery | secure (the names in `transport` below). See
@@ -47,11 +47,11 @@ struct RunParams {
 
 struct Scenario {
   std::string name = "default";
-  std::string source;                     // file the scenario came from ("" if built in code)
+  std::string source;  // file the scenario came from ("" if built in code)
   std::uint64_t seed = 1;
   std::uint64_t steps = 20000;
-  double arena_half_width = 5.0;          // W: the arena is [-W, W]^2
-  ObstacleSet obstacles;                  // scenario obstacles (the walls are added by worldObstacles())
+  double arena_half_width = 5.0;  // W: the arena is [-W, W]^2
+  ObstacleSet obstacles;          // scenario obstacles (the walls are added by worldObstacles())
   std::vector<std::uint32_t> group_sizes = std::vector<std::uint32_t>(5, 10);
   Controller controller = Controller::Grf;
   ModelParams model;

@@ -18,8 +18,8 @@ class SensingModel {
  public:
   // global_view: every other robot is a neighbour, whatever its distance (for baselines that
   // assume global knowledge); otherwise those within sensing range.
-  SensingModel(const ModelParams& model, const NoiseParams& noise, ObstacleSet world_obstacles,
-               std::uint64_t seed, bool global_view = false);
+  SensingModel(const ModelParams& model, const NoiseParams& noise, ObstacleSet world_obstacles, std::uint64_t seed,
+               bool global_view = false);
 
   // Indexes the swarm of this step; must precede sense() for the step.
   void update(const SwarmState& state);

@@ -15,13 +15,13 @@ namespace grf {
 
 struct SimRunOptions {
   unsigned threads = 1;
-  std::string out_dir;            // empty: write nothing
-  bool trajectory = false;        // also write trajectory.csv
-  bool stop_at_groups = false;    // end when the cluster count equals the number of groups
-  std::uint64_t metrics_every = 1;  // metrics.csv keeps every Nth step (and always the last)
+  std::string out_dir;                        // empty: write nothing
+  bool trajectory = false;                    // also write trajectory.csv
+  bool stop_at_groups = false;                // end when the cluster count equals the number of groups
+  std::uint64_t metrics_every = 1;            // metrics.csv keeps every Nth step (and always the last)
   std::vector<std::uint64_t> snapshot_steps;  // also write snapshot-<step>.svg at these steps
-  bool final_snapshot = true;     // write snapshot.svg of the final state
-  const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT) to end early, outputs kept
+  bool final_snapshot = true;                 // write snapshot.svg of the final state
+  const std::atomic<bool>* stop = nullptr;    // set (e.g. by SIGINT) to end early, outputs kept
   // Called after every step with the step's metrics and the run's minimum so far.
   std::function<void(const SwarmMetrics&, int min_clusters)> on_step;
 };

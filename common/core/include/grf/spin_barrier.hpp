@@ -30,7 +30,8 @@ class SpinBarrier {
       _mm_pause();
 #endif
     }
-    while (generation_.load(std::memory_order_acquire) == generation) generation_.wait(generation, std::memory_order_acquire);
+    while (generation_.load(std::memory_order_acquire) == generation)
+      generation_.wait(generation, std::memory_order_acquire);
   }
 
  private:

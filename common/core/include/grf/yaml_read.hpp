@@ -40,8 +40,7 @@ bool isUnder(const std::string& key, const std::string& prefix);
 // "origin" when the mark is null).
 std::string location(const Source& src, const std::string& key, const YAML::Mark& mark);
 
-[[noreturn]] void fail(const Source& src, const std::string& key, const YAML::Mark& mark,
-                       const std::string& msg);
+[[noreturn]] void fail(const Source& src, const std::string& key, const YAML::Mark& mark, const std::string& msg);
 
 // ---------------------------------------------------------------------------------------------
 // Describing what was found
@@ -75,9 +74,9 @@ struct Range {
 inline const Range kAny{};
 inline const Range kPositive{0.0, true, std::nullopt, false, std::nullopt};
 inline const Range kNonNegative{0.0, false, std::nullopt, false, std::nullopt};
-inline const Range kUnit{0.0, false, 1.0, false, std::nullopt};          // [0, 1]
-inline const Range kUnitHalfOpen{0.0, false, 1.0, true, std::nullopt};   // [0, 1)
-inline const Range kUnitPositive{0.0, true, 1.0, false, std::nullopt};   // (0, 1]
+inline const Range kUnit{0.0, false, 1.0, false, std::nullopt};         // [0, 1]
+inline const Range kUnitHalfOpen{0.0, false, 1.0, true, std::nullopt};  // [0, 1)
+inline const Range kUnitPositive{0.0, true, 1.0, false, std::nullopt};  // (0, 1]
 
 // The file's names of an enum's values; the first is the fallback when writing.
 template <typename E>
@@ -191,8 +190,7 @@ class Section {
 
 // The one document of `text` (a null node when there is none). Errors: invalid YAML
 // (at its line), a second document.
-YAML::Node loadDocument(const std::string& text, const std::string& origin,
-                        const std::string& kind);
+YAML::Node loadDocument(const std::string& text, const std::string& origin, const std::string& kind);
 
 // The whole file. Errors: "x.yaml: scenario file not found", "x.yaml: is a directory, not a
 // scenario file", cannot open, cannot read.

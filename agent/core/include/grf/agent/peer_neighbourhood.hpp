@@ -39,7 +39,7 @@ struct PeerSettings {
   double box_margin = 0.25;   ///< the box is lambda + margin around the pose
   double peer_wait_s = 0.05;  ///< longest wait for the current step's peer states
   bool realtime = false;
-  double rate_hz = 10.0;      ///< real time: the world's rate
+  double rate_hz = 10.0;  ///< real time: the world's rate
 };
 
 /// What peer mode counted, for the agent's status and summary.

@@ -38,8 +38,7 @@ void setupLogging(const std::string& name, const std::string& level = {});
 
 /// Adds the --log-level option every program has.
 inline CLI::Option* addLogLevelOption(CLI::App& app, std::string& level) {
-  return app.add_option("--log-level", level,
-                        std::string(kLogLevelNames) + " (default $GRF_LOG_LEVEL, else info)");
+  return app.add_option("--log-level", level, std::string(kLogLevelNames) + " (default $GRF_LOG_LEVEL, else info)");
 }
 
 }  // namespace grf::app

@@ -37,9 +37,7 @@ class ParticipantHubs {
 
   Participant& main() { return *participants_.front(); }
   /// The participant serving robot block `block` (blockOf; the main one for a block past the last).
-  Participant& forBlock(std::uint32_t block) {
-    return *participants_[block < participants_.size() ? block : 0];
-  }
+  Participant& forBlock(std::uint32_t block) { return *participants_[block < participants_.size() ? block : 0]; }
   /// Each participant once, main first.
   const std::vector<std::unique_ptr<Participant>>& all() const { return participants_; }
   std::size_t size() const { return participants_.size(); }
@@ -57,7 +55,8 @@ class HubWriter {
   using Sample = typename PubSubType::type;
   HubWriter(ParticipantHubs& hubs, const char* topic_name, const eprosima::fastdds::dds::DataWriterQos& qos,
             Notifier* notifier = nullptr) {
-    for (const auto& p : hubs.all()) writers_.push_back(std::make_unique<Writer<PubSubType>>(*p, topic_name, qos, notifier));
+    for (const auto& p : hubs.all())
+      writers_.push_back(std::make_unique<Writer<PubSubType>>(*p, topic_name, qos, notifier));
   }
   /// Written on every participant; false when any refused it.
   bool write(const Sample& s) {

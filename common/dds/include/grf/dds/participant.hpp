@@ -57,7 +57,7 @@ enum class Role { World, Monitor, Tool, Agent };
 struct ParticipantOptions {
   std::string transport = "shm";  ///< profile: shm | udp | discovery | secure | star
   std::uint32_t domain = 0;
-  std::string name = "grf";       ///< participant name, as discovery tools show it
+  std::string name = "grf";  ///< participant name, as discovery tools show it
   /// RTPS participant id (selects the ports; unique per host and domain), or -1: the first
   /// free one. The processes of a run use fixed ids (participantIdFor): with automatic ids,
   /// participants created at the same moment race for the same ports and one of them can end
@@ -157,8 +157,7 @@ class Participant {
 
   /// A content-filtered view of `topic` (DDS-SQL expression with %0.. parameters).
   eprosima::fastdds::dds::ContentFilteredTopic* filteredTopic(eprosima::fastdds::dds::Topic* topic,
-                                                              const std::string& name,
-                                                              const std::string& expression,
+                                                              const std::string& name, const std::string& expression,
                                                               const std::vector<std::string>& parameters);
 
  private:

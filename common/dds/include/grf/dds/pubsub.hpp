@@ -60,13 +60,13 @@ class Notifier {
 
 /// Counters of what a listener saw; read from any thread.
 struct EndpointCounters {
-  std::atomic<int> matched{0};          ///< currently matched remote endpoints
-  std::atomic<int> ever_matched{0};     ///< total matches so far
+  std::atomic<int> matched{0};       ///< currently matched remote endpoints
+  std::atomic<int> ever_matched{0};  ///< total matches so far
   std::atomic<std::uint64_t> incompatible_qos{0};
   std::atomic<std::uint64_t> rejected_by_limits{0};  ///< readers: samples refused by resource limits
-  std::atomic<std::uint64_t> lost{0};                 ///< readers: samples lost
+  std::atomic<std::uint64_t> lost{0};                ///< readers: samples lost
   std::atomic<std::uint64_t> deadline_missed{0};
-  std::atomic<int> alive_writers{0};                  ///< readers with liveliness: alive writers
+  std::atomic<int> alive_writers{0};  ///< readers with liveliness: alive writers
   std::atomic<std::uint64_t> liveliness_lost_events{0};
 };
 
@@ -195,7 +195,9 @@ class Reader {
   Reader(Participant& p, eprosima::fastdds::dds::ContentFilteredTopic* filtered,
          const eprosima::fastdds::dds::DataReaderQos& qos, Notifier* notifier = nullptr,
          std::function<void()> on_data = {}, std::string partition = {})
-      : participant_(p), partition_(std::move(partition)), listener_(filtered->get_name(), notifier, std::move(on_data)) {
+      : participant_(p),
+        partition_(std::move(partition)),
+        listener_(filtered->get_name(), notifier, std::move(on_data)) {
     reader_ = detail::createReader(p, filtered, qos, &listener_, partition_);
   }
   /// Must not run while holding a lock that `on_data` takes (the callback may be running).

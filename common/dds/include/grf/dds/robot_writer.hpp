@@ -25,7 +25,8 @@ class RobotWriter {
     writers_.reserve(count);
     for (std::uint32_t k = 0; k < count; ++k) {
       const std::uint32_t block = blockOf(k * topics::kRobotsPerPartition);
-      writers_.push_back(std::make_unique<Writer<PubSubType>>(hubs.forBlock(block), topic_name, qos, notifier, topics::partitionName(k)));
+      writers_.push_back(std::make_unique<Writer<PubSubType>>(hubs.forBlock(block), topic_name, qos, notifier,
+                                                              topics::partitionName(k)));
     }
   }
 

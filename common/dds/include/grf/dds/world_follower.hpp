@@ -64,7 +64,7 @@ class WorldFollower {
   WorldWatch watch_;
   InputGuard guard_;
   std::unique_ptr<Reader<grf_msgs::WorldInfoPubSubType>> reader_;
-  std::unique_ptr<grf_msgs::WorldInfo> info_, in_;  // ~66 KB each: allocated once
+  std::unique_ptr<grf_msgs::WorldInfo> info_, in_;   // ~66 KB each: allocated once
   eprosima::fastdds::dds::InstanceHandle_t writer_;  // of the last sample followed
   Notifier* notifier_;
 };

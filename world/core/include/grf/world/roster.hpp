@@ -60,9 +60,9 @@ struct CommandVerdict {
     AheadOfStep,  ///< lock-step: for a step the world has not reached: dropped
   };
   Kind kind = Kind::Accepted;
-  bool awaited = false;          ///< lock-step: the awaited answer of the current step, first copy
+  bool awaited = false;             ///< lock-step: the awaited answer of the current step, first copy
   bool first_transmission = false;  ///< ... and it answers the step's first transmission
-  std::string detail;            ///< for a dropped command: why, for the reject log
+  std::string detail;               ///< for a dropped command: why, for the reject log
 };
 
 /// What the roster counted, for the world's report.
@@ -141,8 +141,8 @@ class Roster {
     Vec2 cmd;
     std::optional<std::uint64_t> last_cmd_step;
     Clock::time_point cmd_time{};
-    bool stopped = false;        // real time: stopped for want of a fresh command
-    bool moved_once = false;     // real time: has had a fresh command once
+    bool stopped = false;     // real time: stopped for want of a fresh command
+    bool moved_once = false;  // real time: has had a fresh command once
     // The command writers last seen for this robot. A restarted agent is a new writer once; two
     // agents with the same id alternate, which is how they are told apart.
     std::optional<WriterId> writer, previous_writer;
