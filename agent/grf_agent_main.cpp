@@ -1,6 +1,7 @@
 // grf-agent: one robot's controller process (architecture.md). Command line parsed here; the
 // agent itself is grf::agent::runAgent (agent_node.cpp).
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <exception>
 #include <string>
 #include <vector>
@@ -13,7 +14,7 @@
 #include "grf/install_paths.hpp"
 #include "grf/scenario.hpp"
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   constexpr const char* kProgram = "grf-agent";
   CLI::App app{"grf-agent: the GRF controller of one robot over DDS"};
   app.footer(
@@ -52,4 +53,12 @@ int main(int argc, char** argv) {
     spdlog::error("{}", e.what());
     return 2;
   }
+} catch (const std::exception& e) {
+  // What the body does not handle itself (a failed allocation, a logger that cannot be made):
+  // reported with the program's name, never an abort.
+  std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
+  return 2;
+} catch (...) {
+  std::fprintf(stderr, "%s: unknown error\n", argv[0]);
+  return 2;
 }

@@ -1,6 +1,7 @@
 // grf-monitor: the metrics of a distributed run, every step (architecture.md). Command line
 // parsed here; the monitor itself is grf::monitor::runMonitor (monitor_node.cpp).
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <exception>
 #include <string>
 #include <vector>
@@ -12,7 +13,7 @@
 #include "grf/install_paths.hpp"
 #include "monitor_node.hpp"
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   constexpr const char* kProgram = "grf-monitor";
   CLI::App app{"grf-monitor: swarm metrics of a distributed run, live, published and written as grf-sim does"};
   app.footer(
@@ -42,4 +43,12 @@ int main(int argc, char** argv) {
     spdlog::error("{}", e.what());
     return 2;
   }
+} catch (const std::exception& e) {
+  // What the body does not handle itself (a failed allocation, a logger that cannot be made):
+  // reported with the program's name, never an abort.
+  std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
+  return 2;
+} catch (...) {
+  std::fprintf(stderr, "%s: unknown error\n", argv[0]);
+  return 2;
 }

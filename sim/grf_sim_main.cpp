@@ -42,7 +42,7 @@ class Progress {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   constexpr const char* kProgram = "grf-sim";
   CLI::App app{"grf-sim: run a GRF swarm scenario in one process (no DDS)"};
   app.footer(
@@ -88,4 +88,12 @@ int main(int argc, char** argv) {
     spdlog::error("{}", e.what());
     return 2;
   }
+} catch (const std::exception& e) {
+  // What the body does not handle itself (a failed allocation, a logger that cannot be made):
+  // reported with the program's name, never an abort.
+  std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
+  return 2;
+} catch (...) {
+  std::fprintf(stderr, "%s: unknown error\n", argv[0]);
+  return 2;
 }

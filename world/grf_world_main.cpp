@@ -14,7 +14,7 @@
 #include "grf/scenario.hpp"
 #include "world_node.hpp"
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   constexpr const char* kProgram = "grf-world";
   CLI::App app{"grf-world: integrates the swarm and emulates its sensing over DDS (lock-step or real time)"};
   app.footer(
@@ -59,4 +59,12 @@ int main(int argc, char** argv) {
     spdlog::error("{}", e.what());
     return 2;
   }
+} catch (const std::exception& e) {
+  // What the body does not handle itself (a failed allocation, a logger that cannot be made):
+  // reported with the program's name, never an abort.
+  std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
+  return 2;
+} catch (...) {
+  std::fprintf(stderr, "%s: unknown error\n", argv[0]);
+  return 2;
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <string>
 #include <thread>
 
@@ -15,7 +16,7 @@
 #include "grf/cli_counts.hpp"
 #include "grf/install_paths.hpp"
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   constexpr const char* kProgram = "grf-experiment";
   CLI::App app{"grf-experiment: run an experiment (configurations x methods x seeds) with grf-sim's core"};
   app.footer(
@@ -62,4 +63,12 @@ int main(int argc, char** argv) {
     spdlog::error("{}", ex.what());
     return 2;
   }
+} catch (const std::exception& e) {
+  // What the body does not handle itself (a failed allocation, a logger that cannot be made):
+  // reported with the program's name, never an abort.
+  std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
+  return 2;
+} catch (...) {
+  std::fprintf(stderr, "%s: unknown error\n", argv[0]);
+  return 2;
 }

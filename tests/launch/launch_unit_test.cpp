@@ -318,8 +318,9 @@ TEST(BuildPlan, SplitOverHostsAndDiscoveryServer) {
   ASSERT_EQ(plan.size(), 9u);
   EXPECT_EQ(plan[0].role, Role::DiscoveryServer);
   // The server gets the profile with large socket buffers of the profile folder in use.
-  EXPECT_EQ(plan[0].spec.args, (std::vector<std::string>{"-i", "0", "-l", "127.0.0.1", "-p", "11818", "-x",
-                                                         GRF_FASTDDS_PROFILES_DIR "/discovery-server.xml"}));
+  const std::string server_profile = std::string(GRF_FASTDDS_PROFILES_DIR) + "/discovery-server.xml";
+  EXPECT_EQ(plan[0].spec.args,
+            (std::vector<std::string>{"-i", "0", "-l", "127.0.0.1", "-p", "11818", "-x", server_profile}));
   EXPECT_EQ(plan[3].spec.nice, 5) << "agents run below the hubs";
   EXPECT_EQ(plan[2].spec.nice, 0) << "the world does not";
   EXPECT_TRUE(has(plan[5].spec.env, "ROS_DISCOVERY_SERVER=127.0.0.1:11818"));
@@ -364,6 +365,7 @@ TEST(CountOptions, NegativeFractionalAndOutOfRangeValuesAreErrors) {
     grf::cli::addCountRange(app, "--agents", agents, "", UINT32_MAX);
     args.insert(args.begin(), "t");
     std::vector<const char*> argv;
+    argv.reserve(args.size());
     for (const auto& a : args) argv.push_back(a.c_str());
     try {
       app.parse(static_cast<int>(argv.size()), argv.data());

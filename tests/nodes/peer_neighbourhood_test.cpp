@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include "grf/agent/peer_neighbourhood.hpp"
@@ -127,7 +128,13 @@ TEST(PeerNeighbourhood, PeersTooFarBehindAreLeftOut) {
   EXPECT_EQ(nb.neighbours[0].id, 1u);
 }
 
-bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+// The same double bit for bit (a plain == would call 0.0 and -0.0 equal).
+bool sameBits(double a, double b) {
+  std::uint64_t x = 0, y = 0;
+  std::memcpy(&x, &a, sizeof x);
+  std::memcpy(&y, &b, sizeof y);
+  return x == y;
+}
 
 // What a peer-mode agent builds from its peers' states is what the world's sensing gives it
 // without noise, bit for bit (why a peer-mode lock-step run equals grf-sim).

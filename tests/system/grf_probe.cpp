@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <limits>
 #include <map>
 #include <memory>
@@ -263,7 +264,7 @@ int printSamples(const Common& c, const char* topic, dds::TopicKind kind, bool u
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   constexpr const char* kProgram = "grf-probe";
   CLI::App app{"grf-probe: malformed-sample injector and status reader for the fault tests"};
   app.set_version_flag("--version", grf::versionLine(kProgram));
@@ -303,5 +304,13 @@ int main(int argc, char** argv) {
     spdlog::error("{}", e.what());
     return 2;
   }
+  return 2;
+} catch (const std::exception& e) {
+  // What the body does not handle itself (a failed allocation, a logger that cannot be made):
+  // reported with the program's name, never an abort.
+  std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
+  return 2;
+} catch (...) {
+  std::fprintf(stderr, "%s: unknown error\n", argv[0]);
   return 2;
 }

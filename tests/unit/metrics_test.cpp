@@ -44,7 +44,13 @@ SwarmMetrics computeOnce(const std::vector<R>& rs, std::uint32_t groups, Metrics
   return mc.compute(makeState(rs));
 }
 
-bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+// The same double bit for bit (a plain == would call 0.0 and -0.0 equal).
+bool sameBits(double a, double b) {
+  std::uint64_t x = 0, y = 0;
+  std::memcpy(&x, &a, sizeof x);
+  std::memcpy(&y, &b, sizeof y);
+  return x == y;
+}
 
 TEST(MetricsTest, EmptySwarm) {
   const SwarmMetrics m = computeOnce({}, 3);
@@ -69,6 +75,7 @@ TEST(MetricsTest, SingleRobotsAreOneClusterEach) {
 TEST(MetricsTest, TwoInterleavedGroups) {
   // On a line 0.1 apart, alternating groups: each group's robots are 0.2 apart (linked).
   std::vector<R> rs;
+  rs.reserve(8);
   for (int i = 0; i < 8; ++i) rs.push_back({static_cast<std::uint32_t>(i % 2), 0.1 * i, 0.0});
   const SwarmMetrics m = computeOnce(rs, 2);
   EXPECT_EQ(m.clusters, 2);
@@ -78,10 +85,12 @@ TEST(MetricsTest, TwoInterleavedGroups) {
 
 TEST(MetricsTest, ChainOfRobotsIsOneClusterAndAGapSplitsIt) {
   std::vector<R> chain;
+  chain.reserve(12);
   for (int i = 0; i < 12; ++i) chain.push_back({0, 0.29 * i, 0.5});
   EXPECT_EQ(computeOnce(chain, 1).clusters, 1);
 
   std::vector<R> gap;
+  gap.reserve(12);
   for (int i = 0; i < 12; ++i) gap.push_back({0, 0.29 * i + (i >= 6 ? 0.31 - 0.29 : 0.0), 0.5});
   EXPECT_EQ(computeOnce(gap, 1).clusters, 2);
 

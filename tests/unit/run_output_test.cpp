@@ -26,8 +26,8 @@ using grf::formatDouble;
 // A fresh directory per test inside the build tree (so parallel builds do not collide).
 fs::path testDir() {
   const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(GRF_BINARY_DIR) / "test_outputs" / "run_output" /
-                       (std::string(info->test_suite_name()) + "." + info->name());
+  fs::path dir = fs::path(GRF_BINARY_DIR) / "test_outputs" / "run_output" /
+                 (std::string(info->test_suite_name()) + "." + info->name());
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

@@ -165,7 +165,9 @@ TEST(ScenarioSchema, AllowedKeysOfEverySectionAreTheTables) {
     } catch (const ScenarioError& e) {
       msg = e.what();
     }
-    const std::string known = s.empty() ? "known keys: " : "known keys in " + s + ": ";
+    std::string known = "known keys";
+    if (!s.empty()) known += " in " + s;
+    known += ": ";
     EXPECT_EQ(msg, "--set " + key + "=1: " + key + ": unknown key (" + known + joined(namesIn(s)) + ")");
   }
 }

@@ -114,6 +114,7 @@ TEST(SpatialGridTest, DegenerateSets) {
 
   // Collinear (zero-height box) and all-identical points.
   std::vector<Vec2> line;
+  line.reserve(100);
   for (int i = 0; i < 100; ++i) line.push_back({i * 0.173, 1.5});
   expectQueriesMatch(line, 0.3, line, {0.3, 0.5});
   expectQueriesMatch(line, 1e-4, line, {0.2, 1.0});
@@ -135,6 +136,7 @@ TEST(SpatialGridTest, FarAwayAndHugeQueriesAreDefined) {
 TEST(SpatialGridTest, IndicesWithinACellAreInIncreasingOrder) {
   // All points in one cell: the visit order is exactly the index order (stable sort).
   std::vector<Vec2> pts;
+  pts.reserve(64);
   std::mt19937_64 rng(99);
   std::uniform_real_distribution<double> u(0.0, 0.01);
   for (int i = 0; i < 64; ++i) pts.push_back({u(rng), u(rng)});

@@ -45,7 +45,7 @@ fs::path fastddsProfileDirectory() {
   }
   const fs::path installed = installedDataDirectory();
   if (!installed.empty() && fs::is_directory(installed / "fastdds", ec)) return installed / "fastdds";
-  const fs::path source = GRF_SOURCE_PROFILES_DIR;
+  fs::path source = GRF_SOURCE_PROFILES_DIR;
   if (fs::is_directory(source, ec)) return source;
   throw InstallPathError(
       "no Fast DDS profile directory: GRF_FASTDDS_PROFILES is not set, this program is not in an "

@@ -60,7 +60,9 @@ ObstacleSet readObstacles(const yaml::Value& list, double w) {
     const YAML::Node kind_node = item.begin()->first;
     const YAML::Node body = item.begin()->second;
     const std::string kind = kind_node.IsScalar() ? kind_node.Scalar() : std::string();
-    const std::string bkey = key + "." + kind;
+    std::string bkey = key;
+    bkey += ".";
+    bkey += kind;
     const YAML::Mark bmark = body.IsScalar() ? body.Mark() : kind_node.Mark();
     if (kind == "circle") {
       yaml::Section c(src, body, bkey, bmark, {"x", "y", "radius"});
@@ -116,7 +118,7 @@ ObstacleSet readObstacles(const yaml::Value& list, double w) {
         obstacles.segments.push_back({pts[0], pts[1]});
       }
     } else {
-      yaml::fail(src, key + (kind.empty() ? std::string() : "." + kind), kind_node.Mark(),
+      yaml::fail(src, kind.empty() ? key : bkey, kind_node.Mark(),
                  "unknown obstacle kind (allowed: circle, polygon, segment)");
     }
   }

@@ -72,7 +72,9 @@ void applyOverride(YAML::Node& root, const std::string& text, yaml::Source& src)
     path += (path.empty() ? "" : ".") + parts[i];
     YAML::Node next = cur[parts[i]];
     if (next.IsDefined() && !next.IsNull() && !next.IsMap()) {
-      throw ScenarioError(where + ": " + path + ": is not a map (it is " + yaml::describe(next) + ")");
+      std::string what = where;
+      what += ": " + path + ": is not a map (it is " + yaml::describe(next) + ")";
+      throw ScenarioError(what);
     }
     if (!next.IsDefined() || next.IsNull()) {
       cur[parts[i]] = YAML::Node(YAML::NodeType::Map);

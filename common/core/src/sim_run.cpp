@@ -34,7 +34,7 @@ RunSummary runSimulation(const Scenario& scenario, const SimRunOptions& options)
     record();
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const RunSummary s = recorder.summarize(sim.state(), sim.metrics(), wall, interrupted);
+  RunSummary s = recorder.summarize(sim.state(), sim.metrics(), wall, interrupted);
   recorder.finish(s, sim.state(), sim.metrics());
   return s;
 }

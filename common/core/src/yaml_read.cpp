@@ -172,7 +172,7 @@ Section::Section(const Source& src, const YAML::Node& node, std::string path, YA
     const YAML::Node k = it->first;  // copies: the iterator yields temporaries
     const YAML::Node v = it->second;
     if (!k.IsScalar()) fail(src, path_, k.Mark(), "keys must be plain names, got " + describe(k));
-    std::string name = k.Scalar();
+    const std::string& name = k.Scalar();
     std::string full = keyOf(name);
     if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
       fail(src, full, k.Mark(),

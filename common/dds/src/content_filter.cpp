@@ -27,8 +27,8 @@ template <class T>
 T readAt(const fdds::IContentFilter::SerializedPayload& p, std::uint32_t offset) {
   unsigned char bytes[sizeof(T)];
   std::memcpy(bytes, p.data + offset, sizeof(T));
-  constexpr std::uint16_t probe = 1;
-  const bool host_little = *reinterpret_cast<const unsigned char*>(&probe) == 1;
+  constexpr std::uint16_t kProbe = 1;
+  const bool host_little = *reinterpret_cast<const unsigned char*>(&kProbe) == 1;
   if (littleEndian(p) != host_little) {
     for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(bytes[i], bytes[sizeof(T) - 1 - i]);
   }

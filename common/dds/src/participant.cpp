@@ -31,7 +31,7 @@ std::filesystem::path profileDirectory() {
 }
 
 std::filesystem::path profileFile(const std::string& transport) {
-  const std::filesystem::path file = profileDirectory() / (transport + ".xml");
+  std::filesystem::path file = profileDirectory() / (transport + ".xml");
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) {
     throw DdsError("Fast DDS profile '" + file.string() + "' for run.transport '" + transport + "' does not exist");
@@ -262,7 +262,7 @@ Participant::~Participant() {
 fdds::Topic* Participant::topic(const char* name, fdds::TypeSupport& type) {
   auto it = topics_.find(name);
   if (it != topics_.end()) return it->second;
-  const std::string type_name = type.get_type_name();
+  const std::string& type_name = type.get_type_name();
   // The TypeObject and TypeInformation stay local (the content filters use the registered
   // TypeObjects, nobody needs them on the wire). Sent in discovery, they made every endpoint
   // announcement several kB larger, and /usr/bin/fast-discovery-server 2.9.1 crashed building a

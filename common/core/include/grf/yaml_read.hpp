@@ -108,8 +108,8 @@ std::vector<std::string> enumNames(const EnumTable<E, N>& table) {
 
 class Value {
  public:
-  Value(const Source& src, YAML::Node node, std::string key, YAML::Mark mark)
-      : src_(&src), node_(std::move(node)), key_(std::move(key)), mark_(mark) {}
+  Value(const Source& src, const YAML::Node& node, std::string key, YAML::Mark mark)
+      : src_(&src), node_(node), key_(std::move(key)), mark_(mark) {}
 
   const YAML::Node& node() const { return node_; }
   const std::string& key() const { return key_; }

@@ -87,7 +87,7 @@ class HubReader {
   /// Hubs receive in threads of their own, so taking another hub's reader there, under a lock
   /// that the other hub's callback also takes, would deadlock.
   HubReader(ParticipantHubs& hubs, const char* topic_name, const eprosima::fastdds::dds::DataReaderQos& qos,
-            Notifier* notifier = nullptr, std::function<void(std::size_t)> on_data = {}) {
+            Notifier* notifier = nullptr, const std::function<void(std::size_t)>& on_data = {}) {
     for (std::size_t k = 0; k < hubs.all().size(); ++k) {
       std::function<void()> cb;
       if (on_data) cb = [on_data, k] { on_data(k); };
