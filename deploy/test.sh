@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
-# Every test: install what is missing, build, run the whole suite with ctest; then the unit
+# Every test: install what is missing, build, check the style, run the whole suite with ctest; then the unit
 # tests again under AddressSanitizer + UndefinedBehaviorSanitizer and under ThreadSanitizer.
 # GRF_SANITIZERS=0 skips the sanitizer passes (for a quick local run).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/deploy/setup.sh"
 "$root/deploy/build.sh"
+# Style: clang-format and clang-tidy (.clang-format, .clang-tidy) over every tracked C++ file; a
+# new finding fails the run (deploy/check-style.sh lists it). About 7 minutes on 2 cores.
+"$root/deploy/check-style.sh"
 # The multi-process tests run real processes against deadlines on whatever machine this is; one
 # that fails is run once more, alone, and reported as such. Unit tests are not retried.
 (
