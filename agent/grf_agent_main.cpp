@@ -14,7 +14,9 @@
 #include "grf/install_paths.hpp"
 #include "grf/scenario.hpp"
 
-int main(int argc, char** argv) try {
+namespace {
+
+int run(int argc, char** argv) {
   constexpr const char* kProgram = "grf-agent";
   CLI::App app{"grf-agent: the GRF controller of one robot over DDS"};
   app.footer(
@@ -53,12 +55,8 @@ int main(int argc, char** argv) try {
     spdlog::error("{}", e.what());
     return 2;
   }
-} catch (const std::exception& e) {
-  // What the body does not handle itself (a failed allocation, a logger that cannot be made):
-  // reported with the program's name, never an abort.
-  std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
-  return 2;
-} catch (...) {
-  std::fprintf(stderr, "%s: unknown error\n", argv[0]);
-  return 2;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return grf::app::guardedMain(argc, argv, run); }

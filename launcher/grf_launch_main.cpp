@@ -26,9 +26,7 @@ std::string selfExe(const char* argv0) {
   return argv0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) try {
+int run(int argc, char** argv) {
   constexpr const char* kProgram = "grf-launch";
   CLI::App app{
       "grf-launch: run a GRF swarm scenario as a distributed system on this host: one grf-monitor, one\n"
@@ -114,12 +112,8 @@ int main(int argc, char** argv) try {
     o.agent_range = std::pair{static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(last)};
   }
   return grf::launch::runLaunch(o, selfExe(argv[0]));
-} catch (const std::exception& e) {
-  // What the body does not handle itself (a failed allocation, a logger that cannot be made):
-  // reported with the program's name, never an abort.
-  std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
-  return 2;
-} catch (...) {
-  std::fprintf(stderr, "%s: unknown error\n", argv[0]);
-  return 2;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return grf::app::guardedMain(argc, argv, run); }

@@ -13,7 +13,9 @@
 #include "grf/install_paths.hpp"
 #include "monitor_node.hpp"
 
-int main(int argc, char** argv) try {
+namespace {
+
+int run(int argc, char** argv) {
   constexpr const char* kProgram = "grf-monitor";
   CLI::App app{"grf-monitor: swarm metrics of a distributed run, live, published and written as grf-sim does"};
   app.footer(
@@ -43,12 +45,8 @@ int main(int argc, char** argv) try {
     spdlog::error("{}", e.what());
     return 2;
   }
-} catch (const std::exception& e) {
-  // What the body does not handle itself (a failed allocation, a logger that cannot be made):
-  // reported with the program's name, never an abort.
-  std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
-  return 2;
-} catch (...) {
-  std::fprintf(stderr, "%s: unknown error\n", argv[0]);
-  return 2;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return grf::app::guardedMain(argc, argv, run); }

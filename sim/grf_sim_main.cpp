@@ -40,9 +40,7 @@ class Progress {
   Clock::time_point start_;
 };
 
-}  // namespace
-
-int main(int argc, char** argv) try {
+int run(int argc, char** argv) {
   constexpr const char* kProgram = "grf-sim";
   CLI::App app{"grf-sim: run a GRF swarm scenario in one process (no DDS)"};
   app.footer(
@@ -88,12 +86,8 @@ int main(int argc, char** argv) try {
     spdlog::error("{}", e.what());
     return 2;
   }
-} catch (const std::exception& e) {
-  // What the body does not handle itself (a failed allocation, a logger that cannot be made):
-  // reported with the program's name, never an abort.
-  std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
-  return 2;
-} catch (...) {
-  std::fprintf(stderr, "%s: unknown error\n", argv[0]);
-  return 2;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return grf::app::guardedMain(argc, argv, run); }

@@ -14,7 +14,9 @@
 #include "grf/scenario.hpp"
 #include "world_node.hpp"
 
-int main(int argc, char** argv) try {
+namespace {
+
+int run(int argc, char** argv) {
   constexpr const char* kProgram = "grf-world";
   CLI::App app{"grf-world: integrates the swarm and emulates its sensing over DDS (lock-step or real time)"};
   app.footer(
@@ -59,12 +61,8 @@ int main(int argc, char** argv) try {
     spdlog::error("{}", e.what());
     return 2;
   }
-} catch (const std::exception& e) {
-  // What the body does not handle itself (a failed allocation, a logger that cannot be made):
-  // reported with the program's name, never an abort.
-  std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
-  return 2;
-} catch (...) {
-  std::fprintf(stderr, "%s: unknown error\n", argv[0]);
-  return 2;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return grf::app::guardedMain(argc, argv, run); }

@@ -16,7 +16,9 @@
 #include "grf/cli_counts.hpp"
 #include "grf/install_paths.hpp"
 
-int main(int argc, char** argv) try {
+namespace {
+
+int run(int argc, char** argv) {
   constexpr const char* kProgram = "grf-experiment";
   CLI::App app{"grf-experiment: run an experiment (configurations x methods x seeds) with grf-sim's core"};
   app.footer(
@@ -63,12 +65,8 @@ int main(int argc, char** argv) try {
     spdlog::error("{}", ex.what());
     return 2;
   }
-} catch (const std::exception& e) {
-  // What the body does not handle itself (a failed allocation, a logger that cannot be made):
-  // reported with the program's name, never an abort.
-  std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
-  return 2;
-} catch (...) {
-  std::fprintf(stderr, "%s: unknown error\n", argv[0]);
-  return 2;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return grf::app::guardedMain(argc, argv, run); }

@@ -262,9 +262,7 @@ int printSamples(const Common& c, const char* topic, dds::TopicKind kind, bool u
   return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) try {
+int run(int argc, char** argv) {
   constexpr const char* kProgram = "grf-probe";
   CLI::App app{"grf-probe: malformed-sample injector and status reader for the fault tests"};
   app.set_version_flag("--version", grf::versionLine(kProgram));
@@ -305,12 +303,8 @@ int main(int argc, char** argv) try {
     return 2;
   }
   return 2;
-} catch (const std::exception& e) {
-  // What the body does not handle itself (a failed allocation, a logger that cannot be made):
-  // reported with the program's name, never an abort.
-  std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
-  return 2;
-} catch (...) {
-  std::fprintf(stderr, "%s: unknown error\n", argv[0]);
-  return 2;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return grf::app::guardedMain(argc, argv, run); }

@@ -1,6 +1,7 @@
 #include "grf/app/app.hpp"
 
 #include <cstdio>
+#include <exception>
 
 namespace grf::app {
 
@@ -19,6 +20,18 @@ std::optional<int> start(const std::string& program, const std::string& level, c
   if (const auto rc = startLogging(program, level, logger)) return rc;
   installStopSignals();
   return std::nullopt;
+}
+
+int guardedMain(int argc, char** argv, int (*body)(int, char**)) noexcept {
+  const char* program = argc > 0 && argv[0] != nullptr ? argv[0] : "grf";
+  try {
+    return body(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", program, e.what());
+  } catch (...) {
+    std::fprintf(stderr, "%s: unknown error\n", program);
+  }
+  return 2;
 }
 
 }  // namespace grf::app

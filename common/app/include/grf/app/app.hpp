@@ -20,4 +20,9 @@ std::optional<int> startLogging(const std::string& program, const std::string& l
 /// startLogging(), then installStopSignals(): what a main does once its command line is parsed.
 std::optional<int> start(const std::string& program, const std::string& level = {}, const std::string& logger = {});
 
+/// Runs a program's body: what it does not handle itself (a failed allocation, a logger that
+/// cannot be made) is reported as "<argv[0]>: <what>" with exit code 2, never an abort. Every
+/// main is `return grf::app::guardedMain(argc, argv, run);`.
+int guardedMain(int argc, char** argv, int (*body)(int, char**)) noexcept;
+
 }  // namespace grf::app
