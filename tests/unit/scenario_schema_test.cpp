@@ -165,10 +165,16 @@ TEST(ScenarioSchema, AllowedKeysOfEverySectionAreTheTables) {
     } catch (const ScenarioError& e) {
       msg = e.what();
     }
-    std::string known = "known keys";
-    if (!s.empty()) known += " in " + s;
-    known += ": ";
-    EXPECT_EQ(msg, "--set " + key + "=1: " + key + ": unknown key (" + known + joined(namesIn(s)) + ")");
+    std::string expected = "--set ";
+    expected += key;
+    expected += "=1: ";
+    expected += key;
+    expected += ": unknown key (known keys";
+    if (!s.empty()) expected += " in " + s;
+    expected += ": ";
+    expected += joined(namesIn(s));
+    expected += ")";
+    EXPECT_EQ(msg, expected);
   }
 }
 
