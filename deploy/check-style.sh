@@ -2,11 +2,12 @@
 # Style checks of the project's own C++ files (the tracked *.cpp, *.hpp, *.h; never the fastddsgen
 # output, which lives in the build tree only):
 #   format  clang-format --dry-run --Werror with .clang-format: a file it would change is a finding;
-#   tidy    clang-tidy with .clang-tidy over every tracked .cpp in BUILD_DIR/compile_commands.json
+#   tidy    clang-tidy with .clang-tidy over the tracked .cpp (tests/ only if given or GRF_TIDY_TESTS=1) in BUILD_DIR/compile_commands.json
 #           (configure with -DCMAKE_EXPORT_COMPILE_COMMANDS=ON, the default in CMakeLists.txt); the
 #           project's headers are checked through the files that include them.
 # Usage: deploy/check-style.sh [format|tidy|all] [FILE...]   (default all, every file)
-# Environment: BUILD_DIR (default build), JOBS (default nproc), CLANG_FORMAT, CLANG_TIDY.
+# Environment: BUILD_DIR (default build), JOBS (default nproc), CLANG_FORMAT, CLANG_TIDY,
+# GRF_TIDY_TESTS=1 (clang-tidy over tests/ too, when no FILE is given).
 # Exit status: 0 no finding, 1 findings (listed, then counted per check), 2 cannot run.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -22,8 +23,10 @@ jobs=${JOBS:-$(nproc)}
 clang_format=${CLANG_FORMAT:-clang-format}
 clang_tidy=${CLANG_TIDY:-clang-tidy}
 
+given=0
 if (($# > 0)); then
   files=("$@")
+  given=1
 else
   mapfile -t files < <(git -C "$root" ls-files '*.cpp' '*.hpp' '*.h')
 fi
@@ -60,8 +63,12 @@ if [ "$mode" != format ]; then
   command -v "$clang_tidy" >/dev/null || { echo "check-style: no $clang_tidy (apt-get install clang-tidy)" >&2; exit 2; }
   db=$build_dir/compile_commands.json
   [ -f "$db" ] || { echo "check-style: no $db (deploy/build.sh with -DCMAKE_EXPORT_COMPILE_COMMANDS=ON)" >&2; exit 2; }
-  # The translation units: the given or tracked .cpp files that the build compiles.
+  # The translation units: the given or tracked .cpp files that the build compiles. With no FILE
+  # given, the programs' and libraries' sources only, not tests/ (clang-format still checks those):
+  # tidy costs about 4 s per unit on 2 cores, and the 36 test units would add 3 minutes to every
+  # deploy/test.sh. GRF_TIDY_TESTS=1 checks them too.
   mapfile -t units < <(for f in "${files[@]}"; do
+    case $f in tests/*) ((given || ${GRF_TIDY_TESTS:-0})) || continue ;; esac
     case $f in *.cpp) p=$(realpath -m "$f"); grep -qF "\"file\": \"$p\"" "$db" && echo "$p" ;; esac
   done)
   ((${#units[@]} > 0)) || { echo "check-style: none of the files is in $db" >&2; exit 2; }

@@ -7,7 +7,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/deploy/setup.sh"
 "$root/deploy/build.sh"
 # Style: clang-format and clang-tidy (.clang-format, .clang-tidy) over every tracked C++ file; a
-# new finding fails the run (deploy/check-style.sh lists it). About 7 minutes on 2 cores.
+# new finding fails the run (deploy/check-style.sh lists it). About 5 minutes on 2 cores.
 "$root/deploy/check-style.sh"
 # The multi-process tests run real processes against deadlines on whatever machine this is; one
 # that fails is run once more, alone, and reported as such. Unit tests are not retried.
@@ -29,13 +29,21 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 )
 
 if [ "${GRF_SANITIZERS:-1}" != 0 ]; then
-  # The in-process test executables (core, node cores, IDL, experiment runner, launcher); the multi-process
-  # system tests run in the pass above.
-  tests="tests/grf_unit_tests tests/grf_node_tests tests/idl/grf_idl_tests tests/experiments/grf_experiment_tests tests/launch/grf_launch_unit_tests"
+  # The in-process test executables; the multi-process system tests run in the pass above.
+  # AddressSanitizer + UndefinedBehaviorSanitizer: all of them (core, node cores, IDL, experiment
+  # runner, launcher). ThreadSanitizer: those whose code runs threads (the core's simulation and
+  # the application layer's signals in grf_unit_tests, the experiment runner's jobs); the node
+  # cores, the IDL round trips and the launcher are single-threaded.
   for san in address thread; do
+    if [ $san = address ]; then
+      tests="tests/grf_unit_tests tests/grf_node_tests tests/idl/grf_idl_tests tests/experiments/grf_experiment_tests tests/launch/grf_launch_unit_tests"
+    else
+      tests="tests/grf_unit_tests tests/experiments/grf_experiment_tests"
+    fi
+    targets=$(for t in $tests; do basename "$t"; done | tr '\n' ' ')
     dir=$root/build-$san
-    echo "== unit tests under GRF_SANITIZE=$san"
-    BUILD_DIR=$dir BUILD_TYPE=RelWithDebInfo TARGETS="grf_unit_tests grf_node_tests grf_idl_tests grf_experiment_tests grf_launch_unit_tests" \
+    echo "== unit tests under GRF_SANITIZE=$san: $targets"
+    BUILD_DIR=$dir BUILD_TYPE=RelWithDebInfo TARGETS="$targets" \
       "$root/deploy/build.sh" -DGRF_SANITIZE=$san -DGRF_BUILD_BENCHMARKS=OFF
     for t in $tests; do
       (cd "$dir/$(dirname "$t")" && "./$(basename "$t")" --gtest_brief=1)
