@@ -5,6 +5,7 @@ include(GoogleTest)
 file(GLOB GRF_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
 add_executable(grf_unit_tests ${GRF_UNIT_TESTS})
 target_link_libraries(grf_unit_tests PRIVATE grf_core grf_app grf_build_flags yaml-cpp GTest::gtest_main)
+target_include_directories(grf_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/
 target_compile_definitions(grf_unit_tests PRIVATE
   GRF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GRF_BINARY_DIR="${PROJECT_BINARY_DIR}")
 gtest_discover_tests(grf_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
@@ -13,6 +14,7 @@ gtest_discover_tests(grf_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 file(GLOB GRF_NODE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/nodes/*_test.cpp)
 add_executable(grf_node_tests ${GRF_NODE_TESTS})
 target_link_libraries(grf_node_tests PRIVATE grf_world_core grf_agent_core grf_monitor_core grf_build_flags GTest::gtest_main)
+target_include_directories(grf_node_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/
 gtest_discover_tests(grf_node_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # The real programs with negative, fractional and too large counts (--steps -5 ...) and unknown

@@ -12,6 +12,7 @@
 #include "grf/scenario.hpp"
 #include "grf/sensing.hpp"
 #include "grf/world.hpp"
+#include "support/same_bits.hpp"
 
 namespace grf::agent {
 namespace {
@@ -128,13 +129,7 @@ TEST(PeerNeighbourhood, PeersTooFarBehindAreLeftOut) {
   EXPECT_EQ(nb.neighbours[0].id, 1u);
 }
 
-// The same double bit for bit (a plain == would call 0.0 and -0.0 equal).
-bool sameBits(double a, double b) {
-  std::uint64_t x = 0, y = 0;
-  std::memcpy(&x, &a, sizeof x);
-  std::memcpy(&y, &b, sizeof y);
-  return x == y;
-}
+using grf::test::sameBits;
 
 // What a peer-mode agent builds from its peers' states is what the world's sensing gives it
 // without noise, bit for bit (why a peer-mode lock-step run equals grf-sim).

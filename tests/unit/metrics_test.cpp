@@ -1,6 +1,7 @@
 // Metrics (grf-model.md, "Metrics") on hand-made layouts and against a brute-force reference,
 // and the run tracker's steps-to-minimum semantics.
 #include "grf/metrics.hpp"
+#include "support/same_bits.hpp"
 
 #include <gtest/gtest.h>
 
@@ -44,13 +45,7 @@ SwarmMetrics computeOnce(const std::vector<R>& rs, std::uint32_t groups, Metrics
   return mc.compute(makeState(rs));
 }
 
-// The same double bit for bit (a plain == would call 0.0 and -0.0 equal).
-bool sameBits(double a, double b) {
-  std::uint64_t x = 0, y = 0;
-  std::memcpy(&x, &a, sizeof x);
-  std::memcpy(&y, &b, sizeof y);
-  return x == y;
-}
+using grf::test::sameBits;
 
 TEST(MetricsTest, EmptySwarm) {
   const SwarmMetrics m = computeOnce({}, 3);
