@@ -73,7 +73,7 @@ class AgentNode {
           "the world and the monitor: run with --set run.transport=udp (or shm, discovery)");
       return finish(2);
     }
-    realtime_ = scenario_.run.mode == RunMode::RealTime;
+    realtime_ = isRealTime(scenario_.run.mode);
     controller_ = makeController(scenario_);
     lifecycle_ = Lifecycle(realtime_ ? scenario_.run.command_deadline_s : scenario_.run.command_timeout_s);
     createEndpoints();

@@ -10,6 +10,10 @@ find_program(FASTDDSGEN_EXECUTABLE fastddsgen REQUIRED)
 # One entry per IDL file; each one yields six generated files.
 set(GRF_IDL_FILES
   GrfTypes.idl)
+# IDL files generated without type objects (four files each): the ROS 2 messages, whose
+# participants announce no type information (Ros2Types.idl).
+set(GRF_IDL_PLAIN_FILES
+  Ros2Types.idl)
 
 set(GRF_IDL_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
@@ -36,6 +40,23 @@ foreach(idl IN LISTS GRF_IDL_FILES)
     COMMAND ${CMAKE_COMMAND} -DFILE=${GRF_IDL_OUT_DIR}/${idl_name}TypeObject.cxx -DNAME=${idl_name}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/register_once.cmake
     DEPENDS ${idl_path} ${CMAKE_CURRENT_SOURCE_DIR}/register_once.cmake
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    COMMENT "fastddsgen ${idl}"
+    VERBATIM)
+  list(APPEND GRF_IDL_GENERATED_SOURCES ${idl_sources})
+  list(APPEND GRF_IDL_GENERATED_HEADERS ${idl_headers})
+endforeach()
+
+foreach(idl IN LISTS GRF_IDL_PLAIN_FILES)
+  get_filename_component(idl_name ${idl} NAME_WE)
+  set(idl_path ${CMAKE_CURRENT_SOURCE_DIR}/${idl})
+  set(idl_sources ${GRF_IDL_OUT_DIR}/${idl_name}.cxx ${GRF_IDL_OUT_DIR}/${idl_name}PubSubTypes.cxx)
+  set(idl_headers ${GRF_IDL_OUT_DIR}/${idl_name}.h ${GRF_IDL_OUT_DIR}/${idl_name}PubSubTypes.h)
+  add_custom_command(
+    OUTPUT ${idl_sources} ${idl_headers}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${GRF_IDL_OUT_DIR}
+    COMMAND ${FASTDDSGEN_EXECUTABLE} -replace -cs -d ${GRF_IDL_OUT_DIR} ${idl_path}
+    DEPENDS ${idl_path}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
     COMMENT "fastddsgen ${idl}"
     VERBATIM)

@@ -69,7 +69,7 @@ class MonitorNode {
     n_ = scenario_.robotCount();
     shape_ = dds::SwarmShape::of(scenario_);
     metrics_computer_ = std::make_unique<MetricsComputer>(scenario_.metrics, scenario_.groupCount());
-    realtime_ = scenario_.run.mode == RunMode::RealTime;
+    realtime_ = isRealTime(scenario_.run.mode);
     agents_.assign(n_, AgentState::Stopping);
     agent_seen_.assign(n_, false);
 

@@ -85,6 +85,23 @@ const std::vector<Sample>& samples() {
       {"global_potential.other_distance", "1.5", "  other_distance: 1.5\n", {}},
       {"global_potential.gain", "2", "  gain: 2\n", {}},
       {"global_potential.damping", "0", "  damping: 0\n", {}},
+      {"robots.namespace", "epuck_{id}/base", "  namespace: \"epuck_{id}/base\"\n", {}},
+      {"robots.pose_topic", "odom", "  pose_topic: \"odom\"\n", {}},
+      {"robots.pose_type", "odometry", "  pose_type: odometry\n", {}},
+      {"robots.cmd_topic", "mobile_base/cmd_vel", "  cmd_topic: \"mobile_base/cmd_vel\"\n", {}},
+      {"robots.drive", "diff_drive", "  drive: diff_drive\n", {}},
+      {"robots.command_frame", "body", "  command_frame: body\n", {}},
+      {"robots.lookahead", "0.05", "  lookahead: 0.05\n", {}},
+      {"robots.axle_length", "0.1", "  axle_length: 0.1\n", {}},
+      {"robots.wheel_max_speed", "0.2", "  wheel_max_speed: 0.2\n", {}},
+      {"robots.pose_timeout_s", "0.5", "  pose_timeout_s: 0.5\n", {}},
+      {"robots.stop_distance", "0.08", "  stop_distance: 0.08\n", {}},
+      {"emulator.pose_rate_hz", "100", "  pose_rate_hz: 100\n", {}},
+      {"emulator.integration_hz", "500", "  integration_hz: 500\n", {}},
+      {"emulator.position_noise", "0.001", "  position_noise: 0.001\n", {}},
+      {"emulator.heading_noise", "0.01", "  heading_noise: 0.01\n", {}},
+      {"emulator.latency_s", "0.02", "  latency_s: 0.02\n", {}},
+      {"emulator.dropout", "0.1", "  dropout: 0.1\n", {}},
   };
   return s;
 }
@@ -155,7 +172,7 @@ TEST(ScenarioSchema, AllowedKeysOfEverySectionAreTheTables) {
       if (std::find(sections.begin(), sections.end(), s) == sections.end()) sections.push_back(s);
     }
   }
-  EXPECT_EQ(sections.size(), 12u);
+  EXPECT_EQ(sections.size(), 14u);
   for (const std::string& s : sections) {
     SCOPED_TRACE(s);
     const std::string key = s.empty() ? "zzz" : s + ".zzz";

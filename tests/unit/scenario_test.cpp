@@ -747,7 +747,7 @@ TEST(ScenarioFiles, PaperConfigurations) {
 
 // The names the command lines offer are the ones scenario files use, read and written.
 TEST(ScenarioEnumNames, CommandLineNamesAreTheFileNames) {
-  EXPECT_EQ(runModeNames(), (std::vector<std::string>{"lockstep", "realtime"}));
+  EXPECT_EQ(runModeNames(), (std::vector<std::string>{"lockstep", "realtime", "bridge"}));
   EXPECT_EQ(neighbourSourceNames(), (std::vector<std::string>{"sensing", "peer"}));
   for (const std::string& m : runModeNames()) {
     const Scenario s = parseScenario("run: {mode: " + m + "}\n", "<test>", {});

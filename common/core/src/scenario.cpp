@@ -156,7 +156,10 @@ const char* neighbourSourceName(NeighbourSource s) { return yaml::enumName(schem
 std::vector<std::string> runModeNames() { return yaml::enumNames(schema::kRunModes); }
 std::vector<std::string> neighbourSourceNames() { return yaml::enumNames(schema::kSources); }
 std::vector<std::string> transportNames() { return schema::kTransports; }
-const char* runModeLabel(RunMode m) { return m == RunMode::LockStep ? "lock-step" : "real-time"; }
+const char* runModeLabel(RunMode m) {
+  if (m == RunMode::Bridge) return "real-time bridge";
+  return m == RunMode::LockStep ? "lock-step" : "real-time";
+}
 
 bool neighbourSourceFromName(const std::string& name, NeighbourSource& out) {
   for (const auto& e : schema::kSources) {

@@ -5,6 +5,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "grf/ros_names.hpp"
 #include "grf/yaml_text.hpp"
 #include "scenario_obstacles.hpp"
 
@@ -139,6 +140,22 @@ void readTransport(const yaml::Value& v, const yaml::Section&, Scenario& s) {
   }
 }
 
+// A ROS 2 name (robots.*): a topic must be non-empty; the namespace may be empty and may hold {id}.
+Key rosName(const char* path, std::string RobotParams::*field, bool is_namespace) {
+  return {path,
+          [field, is_namespace](const yaml::Value& v, const yaml::Section&, Scenario& s) {
+            std::string name = v.string();
+            if (name.empty() && !is_namespace) v.error("must be a ROS 2 topic name, got an empty string");
+            const std::string why = ros::invalidRosName(name, is_namespace);
+            if (!why.empty())
+              v.error("'" + name + "' is not a valid ROS 2 " + (is_namespace ? "namespace" : "name") + ": " + why);
+            s.robots.*field = std::move(name);
+          },
+          [field](const Scenario& s) { return yaml::quoted(s.robots.*field); },
+          {},
+          {}};
+}
+
 // ---------------------------------------------------------------------------------------------
 // The table, in the order keys are written and listed in errors. Reading takes a section's own
 // keys in this order, then its subsections.
@@ -254,6 +271,25 @@ std::vector<Key> makeKeys() {
       number(GRF_FIELD(global_potential.other_distance), yaml::kPositive),
       number(GRF_FIELD(global_potential.gain), yaml::kPositive),
       number(GRF_FIELD(global_potential.damping), yaml::kNonNegative),
+
+      rosName("robots.namespace", &RobotParams::ros_namespace, true),
+      rosName("robots.pose_topic", &RobotParams::pose_topic, false),
+      choice(GRF_FIELD(robots.pose_type), kPoseMessages),
+      rosName("robots.cmd_topic", &RobotParams::cmd_topic, false),
+      choice(GRF_FIELD(robots.drive), kDrives),
+      choice(GRF_FIELD(robots.command_frame), kCommandFrames),
+      number(GRF_FIELD(robots.lookahead), yaml::kPositive),
+      number(GRF_FIELD(robots.axle_length), yaml::kPositive),
+      number(GRF_FIELD(robots.wheel_max_speed), yaml::kPositive),
+      number(GRF_FIELD(robots.pose_timeout_s), yaml::kPositive),
+      number(GRF_FIELD(robots.stop_distance), yaml::kNonNegative),
+
+      number(GRF_FIELD(emulator.pose_rate_hz), yaml::kPositive),
+      number(GRF_FIELD(emulator.integration_hz), yaml::kPositive),
+      number(GRF_FIELD(emulator.position_noise), yaml::kNonNegative),
+      number(GRF_FIELD(emulator.heading_noise), yaml::kNonNegative),
+      number(GRF_FIELD(emulator.latency_s), yaml::kNonNegative),
+      number(GRF_FIELD(emulator.dropout), yaml::kUnitHalfOpen),
   };
 }
 

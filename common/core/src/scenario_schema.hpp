@@ -70,8 +70,14 @@ inline constexpr yaml::EnumTable<GradientEnergy, 2> kGradientEnergies{
     {{"potential", GradientEnergy::Potential}, {"full", GradientEnergy::Full}}};
 inline constexpr yaml::EnumTable<NoiseMode, 2> kNoiseModes{
     {{"per_observation", NoiseMode::PerObservation}, {"per_robot", NoiseMode::PerRobot}}};
-inline constexpr yaml::EnumTable<RunMode, 2> kRunModes{
-    {{"lockstep", RunMode::LockStep}, {"realtime", RunMode::RealTime}}};
+inline constexpr yaml::EnumTable<RunMode, 3> kRunModes{
+    {{"lockstep", RunMode::LockStep}, {"realtime", RunMode::RealTime}, {"bridge", RunMode::Bridge}}};
+inline constexpr yaml::EnumTable<DriveKind, 2> kDrives{
+    {{"holonomic", DriveKind::Holonomic}, {"diff_drive", DriveKind::DiffDrive}}};
+inline constexpr yaml::EnumTable<CommandFrame, 2> kCommandFrames{
+    {{"world", CommandFrame::World}, {"body", CommandFrame::Body}}};
+inline constexpr yaml::EnumTable<PoseMessage, 2> kPoseMessages{
+    {{"pose_stamped", PoseMessage::PoseStamped}, {"odometry", PoseMessage::Odometry}}};
 inline constexpr yaml::EnumTable<NeighbourSource, 2> kSources{
     {{"sensing", NeighbourSource::Sensing}, {"peer", NeighbourSource::Peer}}};
 

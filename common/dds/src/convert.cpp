@@ -191,7 +191,9 @@ std::unique_ptr<grf_msgs::WorldInfo> makeWorldInfo(const Scenario& s, const std:
   info->scenario_yaml(yaml);
   info->run_id(run_id);
   info->seed(s.seed);
-  info->mode(s.run.mode == RunMode::RealTime ? grf_msgs::RealTime : grf_msgs::LockStep);
+  info->mode(s.run.mode == RunMode::Bridge     ? grf_msgs::Bridge
+             : s.run.mode == RunMode::RealTime ? grf_msgs::RealTime
+                                               : grf_msgs::LockStep);
   info->robot_count(s.robotCount());
   info->group_count(s.groupCount());
   info->ended(false);

@@ -82,7 +82,7 @@ bool transientLocal(TopicKind t) { return t == TopicKind::World || t == TopicKin
 QosSettings QosSettings::of(const Scenario& scenario) {
   QosSettings s;
   s.robots = scenario.robotCount();
-  s.realtime = scenario.run.mode == RunMode::RealTime;
+  s.realtime = isRealTime(scenario.run.mode);
   s.command_deadline_s = scenario.run.command_deadline_s;
   return s;
 }

@@ -179,7 +179,7 @@ Reject checkWorldInfo(const grf_msgs::WorldInfo& w) {
   if (Reject r = checkSegments(w.segments()); r != Reject::None) return r;
   if (Reject r = checkCircles(w.circles()); r != Reject::None) return r;
   if (w.robot_count() == 0 || w.group_count() == 0 || w.group_count() > grf_msgs::MAX_GROUPS) return Reject::Invalid;
-  if (static_cast<std::uint32_t>(w.mode()) > static_cast<std::uint32_t>(grf_msgs::RealTime)) return Reject::Invalid;
+  if (static_cast<std::uint32_t>(w.mode()) > static_cast<std::uint32_t>(grf_msgs::Bridge)) return Reject::Invalid;
   return Reject::None;
 }
 

@@ -11,11 +11,16 @@
 #include "grf/metrics.hpp"
 #include "grf/obstacles.hpp"
 #include "grf/params.hpp"
+#include "grf/robot_interface.hpp"
 #include "grf/scenario_error.hpp"
 
 namespace grf {
 
-enum class RunMode { LockStep, RealTime };
+// Bridge: real time with real robots (or grf-robot-emu): the world integrates nothing, it
+// takes the robots' poses from their ROS 2 topics and sends their commands there.
+enum class RunMode { LockStep, RealTime, Bridge };
+// Real time and bridge runs tick at run.rate_hz; lock-step runs wait for every answer.
+inline bool isRealTime(RunMode m) { return m != RunMode::LockStep; }
 enum class NeighbourSource { Sensing, Peer };
 
 /// The run.transport names: the Fast DDS profiles deploy/fastdds/<name>.xml. A name, not an enum:
@@ -62,6 +67,8 @@ struct Scenario {
   RunParams run;
   GradientParams gradient;
   GlobalPotentialParams global_potential;
+  RobotParams robots;       // run.mode bridge, grf-robot-emu and onboard agents
+  EmulatorParams emulator;  // grf-robot-emu
 
   std::uint32_t robotCount() const;
   std::uint32_t groupCount() const { return static_cast<std::uint32_t>(group_sizes.size()); }
