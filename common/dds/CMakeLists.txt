@@ -8,6 +8,7 @@ add_library(grf_dds STATIC
   src/participant.cpp
   src/pubsub.cpp
   src/qos.cpp
+  src/ros2.cpp
   src/validate.cpp
   src/world_follower.cpp)
 target_include_directories(grf_dds PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
