@@ -79,6 +79,7 @@ class AgentNode {
     createEndpoints();
     spdlog::info("robot {} (group {}) of '{}': {} robots, {}, neighbours from {}", id_, group_, scenario_.name,
                  scenario_.robotCount(), runModeLabel(scenario_.run.mode), neighbourSourceName(source_));
+    if (follower_->info() && !sourceAgreesWithWorld()) return finish(exit_code_);
     loop();
     return finish(exit_code_);
   }
@@ -98,6 +99,31 @@ class AgentNode {
       spdlog::warn("the world's run has {} robots, --scenario {} has {}", follower_->info()->robot_count(),
                    o_.scenario_file, scenario_.robotCount());
     }
+    if (t.first) sourceAgreesWithWorld();
+  }
+
+  // A world and agents that take neighbours from different places never meet (a world that
+  // sends sensing waits for sensing readers that never come, agents in peer mode wait for poses
+  // that never come): said at once, here (exit 2) and by the world, which reads this agent's
+  // source on grf/status and ends the run naming its robot. Compared with the world's own
+  // scenario (its grf/world sample without this agent's --set).
+  bool sourceAgreesWithWorld() {
+    NeighbourSource world_source = source_;
+    try {
+      world_source = dds::scenarioFromWorldInfo(*follower_->info()).run.source;
+    } catch (const std::exception&) {
+      return true;  // not reached: the follower parsed the sample before it followed it
+    }
+    if (world_source == source_) return true;
+    spdlog::error(
+        "the world takes neighbours from {}, this agent from {}{}: every process of a run needs the same run.source "
+        "(grf-launch --source sets it for all)",
+        neighbourSourceName(world_source), neighbourSourceName(source_),
+        o_.source ? " (--source)" : " (its run.source)");
+    exit_code_ = 2;
+    run_over_ = true;
+    source_mismatch_ = true;
+    return false;
   }
 
   void createEndpoints() {
@@ -441,6 +467,7 @@ class AgentNode {
     status_out_.peer_received(pc.received);
     status_out_.peer_outside_box(pc.outside_box);
     status_out_.peer_in_range(pc.in_range);
+    status_out_.source(dds::toMsg(source_));
     status_w_->write(status_out_);
     lifecycle_.markReported();
   }
@@ -476,8 +503,15 @@ class AgentNode {
     if (status_w_) {
       lifecycle_.stopping();
       if (realtime_ && cmd_w_ && inputs_.lastStep()) publishCommand(*inputs_.lastStep(), {0.0, 0.0});
+      // A source that disagrees with the world's: make sure the world hears it (our source is in
+      // the status) before we go, so that it ends the run too instead of waiting for us.
+      if (source_mismatch_) {
+        const auto limit = Clock::now() + std::chrono::seconds(3);
+        while (status_w_->matched() < 1 && Clock::now() < limit)
+          std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
       publishStatus();
-      status_w_->waitForAcknowledgments(0.2);
+      status_w_->waitForAcknowledgments(source_mismatch_ ? 2.0 : 0.2);
     }
     const dds::RejectCounters c = inputCounters();
     const PeerCounters pc = peerCounters();
@@ -519,6 +553,7 @@ class AgentNode {
   std::unique_ptr<VelocityController> controller_;
   int exit_code_ = 0;
   bool run_over_ = false;
+  bool source_mismatch_ = false;  // the world takes neighbours from elsewhere: exit 2
 
   dds::Notifier notifier_;
   std::mutex mu_;                   // everything below, between the main loop and input callbacks

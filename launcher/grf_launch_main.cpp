@@ -75,7 +75,9 @@ int run(int argc, char** argv) {
          "else each program's own: an installed tree's share/grf-swarm/fastdds or the source tree's deploy/fastdds)")
       ->check(CLI::ExistingDirectory)
       ->group(adv);
-  app.add_option("--source", o.source, "How agents learn their neighbourhood (default: the scenario's run.source)")
+  app.add_option("--source", o.source,
+                 "Where agents take their neighbours from, for every process: --set run.source=... (default: the "
+                 "scenario's)")
       ->check(CLI::IsMember(grf::neighbourSourceNames()))
       ->group(adv);
   app.add_option("--discovery-timeout", o.discovery_timeout_s, "Seconds the world waits for every agent (default 120)")

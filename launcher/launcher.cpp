@@ -545,7 +545,7 @@ void Run::writeLaunchJson(std::optional<int> exit_code) const {
   j["run_id"] = run_id_;
   j["scenario"] = sc_.name;
   j["scenario_file"] = fs::absolute(o_.scenario_path).string();
-  j["overrides"] = o_.overrides;
+  j["overrides"] = runOverrides(o_);
   j["robots"] = sc_.robotCount();
   j["groups"] = sc_.groupCount();
   j["agents_here"] = agentCount();
@@ -648,6 +648,12 @@ constexpr OnlyPart kOnlyParts[] = {{roleName(Role::World), &LaunchOptions::start
                                    {"agents", &LaunchOptions::start_agents}};
 }  // namespace
 
+std::vector<std::string> runOverrides(const LaunchOptions& o) {
+  std::vector<std::string> out = o.overrides;
+  if (!o.source.empty()) out.push_back("run.source=" + o.source);
+  return out;
+}
+
 std::vector<std::string> onlyNames() {
   std::vector<std::string> out;
   for (const auto& p : kOnlyParts) out.emplace_back(p.name);
@@ -700,7 +706,7 @@ std::vector<PlannedChild> buildPlan(const LaunchOptions& o, const Scenario& sc, 
     env.push_back("ROS_DISCOVERY_SERVER=127.0.0.1:" + ds_port);
   }
   std::vector<std::string> sets;
-  for (const auto& kv : o.overrides) {
+  for (const auto& kv : runOverrides(o)) {
     sets.push_back("--set");
     sets.push_back(kv);
   }
@@ -765,10 +771,6 @@ std::vector<PlannedChild> buildPlan(const LaunchOptions& o, const Scenario& sc, 
       c.spec.nice = kAgentNice;
       c.spec.exe = bins.agent;
       c.spec.args = {"--id", std::to_string(id), "--scenario", scenario};
-      if (!o.source.empty()) {
-        c.spec.args.push_back("--source");
-        c.spec.args.push_back(o.source);
-      }
       c.spec.args.insert(c.spec.args.end(), sets.begin(), sets.end());
       plan.push_back(std::move(c));
     }
@@ -783,7 +785,7 @@ std::vector<PlannedChild> buildPlan(const LaunchOptions& o, const Scenario& sc, 
 int runLaunch(const LaunchOptions& o, const std::string& self_exe) {
   Scenario sc;
   try {
-    sc = loadScenario(o.scenario_path, o.overrides);
+    sc = loadScenario(o.scenario_path, runOverrides(o));
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 2;

@@ -43,7 +43,7 @@ struct LaunchOptions {
   std::string run_id;   // "" = a fresh one
   bool start_world = true, start_monitor = true, start_agents = true;  // --only
   std::optional<std::pair<std::uint32_t, std::uint32_t>> agent_range;  // --agents FIRST-LAST
-  std::string source;                            // grf-agent --source; "" = the scenario's run.source
+  std::string source;                            // run.source for every process; "" = the scenario's
   std::string profiles_dir;                      // GRF_FASTDDS_PROFILES for the children; "" = inherited
   double discovery_timeout_s = 120;              // the world gives up waiting for agents after this
   double end_grace_s = 10;                       // after the world's end, for the others to end by themselves
@@ -53,6 +53,12 @@ struct LaunchOptions {
   std::string ready_regex = kDefaultReadyRegex;  // a line of the world's log: all agents are there
   std::string shm_dir = "/dev/shm";
 };
+
+// The scenario overrides every process of the run gets (and the launcher reads the scenario
+// with): `options.overrides`, then "run.source=<source>" when options.source is set. One option
+// means one thing for every process: --source reaches the world and the monitor as well as the
+// agents (a world that sends sensing to agents that wait for peers never starts).
+std::vector<std::string> runOverrides(const LaunchOptions& options);
 
 // --only: the parts of a run to start here ("world", "monitor", "agents"), and setting
 // start_world, start_monitor and start_agents of `o` to the ones in `only` (names from onlyNames()).

@@ -280,9 +280,22 @@ class WorldNode {
       }
       const Reject r = dds::checkStatus(status_in_, shape_);
       if (!status_guard_.check(r, [&] { return "agent " + std::to_string(status_in_.id()); })) continue;
+      checkAgentSource(status_in_);
       status_instances_[info.instance_handle] = status_in_.id();
       roster_.onStatus(status_in_.id(), dds::fromMsg(status_in_.state()), Clock::now());
     }
+  }
+
+  // An agent that takes its neighbours from elsewhere than this world sends them (sensing or
+  // peers' states) never gets an input: the run cannot work, so it ends now, naming the robot
+  // (a setup error: grf-world exits 2, after saying on grf/world that the run is over).
+  void checkAgentSource(const msg::AgentStatus& a) const {
+    const NeighbourSource theirs = dds::fromMsg(a.source());
+    if (theirs == scenario_.run.source) return;
+    throw std::runtime_error(fmt::format(
+        "robot {}'s agent takes neighbours from {}, this world from {}: every process of a run needs the same "
+        "run.source (grf-launch --source sets it for all); ending the run",
+        a.id(), neighbourSourceName(theirs), neighbourSourceName(scenario_.run.source)));
   }
 
   void takeMetrics() {

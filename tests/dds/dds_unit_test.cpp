@@ -396,6 +396,13 @@ TEST_F(DdsValidate, OtherTopics) {
   EXPECT_EQ(checkStatus(a, shape), Reject::None);
   a.group(1);
   EXPECT_EQ(checkStatus(a, shape), Reject::UnknownGroup);
+  a.group(0);
+  a.source(msg::SourcePeer);
+  EXPECT_EQ(checkStatus(a, shape), Reject::None);
+  a.source(static_cast<msg::NeighbourSource>(2));  // outside the enum: from a foreign or broken writer
+  EXPECT_EQ(checkStatus(a, shape), Reject::Invalid);
+  EXPECT_EQ(fromMsg(toMsg(NeighbourSource::Peer)), NeighbourSource::Peer);
+  EXPECT_EQ(fromMsg(toMsg(NeighbourSource::Sensing)), NeighbourSource::Sensing);
 
   auto w = makeWorldInfo(scenario, "r");
   EXPECT_EQ(checkWorldInfo(*w), Reject::None);

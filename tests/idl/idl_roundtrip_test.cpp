@@ -200,6 +200,7 @@ msg::AgentStatus makeStatus(std::uint32_t id) {
   a.peer_received(0xB00000000000000BULL);
   a.peer_outside_box(0xC00000000000000CULL);
   a.peer_in_range(0xD00000000000000DULL);
+  a.source(msg::SourcePeer);
   return a;
 }
 
@@ -318,6 +319,7 @@ void expectEqual(const msg::AgentStatus& a, const msg::AgentStatus& b) {
   EXPECT_EQ(a.peer_received(), b.peer_received());
   EXPECT_EQ(a.peer_outside_box(), b.peer_outside_box());
   EXPECT_EQ(a.peer_in_range(), b.peer_in_range());
+  EXPECT_EQ(a.source(), b.source());
 }
 
 // ---- serialization helpers ----------------------------------------------------------------------

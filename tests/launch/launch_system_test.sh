@@ -11,10 +11,18 @@
 #                  shared memory;
 #   discovery      run.transport discovery: the launcher starts a fast-discovery-server, every
 #                  process is its client, the run exits 0 with grf-sim's trajectory, and nothing
-#                  (server included) is left.
+#                  (server included) is left;
+#   source-peer    --source peer --mode realtime: --source reaches every process (the world too,
+#                  which then publishes poses instead of sensing), the run exits 0, every agent
+#                  commanded its robot and the robots moved;
+#   source-mismatch  the world, the monitor and agents 0-4 with --source peer, agent 5 started by
+#                  hand with --source sensing (as on another host with other options): the agent
+#                  exits 2 saying the world takes neighbours from peer, the world ends the run
+#                  naming robot 5, and the launch fails with that message, without waiting for
+#                  the discovery timeout.
 # Environment (set by ctest): GRF_BUILD_DIR, GRF_SOURCE_DIR, GRF_TEST_WORK, GRF_TEST_DOMAIN.
 set -euo pipefail
-mode=${1:?usage: $0 parity|sigint|kill-agent|kill-launcher|discovery}
+mode=${1:?usage: $0 parity|sigint|kill-agent|kill-launcher|discovery|source-peer|source-mismatch}
 domain=${GRF_TEST_DOMAIN:-171}
 work=${GRF_TEST_WORK:-/tmp/grf-launch-tests}/$mode
 # shellcheck source=lib.sh
@@ -70,6 +78,62 @@ EOF
   pgid=$(launch_json "$out" process_group)
   check_no_run_processes
   check_no_shm_left
+  ;;
+
+source-peer)
+  rc=0
+  "$launch" "$scenario" --source peer --mode realtime --set run.rate_hz=50 --steps 150 "${common[@]}" --timeout 150 \
+    >"$work/launch.out" 2>&1 || rc=$?
+  note "grf-launch exit $rc"
+  [ $rc -eq 0 ] || { cat "$work/launch.out" >&2; fail "grf-launch --source peer --mode realtime exited $rc"; }
+  grep -q 'neighbours from peer' "$out/logs/world.log" || fail "the world did not take run.source peer from --source"
+  for i in 0 1 2 3 4 5; do
+    grep -q 'neighbours from peer' "$out/logs/agent-$i.log" || fail "agent $i is not in peer mode"
+    commands=$(sed -n 's/.*summary: id [0-9]* last_step [0-9a-z]* commands \([0-9]*\).*/\1/p' "$out/logs/agent-$i.log")
+    [ "${commands:-0}" -gt 0 ] || fail "agent $i commanded nothing (summary: ${commands:-none})"
+  done
+  check_csv "$out/trajectory.csv"
+  python3 - "$out" <<'EOF3' || fail "the real-time peer-mode run did not move the robots to its end"
+import csv, json, os, sys
+out = sys.argv[1]
+s = json.load(open(os.path.join(out, "summary.json")))
+assert s["steps"] == 150 and not s["interrupted"], s
+rows = list(csv.DictReader(open(os.path.join(out, "trajectory.csv"))))
+first = {r["id"]: (float(r["x"]), float(r["y"])) for r in rows if r["step"] == "0"}
+last = {r["id"]: (float(r["x"]), float(r["y"])) for r in rows if r["step"] == "150"}
+moved = [i for i in first if abs(first[i][0] - last[i][0]) + abs(first[i][1] - last[i][1]) > 1e-3]
+assert len(first) == 6 and len(last) == 6 and len(moved) == 6, (first, last)
+print("-- 150 real-time ticks in peer mode, every robot moved")
+EOF3
+  pgid=$(launch_json "$out" process_group)
+  check_no_run_processes
+  check_no_shm_left
+  ;;
+
+source-mismatch)
+  # Lock-step: the world waits for all six agents, so without the check it would wait for the
+  # discovery timeout (120 s) and fail differently ("started without every agent").
+  start_launcher "$scenario" --source peer --agents 0-4 "${common[@]}" --timeout 150
+  "$GRF_BUILD_DIR/agent/grf-agent" --id 5 --scenario "$scenario" --source sensing --set "run.domain=$domain" \
+    >"$work/agent-5.log" 2>&1 &
+  stray=$!
+  run_pids="$run_pids $stray"
+  rc=0
+  wait "$launcher_pid" || rc=$?
+  launcher_pid=
+  arc=0
+  wait "$stray" || arc=$?
+  note "grf-launch exit $rc, the stray agent's exit $arc"
+  [ $rc -eq 1 ] || fail "grf-launch exited $rc, expected 1 (a failed world)"
+  grep -q "robot 5's agent takes neighbours from sensing, this world from peer" "$work/launch.out" ||
+    fail "the launcher did not report the world's error naming robot 5"
+  grep -q "world .*failed: exit" "$work/launch.out" || fail "the launcher did not report the world's failure"
+  ! grep -q 'without everyone' "$out/logs/world.log" || fail "the world waited for the discovery timeout"
+  [ $arc -eq 2 ] || { cat "$work/agent-5.log" >&2; fail "the agent with --source sensing exited $arc, expected 2"; }
+  grep -q 'the world takes neighbours from peer, this agent from sensing' "$work/agent-5.log" ||
+    fail "the agent did not say the world takes neighbours from elsewhere"
+  pgid=$(launch_json "$out" process_group)
+  check_no_run_processes
   ;;
 
 sigint)

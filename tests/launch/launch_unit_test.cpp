@@ -280,6 +280,30 @@ TEST(BuildPlan, OneMonitorOneWorldOneAgentPerRobot) {
             (std::vector<std::string>{"GRF_RUN_ID=run-1", "GRF_FASTDDS_PROFILES=/x/fastdds"}));
 }
 
+// --source is run.source for every process (the world and the monitor too, not only the agents:
+// a world that sends sensing to agents that wait for peers never starts), after the --set ones.
+TEST(BuildPlan, SourceReachesEveryProcess) {
+  LaunchOptions o;
+  o.scenario_path = "/tmp/s.yaml";
+  o.overrides = {"run.domain=7", "run.source=sensing"};
+  o.source = "peer";
+  EXPECT_EQ(runOverrides(o), (std::vector<std::string>{"run.domain=7", "run.source=sensing", "run.source=peer"}));
+  const Binaries bins{"/b/grf-world", "/b/grf-agent", "/b/grf-monitor", ""};
+  const auto plan = buildPlan(o, smallScenario(), bins, "run-1", {});
+  ASSERT_EQ(plan.size(), 8u);
+  for (const auto& c : plan) {
+    const auto& a = c.spec.args;
+    auto last_set = std::find(a.rbegin(), a.rend(), "run.source=peer");
+    ASSERT_NE(last_set, a.rend()) << c.spec.name << " does not get run.source=peer";
+    EXPECT_EQ(*std::next(last_set), "--set") << c.spec.name;
+    EXPECT_LT(std::find(a.begin(), a.end(), "run.source=sensing") - a.begin(), a.rend() - last_set - 1)
+        << c.spec.name << ": --source comes after the --set ones";
+    EXPECT_FALSE(has(a, "--source")) << c.spec.name << " gets an agent-only option";
+  }
+  o.source.clear();
+  EXPECT_EQ(runOverrides(o), o.overrides);
+}
+
 // --only names the parts of a run; the processes are named after their roles.
 TEST(BuildPlan, RoleAndPartNames) {
   EXPECT_EQ(onlyNames(), (std::vector<std::string>{"world", "monitor", "agents"}));

@@ -237,4 +237,12 @@ AgentState fromMsg(grf_msgs::AgentState s) {
   return AgentState::Stopping;  // checkStatus rejects values outside the enum before this
 }
 
+grf_msgs::NeighbourSource toMsg(NeighbourSource s) {
+  return s == NeighbourSource::Peer ? grf_msgs::SourcePeer : grf_msgs::SourceSensing;
+}
+
+NeighbourSource fromMsg(grf_msgs::NeighbourSource s) {
+  return s == grf_msgs::SourcePeer ? NeighbourSource::Peer : NeighbourSource::Sensing;  // checkStatus: in range
+}
+
 }  // namespace grf::dds

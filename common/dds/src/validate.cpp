@@ -168,6 +168,7 @@ Reject checkStatus(const grf_msgs::AgentStatus& a, const SwarmShape& shape) {
   if (!groupOk(shape, a.id(), a.group())) return Reject::UnknownGroup;
   if (!finite(a.sampler_mean_us()) || !finite(a.sampler_max_us())) return Reject::NonFinite;
   if (static_cast<std::uint32_t>(a.state()) > static_cast<std::uint32_t>(grf_msgs::Stopping)) return Reject::Invalid;
+  if (static_cast<std::uint32_t>(a.source()) > static_cast<std::uint32_t>(grf_msgs::SourcePeer)) return Reject::Invalid;
   return Reject::None;
 }
 

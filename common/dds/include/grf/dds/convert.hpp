@@ -53,6 +53,8 @@ void fromMsg(const grf_msgs::SwarmMetrics& in, SwarmMetrics& out);
 // ---- AgentState (grf/status) --------------------------------------------------------------------
 grf_msgs::AgentState toMsg(AgentState s);
 AgentState fromMsg(grf_msgs::AgentState s);
+grf_msgs::NeighbourSource toMsg(NeighbourSource s);
+NeighbourSource fromMsg(grf_msgs::NeighbourSource s);
 
 // ---- WorldInfo ---------------------------------------------------------------------------------
 /// Everything a late joiner needs: the arena's obstacles (walls as lines), the scenario as YAML
