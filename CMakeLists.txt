@@ -49,6 +49,7 @@ add_subdirectory(agent)
 add_subdirectory(world)
 add_subdirectory(sim)
 add_subdirectory(monitor)
+add_subdirectory(emulator)
 add_subdirectory(launcher)
 add_subdirectory(experiments)
 

@@ -66,6 +66,11 @@ int run(int argc, char** argv) {
       ->delimiter(',')
       ->check(CLI::IsMember(grf::launch::onlyNames()))
       ->group(adv);
+  app.add_option("--robots", o.robots,
+                 "run.mode bridge: emulated (start grf-robot-emu, the default) or external (real robots, or robots "
+                 "started elsewhere, on their ROS 2 topics)")
+      ->check(CLI::IsMember({"emulated", "external"}))
+      ->group(adv);
   grf::cli::addCountRange(app, "--agents", agents, "Start only the agents of these robot ids: N or FIRST-LAST",
                           UINT32_MAX)
       ->group(adv);

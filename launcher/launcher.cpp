@@ -288,7 +288,7 @@ std::size_t Run::runningCount() const {
 
 std::size_t Run::runProcessesLeft() const {
   std::size_t n = 0;
-  for (const auto& c : children_) n += c.running && c.plan.role != Role::DiscoveryServer;
+  for (const auto& c : children_) n += c.running && !isService(c.plan.role);
   return n;
 }
 
@@ -382,6 +382,9 @@ void Run::onExit(Child& c) {
       break;
     case Role::DiscoveryServer:
       if (!c.clean) beginStop("the Discovery Server failed");
+      break;
+    case Role::Robots:
+      if (!c.clean) beginStop("the robot emulator failed");
       break;
     case Role::Agent: break;  // the world stops that robot and goes on; the launch fails at its end
   }
@@ -661,9 +664,14 @@ void selectOnly(LaunchOptions& o, const std::vector<std::string>& only) {
   }
 }
 
+bool emulatesRobots(const LaunchOptions& o, const Scenario& sc) {
+  return sc.run.mode == RunMode::Bridge && o.robots != "external";
+}
+
 Binaries findBinaries(const std::string& bin_dir, const std::string& self_exe, const LaunchOptions& o,
-                      bool discovery_server) {
+                      bool discovery_server, bool emulator) {
   Binaries b;
+  if (emulator) b.emulator = findOne("grf-robot-emu", "emulator", bin_dir, self_exe);
   if (discovery_server) b.discovery_server = findOne("fast-discovery-server", "", "", "/usr/bin/fast-discovery-server");
   if (o.start_world) b.world = findOne("grf-world", "world", bin_dir, self_exe);
   if (o.start_agents) b.agent = findOne("grf-agent", "agent", bin_dir, self_exe);
@@ -732,6 +740,17 @@ std::vector<PlannedChild> buildPlan(const LaunchOptions& o, const Scenario& sc, 
     }
     plan.push_back(std::move(c));
   }
+  if (!bins.emulator.empty()) {
+    // First: the world waits for every robot's pose before it starts the run.
+    PlannedChild c{Role::Robots, 0, {}};
+    c.spec.name = roleName(Role::Robots);
+    c.spec.exe = bins.emulator;
+    c.spec.args = {scenario};
+    c.spec.args.insert(c.spec.args.end(), sets.begin(), sets.end());
+    if (o.trajectory)
+      c.spec.args.insert(c.spec.args.end(), {"--trajectory", (fs::path(o.out_dir) / "robots.csv").string()});
+    plan.push_back(std::move(c));
+  }
   if (o.start_monitor) {
     PlannedChild c{Role::Monitor, 0, {}};
     c.spec.name = roleName(Role::Monitor);
@@ -749,7 +768,8 @@ std::vector<PlannedChild> buildPlan(const LaunchOptions& o, const Scenario& sc, 
     c.spec.args.insert(c.spec.args.end(), sets.begin(), sets.end());
     char wait[32];
     std::snprintf(wait, sizeof wait, "%g", o.discovery_timeout_s);
-    c.spec.args.insert(c.spec.args.end(), {"--run-id", run_id, "--wait-agents-s", wait});
+    c.spec.args.insert(c.spec.args.end(), {"--run-id", run_id, "--wait-agents-s", wait, "--report",
+                                           (fs::path(o.out_dir) / "world.json").string()});
     if (o.start_monitor) c.spec.args.push_back("--monitor");
     plan.push_back(std::move(c));
   }
@@ -806,7 +826,12 @@ int runLaunch(const LaunchOptions& o, const std::string& self_exe) {
   for (char** e = environ; e && *e; ++e) base_env.emplace_back(*e);
   Binaries bins;
   try {
-    bins = findBinaries(o.bin_dir, self_exe, o, needsDiscoveryServer(o, sc, base_env));
+    if (!o.robots.empty() && sc.run.mode != RunMode::Bridge) {
+      throw std::runtime_error("--robots " + o.robots +
+                               ": only a run.mode bridge run has robots to emulate (this run is " +
+                               runModeLabel(sc.run.mode) + "; use --mode bridge)");
+    }
+    bins = findBinaries(o.bin_dir, self_exe, o, needsDiscoveryServer(o, sc, base_env), emulatesRobots(o, sc));
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 2;
@@ -821,8 +846,8 @@ int runLaunch(const LaunchOptions& o, const std::string& self_exe) {
     spdlog::error("cannot create {}: {}", logs.string(), ec.message());
     return 2;
   }
-  for (const char* f :
-       {"metrics.csv", "summary.json", "trajectory.csv", "launch.json", "scenario.yaml", "snapshot.svg"})
+  for (const char* f : {"metrics.csv", "summary.json", "trajectory.csv", "launch.json", "scenario.yaml", "snapshot.svg",
+                        "world.json", "robots.csv"})
     fs::remove(out / f, ec);
   for (const auto& e : fs::directory_iterator(logs, ec))
     if (e.path().extension() == ".log") fs::remove(e.path(), ec);

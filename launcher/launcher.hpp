@@ -15,14 +15,18 @@
 namespace grf::launch {
 
 // DiscoveryServer: a fast-discovery-server this launch starts for run.transport "discovery"
-// (when ROS_DISCOVERY_SERVER is not set); it is stopped once the run's other processes ended.
-enum class Role { DiscoveryServer, Monitor, World, Agent };
+// (when ROS_DISCOVERY_SERVER is not set); Robots: grf-robot-emu, the emulated robots of a
+// run.mode bridge run. Both are services: stopped once the run's other processes ended.
+enum class Role { DiscoveryServer, Robots, Monitor, World, Agent };
+
+constexpr bool isService(Role role) { return role == Role::DiscoveryServer || role == Role::Robots; }
 
 // The name of a role's process: "discovery-server", "monitor", "world", "agent" (an agent's is
 // "agent-<id>"). It names the log (OUT/logs/<name>.log), the launch.json entry and the messages.
 constexpr const char* roleName(Role role) {
   switch (role) {
     case Role::DiscoveryServer: return "discovery-server";
+    case Role::Robots: return "robots";
     case Role::Monitor: return "monitor";
     case Role::World: return "world";
     case Role::Agent: break;
@@ -43,7 +47,10 @@ struct LaunchOptions {
   std::string run_id;   // "" = a fresh one
   bool start_world = true, start_monitor = true, start_agents = true;  // --only
   std::optional<std::pair<std::uint32_t, std::uint32_t>> agent_range;  // --agents FIRST-LAST
-  std::string source;                            // grf-agent --source; "" = the scenario's run.source
+  std::string source;  // grf-agent --source; "" = the scenario's run.source
+  // run.mode bridge: "emulated" (the default) starts grf-robot-emu for the robots, "external"
+  // expects real robots (or another emulator) on their ROS 2 topics.
+  std::string robots;
   std::string profiles_dir;                      // GRF_FASTDDS_PROFILES for the children; "" = inherited
   double discovery_timeout_s = 120;              // the world gives up waiting for agents after this
   double end_grace_s = 10;                       // after the world's end, for the others to end by themselves
@@ -62,6 +69,7 @@ void selectOnly(LaunchOptions& o, const std::vector<std::string>& only);
 struct Binaries {
   std::string world, agent, monitor;
   std::string discovery_server;  // only for run.transport "discovery" without ROS_DISCOVERY_SERVER
+  std::string emulator = {};     // grf-robot-emu, only when the launch emulates the robots
 };
 
 // The UDP port of the Discovery Server a launch starts for `domain`: 11811 (the profile's
@@ -74,7 +82,10 @@ constexpr unsigned discoveryServerPort(std::uint32_t domain) { return 11811 + do
 // missing and where it looked. Only the binaries of `roles` are required; fast-discovery-server
 // (on PATH) only when `discovery_server`.
 Binaries findBinaries(const std::string& bin_dir, const std::string& self_exe, const LaunchOptions& roles,
-                      bool discovery_server = false);
+                      bool discovery_server = false, bool emulator = false);
+
+// Whether the launch starts grf-robot-emu: run.mode bridge, unless --robots external.
+bool emulatesRobots(const LaunchOptions& options, const Scenario& scenario);
 
 // True when the launch starts its own Discovery Server: run.transport "discovery", the world is
 // started here, and ROS_DISCOVERY_SERVER is unset or empty in `base_env`.

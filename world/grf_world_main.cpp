@@ -44,6 +44,8 @@ int run(int argc, char** argv) {
   app.add_option("--status-lease-s", options.status_lease_s, "Liveliness lease of grf/status (as the agents use)")
       ->check(CLI::PositiveNumber);
   app.add_flag("-q,--quiet", options.quiet, "No progress log");
+  app.add_option("--report", options.report,
+                 "Write the run's report (counters; bridge runs: poses, safety stops, latency) to this JSON file");
   app.add_option("--checkpoint", options.checkpoint,
                  "Save the state here every step; a world restarted with the same --run-id resumes from it");
   grf::app::addLogLevelOption(app, log_level);

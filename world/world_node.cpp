@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
 
 #include "GrfTypesPubSubTypes.h"
 #include "grf/app/signals.hpp"
@@ -28,11 +30,16 @@
 #include "grf/dds/robot_writer.hpp"
 #include "grf/dds/topics.hpp"
 #include "grf/dds/validate.hpp"
+#include "grf/drive.hpp"
 #include "grf/resend_timer.hpp"
+#include "grf/ros_names.hpp"
 #include "grf/sensing.hpp"
 #include "grf/world.hpp"
+#include "grf/world/bridge_safety.hpp"
+#include "grf/world/pose_tracker.hpp"
 #include "grf/world/roster.hpp"
 #include "grf/world/step_resends.hpp"
+#include "robot_link.hpp"
 
 namespace grf::world {
 
@@ -75,6 +82,7 @@ class WorldNode {
         shape_(dds::SwarmShape::of(scenario)),
         n_(scenario.robotCount()),
         lockstep_(scenario.run.mode == RunMode::LockStep),
+        bridge_(scenario.run.mode == RunMode::Bridge),
         sensing_source_(scenario.run.source == NeighbourSource::Sensing),
         monitor_sync_(options.monitor && lockstep_),
         state_(initialState(scenario)),
@@ -84,7 +92,11 @@ class WorldNode {
         resends_(resendSettings(scenario)),
         cmd_guard_(std::string(dds::topics::kCmd)),
         status_guard_(std::string(dds::topics::kStatus)),
-        metrics_guard_(std::string(dds::topics::kMetrics)) {
+        metrics_guard_(std::string(dds::topics::kMetrics)),
+        pose_guard_("robot poses"),
+        poses_(scenario.robotCount(), scenario.robots.pose_timeout_s),
+        safety_(SafetySettings{scenario.robotCount(), scenario.arena_half_width,
+                               stopDistance(scenario.robots, scenario.metrics.robot_radius)}) {
     run_id_ = options.run_id.empty()
                   ? scenario.name + "-" + std::to_string(scenario.seed) + "-" + std::to_string(::getpid())
                   : options.run_id;
@@ -119,6 +131,16 @@ class WorldNode {
           [this] { onInput([&] { takeMetrics(); }); });
     }
     if (options.monitor && !lockstep_) spdlog::info("--monitor only synchronises lock-step runs; ignored in real time");
+    if (bridge_) {
+      robot_link_ = std::make_unique<RobotLink>(p, scenario.robots, n_);
+      sensed_rx_ns_.assign(n_, 0);
+      spdlog::info("bridge: robot poses from {} ({}), commands to {} ({}), stop distance {} m",
+                   ros::poseTopic(scenario.robots, 0),
+                   scenario.robots.pose_type == PoseMessage::PoseStamped ? "PoseStamped" : "Odometry",
+                   ros::cmdTopic(scenario.robots, 0),
+                   scenario.robots.drive == DriveKind::DiffDrive ? "differential drive" : "holonomic",
+                   stopDistance(scenario.robots, scenario.metrics.robot_radius));
+    }
   }
 
   ~WorldNode() {
@@ -141,7 +163,12 @@ class WorldNode {
     } catch (const std::exception& e) {
       spdlog::warn("cannot publish the end of the run on grf/world: {}", e.what());
     }
+    if (robot_link_) {
+      // The robots are not left running on their last command.
+      for (std::uint32_t i = 0; i < n_; ++i) robot_link_->send(i, BaseCommand{});
+    }
     world_w_.reset();
+    robot_link_.reset();
     metrics_r_.reset();
     status_r_.reset();
     cmd_r_.reset();
@@ -201,7 +228,50 @@ class WorldNode {
     }
     spdlog::info("commands: {}; status: {}{}", cmd_guard_.counters().summary(), status_guard_.counters().summary(),
                  metrics_r_ ? "; metrics: " + metrics_guard_.counters().summary() : std::string());
+    if (bridge_) finishBridge();
+    if (!options_.report.empty()) {
+      std::ofstream out(options_.report);
+      out << reportJson(report_) << "\n";
+      if (!out) spdlog::error("cannot write the report {}", options_.report);
+    }
     return report_;
+  }
+
+  void finishBridge() {
+    BridgeReport b;
+    b.poses_accepted = poses_.counters().accepted;
+    b.poses_out_of_order = poses_.counters().out_of_order;
+    b.poses_rejected = pose_guard_.counters().rejected;
+    b.commands_sent = twists_sent_;
+    const SafetyCounters& c = safety_.counters();
+    b.stale_pose_stops = c.stale_pose_stops;
+    b.silent_agent_stops = c.silent_agent_stops;
+    b.arena_stops = c.arena_stops;
+    b.proximity_stops = c.proximity_stops;
+    b.stopped_robot_ticks = c.stopped_robot_ticks;
+    b.pose_to_command = summarise(latencies_s_);
+    report_.bridge = b;
+    spdlog::info(
+        "bridge: poses accepted {}, rejected {}, out of order {}; commands sent {}; safety stops: stale pose {}, "
+        "silent agent {}, outside the arena {}, too close {} ({} robot-ticks stopped); pose to command {:.1f} ms mean, "
+        "{:.1f} ms p95, {:.1f} ms max ({} commands)",
+        b.poses_accepted, b.poses_rejected, b.poses_out_of_order, b.commands_sent, b.stale_pose_stops,
+        b.silent_agent_stops, b.arena_stops, b.proximity_stops, b.stopped_robot_ticks, 1e3 * b.pose_to_command.mean_s,
+        1e3 * b.pose_to_command.p95_s, 1e3 * b.pose_to_command.max_s, b.pose_to_command.count);
+  }
+
+  static LatencyStats summarise(std::vector<double> v) {
+    LatencyStats s;
+    if (v.empty()) return s;
+    std::sort(v.begin(), v.end());
+    s.count = v.size();
+    double sum = 0.0;
+    for (double x : v) sum += x;
+    s.mean_s = sum / static_cast<double>(v.size());
+    s.p50_s = v[v.size() / 2];
+    s.p95_s = v[std::min(v.size() - 1, v.size() * 95 / 100)];
+    s.max_s = v.back();
+    return s;
   }
 
   // A checkpoint of this run (a restarted world): the run goes on from its step.
@@ -271,6 +341,7 @@ class WorldNode {
   // (which start before any command or metrics sample can exist: nothing answers before the
   // world publishes).
   void pollInputs() {
+    if (bridge_) takePoses();
     fdds::SampleInfo info;
     while (status_r_->take(status_in_, info)) {
       if (!info.valid_data) {
@@ -335,6 +406,7 @@ class WorldNode {
     if (sensing_source_ && sensing_w_->matched() < n) all = false;
     if (!sensing_source_ && pose_w_->matched() < n) all = false;
     if (options_.monitor && (metrics_r_->matched() < 1 || swarm_w_->matched() < 1)) all = false;
+    if (bridge_ && (!poses_.allSeen() || !robot_link_->unmatchedCommands().empty())) all = false;
     return all;
   }
 
@@ -358,11 +430,17 @@ class WorldNode {
       if (now >= deadline || now >= next_log) {
         std::vector<std::uint32_t> missing;
         everyoneThere(&missing);
-        const std::string what = fmt::format(
+        std::string what = fmt::format(
             "{}/{} agents present{}{}; matched: cmd writers {}, {} readers {}{}", n_ - missing.size(), n_,
             missing.empty() ? "" : " (missing ", missing.empty() ? "" : idList(missing) + ")", cmd_r_->matched(),
             sensing_source_ ? "sensing" : "pose", sensing_source_ ? sensing_w_->matched() : pose_w_->matched(),
             options_.monitor ? fmt::format(", monitor {}", metrics_r_->matched() > 0 ? "yes" : "no") : "");
+        if (bridge_) what += robotsMissing();
+        if (now >= deadline && bridge_ && !poses_.allSeen()) {
+          // Robots cannot join later without a pose to start from: a bridge needs them all.
+          spdlog::error("no pose from every robot after {:.0f} s: {}", options_.wait_agents_s, what);
+          throw std::runtime_error("bridge: robots missing after --wait-agents-s");
+        }
         if (now >= deadline) {
           spdlog::warn("starting after {:.0f} s without everyone: {} (robots join when their agent appears)",
                        options_.wait_agents_s, what);
@@ -398,6 +476,10 @@ class WorldNode {
   }
 
   void publishSensing() {
+    if (bridge_) {
+      for (std::uint32_t i = 0; i < n_; ++i) sensed_rx_ns_[i] = pose_rx_ns_[i];
+      sensed_step_ = state_.step;
+    }
     if (!sensing_source_) return;
     sensing_model_.update(state_);
     const int copies = inputCopies();
@@ -579,6 +661,10 @@ class WorldNode {
     const auto period =
         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / scenario_.run.rate_hz));
     std::unique_lock<std::mutex> lock(mu_);
+    if (bridge_) {
+      takePoses();
+      updateStateFromPoses({});
+    }
     publishPoses();
     publishSensing();
     auto next = Clock::now() + period;
@@ -597,7 +683,11 @@ class WorldNode {
       }
       if (app::stopRequested()) break;
       roster_.realTimeCommands(state_.step, Clock::now(), commands_);
-      integrate(state_, commands_, scenario_);
+      if (bridge_) {
+        bridgeTick();
+      } else {
+        integrate(state_, commands_, scenario_);
+      }
       saveCheckpoint();
       publishPoses();
       publishSensing();
@@ -616,11 +706,80 @@ class WorldNode {
     }
   }
 
+  // ---- bridge ------------------------------------------------------------------------------------
+
+  void takePoses() {
+    robot_link_->takePoses(pose_guard_, [&](std::uint32_t i, const dds::ros2::StampedPose& p, std::int64_t rx_ns) {
+      if (poses_.onPose(i, p.pose, p.stamp_ns, Clock::now()) == PoseVerdict::Accepted) pose_rx_ns_[i] = rx_ns;
+    });
+  }
+
+  std::string robotsMissing() const {
+    std::vector<std::uint32_t> no_pose;
+    poses_.allSeen(&no_pose);
+    const auto no_cmd = robot_link_->unmatchedCommands();
+    std::string out;
+    if (!no_pose.empty()) out += fmt::format("; no pose yet from robot(s) {}", idList(no_pose));
+    if (!no_cmd.empty()) out += fmt::format("; nobody subscribes the cmd_vel of robot(s) {}", idList(no_cmd));
+    return out;
+  }
+
+  // The swarm as the agents see it: each robot at its controlled point, moving with the velocity
+  // its last base command gives that point.
+  void updateStateFromPoses(const std::vector<BaseCommand>& sent) {
+    for (std::uint32_t i = 0; i < n_; ++i) {
+      const Pose2& pose = poses_.pose(i);
+      state_.robots[i].position = controlledPoint(scenario_.robots, pose);
+      state_.robots[i].velocity = sent.empty() ? Vec2{} : controlledVelocity(scenario_.robots, pose, sent[i]);
+    }
+  }
+
+  // One tick of the bridge: the agents' commands through the safety stops to the robots.
+  void bridgeTick() {
+    takePoses();
+    const auto now = Clock::now();
+    checks_.resize(n_);
+    for (std::uint32_t i = 0; i < n_; ++i) {
+      checks_[i] =
+          RobotCheck{controlledPoint(scenario_.robots, poses_.pose(i)), poses_.fresh(i, now), roster_.commandStale(i)};
+    }
+    events_.clear();
+    safety_.apply(checks_, commands_, events_);
+    for (const SafetyEvent& e : events_) {
+      if (e.began) {
+        spdlog::warn("tick {}: robot {} stopped: {}{}", state_.step, e.robot, stopReasonName(e.reason),
+                     e.detail.empty() ? "" : " (" + e.detail + ")");
+      } else {
+        spdlog::info("tick {}: robot {} no longer stopped for {}", state_.step, e.robot, stopReasonName(e.reason));
+      }
+    }
+    sent_.resize(n_);
+    const std::int64_t send_ns = dds::nowNs();
+    for (std::uint32_t i = 0; i < n_; ++i) {
+      sent_[i] = toBaseCommand(scenario_.robots, poses_.pose(i), commands_[i]);
+      if (robot_link_->send(i, sent_[i])) {
+        ++twists_sent_;
+      } else {
+        spdlog::warn("robot {}: cmd_vel write failed", i);
+      }
+      // A command computed from this step's sensing: from its pose's reception to now.
+      if (safety_.state(i) == StopReason::None && roster_.lastCommandStep(i) == sensed_step_ && sensed_rx_ns_[i] > 0 &&
+          latencies_s_.size() < kMaxLatencySamples) {
+        latencies_s_.push_back(1e-9 * static_cast<double>(send_ns - sensed_rx_ns_[i]));
+      }
+    }
+    updateStateFromPoses(sent_);
+    ++state_.step;
+  }
+
+  static constexpr std::size_t kMaxLatencySamples = 1 << 20;
+
   Scenario scenario_;
   WorldOptions options_;
   dds::SwarmShape shape_;
   std::uint32_t n_;
   bool lockstep_;
+  bool bridge_;
   bool sensing_source_;
   bool monitor_sync_;
   std::string run_id_;
@@ -650,6 +809,20 @@ class WorldNode {
   std::map<eprosima::fastrtps::rtps::InstanceHandle_t, std::uint32_t> status_instances_;
 
   dds::InputGuard cmd_guard_, status_guard_, metrics_guard_;
+
+  // Bridge (run.mode bridge).
+  dds::InputGuard pose_guard_;
+  PoseTracker poses_;
+  BridgeSafety safety_;
+  std::unique_ptr<RobotLink> robot_link_;
+  std::vector<std::int64_t> pose_rx_ns_ = std::vector<std::int64_t>(n_, 0);  // reception of each robot's latest pose
+  std::vector<std::int64_t> sensed_rx_ns_;  // ... of the pose each robot's last sensing was built from
+  std::optional<std::uint64_t> sensed_step_;
+  std::vector<RobotCheck> checks_;
+  std::vector<SafetyEvent> events_;
+  std::vector<BaseCommand> sent_;
+  std::vector<double> latencies_s_;
+  std::uint64_t twists_sent_ = 0;
   // Reused buffers: no allocation per step once grown.
   Neighbourhood nb_;
   msg::Sensing sensing_out_;
@@ -661,6 +834,40 @@ class WorldNode {
 };
 
 }  // namespace
+
+std::string reportJson(const WorldReport& r) {
+  nlohmann::ordered_json j;
+  j["steps"] = r.steps;
+  j["wall_s"] = r.wall_s;
+  j["discovery_s"] = r.discovery_s;
+  j["interrupted"] = r.interrupted;
+  j["stopped_robot_steps"] = r.stopped_robot_steps;
+  j["timeouts"] = r.timeouts;
+  j["deadline_stops"] = r.deadline_stops;
+  j["rejoins"] = r.rejoins;
+  j["monitor_timeouts"] = r.monitor_timeouts;
+  j["resent_samples"] = r.resent_samples;
+  j["resend_rounds"] = r.resend_rounds;
+  j["duplicate_agents"] = r.duplicate_agents;
+  if (r.resumed_at) j["resumed_at"] = *r.resumed_at;
+  if (r.bridge) {
+    const BridgeReport& b = *r.bridge;
+    auto& o = j["bridge"];
+    o["poses_accepted"] = b.poses_accepted;
+    o["poses_rejected"] = b.poses_rejected;
+    o["poses_out_of_order"] = b.poses_out_of_order;
+    o["commands_sent"] = b.commands_sent;
+    o["stale_pose_stops"] = b.stale_pose_stops;
+    o["silent_agent_stops"] = b.silent_agent_stops;
+    o["arena_stops"] = b.arena_stops;
+    o["proximity_stops"] = b.proximity_stops;
+    o["stopped_robot_ticks"] = b.stopped_robot_ticks;
+    const LatencyStats& l = b.pose_to_command;
+    o["pose_to_command"] = {
+        {"count", l.count}, {"mean_s", l.mean_s}, {"p50_s", l.p50_s}, {"p95_s", l.p95_s}, {"max_s", l.max_s}};
+  }
+  return j.dump(2);
+}
 
 WorldReport runWorld(const Scenario& scenario, const WorldOptions& options) {
   WorldNode node(scenario, options);

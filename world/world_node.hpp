@@ -21,6 +21,33 @@ struct WorldOptions {
   /// Where the state is saved at every step; when the file holds a checkpoint of this run id
   /// (a restarted world), the run resumes from it, bit for bit. Empty: none.
   std::string checkpoint;
+  /// Where the run's report (WorldReport as JSON) is written at the end. Empty: none.
+  std::string report;
+};
+
+/// Bridge runs: a summary of numbers (seconds).
+struct LatencyStats {
+  std::uint64_t count = 0;
+  double mean_s = 0.0;
+  double p50_s = 0.0;
+  double p95_s = 0.0;
+  double max_s = 0.0;
+};
+
+/// Bridge runs (run.mode bridge): the robots' side.
+struct BridgeReport {
+  std::uint64_t poses_accepted = 0;
+  std::uint64_t poses_rejected = 0;      ///< unusable samples (non-finite, bad quaternion), dropped and counted
+  std::uint64_t poses_out_of_order = 0;  ///< stamps not newer than the robot's last (dropped)
+  std::uint64_t commands_sent = 0;       ///< Twist samples written
+  std::uint64_t stale_pose_stops = 0;    ///< safety stops begun, by reason
+  std::uint64_t silent_agent_stops = 0;
+  std::uint64_t arena_stops = 0;
+  std::uint64_t proximity_stops = 0;
+  std::uint64_t stopped_robot_ticks = 0;  ///< robot-ticks commanded zero by a safety stop
+  /// From the reception of the pose a command was computed from (the sensing of its step) to
+  /// the Twist that carries it.
+  LatencyStats pose_to_command;
 };
 
 /// What the run did, for the closing report and tests.
@@ -38,7 +65,11 @@ struct WorldReport {
   double discovery_s = 0.0;  ///< from start until every agent (and the monitor) was present
   bool interrupted = false;
   std::optional<std::uint64_t> resumed_at;  ///< the step a restarted world resumed the run at
+  std::optional<BridgeReport> bridge;       ///< bridge runs only
 };
+
+/// The report as one JSON object (what --report writes).
+std::string reportJson(const WorldReport& r);
 
 /// Runs the world until the scenario's steps are done or SIGINT/SIGTERM (app::stopRequested()).
 /// Throws on setup errors (profile, participant, bounds).

@@ -32,6 +32,7 @@ enum class Purpose : std::uint32_t {
   Accept = 3,
   NoiseObservation = 4,  // extra = observed robot id
   NoiseRobot = 5,
+  Emulator = 6,  // grf-robot-emu: extra unused; the step is the capture number
 };
 
 // xoshiro256++ seeded by mixing the key through SplitMix64.

@@ -129,6 +129,10 @@ class Roster {
   bool hasCommand(std::uint32_t robot) const { return robots_[robot].have_cmd; }
   /// Real time: robots not stopped for want of a fresh command.
   std::uint32_t moving() const;
+  /// Real time: the robot is stopped for want of a fresh command (its agent is silent or gone).
+  bool commandStale(std::uint32_t robot) const { return robots_[robot].stopped; }
+  /// The step of the robot's latest accepted command, if any.
+  std::optional<std::uint64_t> lastCommandStep(std::uint32_t robot) const { return robots_[robot].last_cmd_step; }
   const RosterCounters& counters() const { return counters_; }
   std::uint32_t size() const { return n_; }
 
