@@ -10,10 +10,12 @@ target_compile_definitions(grf_unit_tests PRIVATE
   GRF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GRF_BINARY_DIR="${PROJECT_BINARY_DIR}")
 gtest_discover_tests(grf_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
-# Unit tests of the processes' DDS-free cores (world roster, agent inputs, monitor frames).
+# Unit tests of the processes' DDS-free cores (world roster and bridge, agent inputs, monitor frames,
+# the robot emulator).
 file(GLOB GRF_NODE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/nodes/*_test.cpp)
 add_executable(grf_node_tests ${GRF_NODE_TESTS})
-target_link_libraries(grf_node_tests PRIVATE grf_world_core grf_agent_core grf_monitor_core grf_build_flags GTest::gtest_main)
+target_link_libraries(grf_node_tests PRIVATE grf_world_core grf_agent_core grf_monitor_core grf_emulator_core grf_build_flags
+                                             GTest::gtest_main)
 target_include_directories(grf_node_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/
 gtest_discover_tests(grf_node_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
