@@ -7,5 +7,5 @@ target_include_directories(grf_agent_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRE
 target_link_libraries(grf_agent_core PUBLIC grf_core PRIVATE $<BUILD_INTERFACE:grf_build_flags> spdlog::spdlog)
 
 # grf-agent: one robot's GRF controller over DDS (grf_dds), a shell around the core.
-add_executable(grf-agent grf_agent_main.cpp agent_node.cpp)
+add_executable(grf-agent grf_agent_main.cpp agent_node.cpp onboard_node.cpp)
 target_link_libraries(grf-agent PRIVATE grf_agent_core grf_dds grf_app grf_build_flags CLI11::CLI11)

@@ -23,6 +23,7 @@ struct AgentOptions {
   double box_margin = 0.25;               ///< peer mode: the filter box is lambda + margin around the pose
   double peer_wait_s = 0.05;              ///< peer mode: longest wait for the current step's peer states
   double world_wait_s = 10.0;             ///< how long a lost world (killed, cut off) may take to come back
+  bool onboard = false;                   ///< on the robot: no world (runOnboard)
 };
 
 /// Runs until the world ends the run (grf/world says so, or a new run id appears), or
@@ -30,5 +31,13 @@ struct AgentOptions {
 /// makes the agent command zero and wait world_wait_s for it to come back (a restarted world of
 /// the same run resumes it); then exit code 3.
 int runAgent(const AgentOptions& options);
+
+/// An onboard agent (agent/onboard_node.cpp, rules in grf/agent/onboard.hpp): on the robot's
+/// companion computer, with no world. The scenario comes from options.scenario_file (required);
+/// the agent's own pose from the robot's ROS 2 topic, its neighbours from its peers' grf/state,
+/// its command goes to the robot's driver as a Twist; it ticks at run.rate_hz on the wall clock.
+/// Runs until SIGINT/SIGTERM (exit code 0, made 130/143 by the caller), whether or not any world,
+/// monitor or peer exists; 2 for a bad setup (no scenario, --source sensing, transport star, id).
+int runOnboard(const AgentOptions& options);
 
 }  // namespace grf::agent

@@ -20,15 +20,22 @@ int run(int argc, char** argv) {
   constexpr const char* kProgram = "grf-agent";
   CLI::App app{"grf-agent: the GRF controller of one robot over DDS"};
   app.footer(
-      "Exit code: 0 the run ended, 2 bad arguments, scenario or setup, 3 the world was lost (--world-wait-s),\n"
-      "130 or 143 stopped by SIGINT or SIGTERM.");
+      "On the robot (--onboard): no world; the agent takes its own pose from the robot's ROS 2 topic "
+      "(robots.namespace,\n"
+      "robots.pose_topic), its neighbours from its peers, sends its command as a Twist on robots.cmd_topic, and ticks\n"
+      "at run.rate_hz on the wall clock (step = floor(unix time x rate): keep the robots' clocks in sync).\n"
+      "Exit code: 0 the run ended, 2 bad arguments, scenario or setup (or a world that takes neighbours from\n"
+      "elsewhere), 3 the world was lost (--world-wait-s), 130 or 143 stopped by SIGINT or SIGTERM.");
   app.set_version_flag("--version", grf::versionLine(kProgram));
   grf::agent::AgentOptions o;
   std::string source, log_level;
   grf::cli::addCount(app, "--id", o.id, "Robot id (0 .. robots-1)")->required();
   app.add_option("--scenario", o.scenario_file,
-                 "Scenario YAML file (default: the one the world publishes on grf/world)")
+                 "Scenario YAML file (default: the one the world publishes on grf/world; required with --onboard)")
       ->check(CLI::ExistingFile);
+  app.add_flag("--onboard", o.onboard,
+               "On the robot's companion computer, with no world: own pose from the robot's ROS 2 pose topic, "
+               "neighbours from the peers (peer mode), command as a Twist to the robot's driver; runs until stopped");
   app.add_option("--source", source, "Where neighbours come from (default: the scenario's run.source)")
       ->check(CLI::IsMember(grf::neighbourSourceNames()));
   app.add_option("--set", o.overrides, "Override one scenario key: --set run.domain=7");
@@ -50,7 +57,7 @@ int run(int argc, char** argv) {
   grf::NeighbourSource chosen{};
   if (grf::neighbourSourceFromName(source, chosen)) o.source = chosen;
   try {
-    return grf::app::exitCode(grf::agent::runAgent(o));
+    return grf::app::exitCode(o.onboard ? grf::agent::runOnboard(o) : grf::agent::runAgent(o));
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 2;

@@ -66,10 +66,10 @@ TEST(WallSteps, HostsWithClocksAFewMillisecondsApartMostlyAgree) {
 }
 
 TEST(WallSteps, RejectsARateThatIsNotPositive) {
-  EXPECT_THROW(WallSteps(0.0), std::invalid_argument);
-  EXPECT_THROW(WallSteps(-10.0), std::invalid_argument);
-  EXPECT_THROW(WallSteps(std::nan("")), std::invalid_argument);
-  EXPECT_THROW(WallSteps(std::numeric_limits<double>::infinity()), std::invalid_argument);
+  EXPECT_THROW(WallSteps{0.0}, std::invalid_argument);
+  EXPECT_THROW(WallSteps{-10.0}, std::invalid_argument);
+  EXPECT_THROW(WallSteps{std::nan("")}, std::invalid_argument);
+  EXPECT_THROW(WallSteps{std::numeric_limits<double>::infinity()}, std::invalid_argument);
 }
 
 // ---- OnboardPilot ----------------------------------------------------------------------------------

@@ -47,7 +47,7 @@ class WallSteps {
   std::uint64_t stepAt(std::int64_t unix_ns) const;
   /// The first nanosecond of step k (stepAt(startOf(k)) == k, stepAt(startOf(k) - 1) == k - 1).
   std::int64_t startOf(std::uint64_t step) const;
-  double rateHz() const { return rate_hz_; }
+  double rateHz() const { return static_cast<double>(rate_hz_); }
 
  private:
   long double rate_hz_;
