@@ -195,10 +195,12 @@ class OnboardNode {
     std::lock_guard<std::mutex> lock(mu_);
     if (!ready_.load()) return;
     fdds::SampleInfo info;
+    const std::uint64_t now_step = steps_->stepAt(dds::nowNs());
     while (state_r_->take(state_in_, info)) {
       if (!info.valid_data) continue;
       if (state_in_.id() == id_) continue;  // our own state, through our own box
       Reject r = dds::checkRobotState(state_in_, shape_);
+      if (r == Reject::None) checkClock(state_in_.id(), state_in_.step(), now_step);
       if (r == Reject::None && !peers_->onPeer(state_in_.id(), state_in_.step(), dds::fromMsg(state_in_))) {
         r = Reject::StaleStep;
       }
@@ -206,6 +208,22 @@ class OnboardNode {
           r, [&] { return "robot " + std::to_string(state_in_.id()) + " step " + std::to_string(state_in_.step()); });
     }
     answerStep(Clock::now());
+  }
+
+  // Steps are the wall clock's: a peer whose states are of steps far from ours has a clock out of
+  // sync with ours (or we with it). Its states then count for less than kPeerStaleSteps steps, or
+  // not at all: the two robots no longer see each other. Said at most every 5 s, and counted.
+  void checkClock(std::uint32_t peer, std::uint64_t step, std::uint64_t now_step) {
+    const std::uint64_t off = step > now_step ? step - now_step : now_step - step;
+    if (off <= PeerNeighbourhood::kPeerStaleSteps) return;
+    ++clock_skews_;
+    const auto now = Clock::now();
+    if (now < next_skew_log_) return;
+    spdlog::warn(
+        "robot {}'s state is of step {}, this host's clock is at step {} ({:.2f} s apart): a clock is out of sync "
+        "(chrony), and the two robots may not see each other; {} such states so far",
+        peer, step, now_step, static_cast<double>(off) / scenario_.run.rate_hz, clock_skews_);
+    next_skew_log_ = now + std::chrono::seconds(5);
   }
 
   // ---- the step (mu_ held) ----------------------------------------------------------------------
@@ -431,12 +449,13 @@ class OnboardNode {
         "summary: id {} mode onboard ticks {} missed_ticks {} last_step {} commands {} stops {} arena_stops {} "
         "proximity_stops {} pose_timeouts {} poses {} poses_not_newer {} twists {} sampler_mean_us {:.1f} "
         "sampler_max_us {:.1f} received {} rejected {} non_finite {} invalid {} unknown_id {} unknown_group {} "
-        "stale_step {} states_published {} peer_received {} peer_outside_box {} peer_in_range {} box_updates {}",
+        "stale_step {} states_published {} peer_received {} peer_outside_box {} peer_in_range {} box_updates {} "
+        "clock_skews {}",
         id_, ticks_, missed_ticks_, last_step_ ? std::to_string(*last_step_) : std::string("none"), oc.commands,
         oc.stops, oc.arena_stops, oc.proximity_stops, oc.pose_timeouts, oc.poses, oc.poses_not_newer, twists_sent_,
         sampler_calls_ ? sampler_total_us_ / static_cast<double>(sampler_calls_) : 0.0, sampler_max_us_, c.received,
         c.rejected, c.non_finite, c.invalid, c.unknown_id, c.unknown_group, c.stale_step, states_published_,
-        pc.received, pc.outside_box, pc.in_range, box_updates_);
+        pc.received, pc.outside_box, pc.in_range, box_updates_, clock_skews_);
     state_w_.reset();
     twist_w_.reset();
     status_w_.reset();
@@ -479,6 +498,8 @@ class OnboardNode {
   dds::InputGuard pose_guard_{"pose"};  // named after the pose topic in setup()
   dds::InputGuard state_guard_{std::string(dds::topics::kState)};
   std::uint64_t ticks_ = 0, missed_ticks_ = 0, twists_sent_ = 0, states_published_ = 0, box_updates_ = 0;
+  std::uint64_t clock_skews_ = 0;  // peer states of steps far from ours (checkClock)
+  Clock::time_point next_skew_log_{};
   double sampler_total_us_ = 0.0, sampler_max_us_ = 0.0;
   std::uint64_t sampler_calls_ = 0;
 

@@ -1,6 +1,6 @@
-# The monitor's DDS-free core (which frames to record): unit-tested without DDS, and the base
+# The monitor's DDS-free core (which frames to record, from grf/swarm or from onboard agents' grf/state): unit-tested without DDS, and the base
 # of the live view to come. The outputs are the common core's RunRecorder, as in grf-sim.
-add_library(grf_monitor_core STATIC core/src/frame_assembler.cpp)
+add_library(grf_monitor_core STATIC core/src/frame_assembler.cpp core/src/state_frames.cpp)
 target_include_directories(grf_monitor_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core/include>)
 target_link_libraries(grf_monitor_core PUBLIC grf_core PRIVATE $<BUILD_INTERFACE:grf_build_flags>)
 

@@ -29,6 +29,9 @@ int run(int argc, char** argv) {
   app.add_option("--scenario", o.scenario_file,
                  "Scenario YAML file (default: the one the world publishes on grf/world)")
       ->check(CLI::ExistingFile);
+  app.add_flag("--onboard", o.onboard,
+               "Onboard agents (grf-agent --onboard), no world: record the robots' own grf/state, one frame per "
+               "step of the wall clock, until stopped (needs --scenario and a clock in sync with the robots')");
   app.add_option("--set", o.overrides, "Override one scenario key: --set run.domain=7");
   app.add_flag("-q,--quiet", o.quiet, "No live status line");
   app.add_option("--status-lease-s", o.status_lease_s, "Liveliness lease requested on grf/status")

@@ -1,7 +1,9 @@
 #include "monitor_node.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -25,8 +27,10 @@
 #include "grf/dds/world_follower.hpp"
 #include "grf/metrics.hpp"
 #include "grf/monitor/frame_assembler.hpp"
+#include "grf/monitor/state_frames.hpp"
 #include "grf/run_recorder.hpp"
 #include "grf/scenario.hpp"
+#include "grf/wall_steps.hpp"
 
 namespace grf::monitor {
 
@@ -48,6 +52,17 @@ class MonitorNode {
         dds::ParticipantOptions{boot.run.transport, boot.run.domain, dds::participantName(dds::Role::Monitor), -1,
                                 dds::Role::Monitor},
         0);
+    if (o_.onboard) {
+      // No world: the scenario is the robots' file, the frames their own states.
+      if (o_.scenario_file.empty()) {
+        spdlog::error("--onboard needs --scenario FILE (the robots' scenario): there is no world to take it from");
+        return 2;
+      }
+      scenario_ = boot;
+      setup();
+      loop();
+      return finish();
+    }
     follower_ = std::make_unique<dds::WorldFollower>(hubs_->main(), &notifier_, o_.overrides, o_.world_wait_s);
     if (o_.scenario_file.empty()) {
       if (!follower_->waitForWorld(app::stopFlag(), onChange())) return 0;
@@ -69,7 +84,7 @@ class MonitorNode {
     n_ = scenario_.robotCount();
     shape_ = dds::SwarmShape::of(scenario_);
     metrics_computer_ = std::make_unique<MetricsComputer>(scenario_.metrics, scenario_.groupCount());
-    realtime_ = isRealTime(scenario_.run.mode);
+    realtime_ = isRealTime(scenario_.run.mode) || o_.onboard;
     agents_.assign(n_, AgentState::Stopping);
     agent_seen_.assign(n_, false);
 
@@ -79,12 +94,25 @@ class MonitorNode {
     auto& p = hubs_->main();
     // A step's metrics are computed and published in the DDS thread that receives its
     // grf/swarm sample (no hand-over).
-    swarm_r_ = std::make_unique<dds::Reader<msg::SwarmStatePubSubType>>(
-        p, dds::topics::kSwarm, dds::readerQos(dds::TopicKind::Swarm, qs), &notifier_, [this] {
-          std::lock_guard<std::mutex> lock(mu_);
-          if (!ready_.load()) return;  // checked under the lock: finish() clears it so before deleting the reader
-          takeSwarm();
-        });
+    if (o_.onboard) {
+      // Every robot's own state (onboard agents publish theirs at every tick), unfiltered.
+      state_frames_ =
+          std::make_unique<StateFrames>(StateFramesSettings{n_, kOnboardLag, kOnboardMaxGapS * rateSteps()});
+      wall_steps_ = std::make_unique<WallSteps>(scenario_.run.rate_hz);
+      state_r_ = std::make_unique<dds::Reader<msg::RobotStatePubSubType>>(
+          p, dds::topics::kState, dds::readerQos(dds::TopicKind::State, qs), &notifier_, [this] {
+            std::lock_guard<std::mutex> lock(mu_);
+            if (!ready_.load()) return;  // checked under the lock: finish() clears it so before deleting the reader
+            takeStates();
+          });
+    } else {
+      swarm_r_ = std::make_unique<dds::Reader<msg::SwarmStatePubSubType>>(
+          p, dds::topics::kSwarm, dds::readerQos(dds::TopicKind::Swarm, qs), &notifier_, [this] {
+            std::lock_guard<std::mutex> lock(mu_);
+            if (!ready_.load()) return;  // checked under the lock: finish() clears it so before deleting the reader
+            takeSwarm();
+          });
+    }
     metrics_w_ = std::make_unique<dds::Writer<msg::SwarmMetricsPubSubType>>(
         p, dds::topics::kMetrics, dds::writerQos(dds::TopicKind::Metrics, qs), &notifier_);
     status_r_ = std::make_unique<dds::HubReader<msg::AgentStatusPubSubType>>(
@@ -96,8 +124,16 @@ class MonitorNode {
     ro.stale_column = realtime_;  // real time: a lost step is recorded from the last poses, marked stale
     ro.recording = true;
     recorder_ = std::make_unique<RunRecorder>(scenario_, ro);
-    spdlog::info("monitoring '{}': {} robots in {} groups, {} steps; outputs in {}", scenario_.name, n_,
-                 scenario_.groupCount(), scenario_.steps, o_.out_dir.empty() ? "(none)" : o_.out_dir);
+    if (o_.onboard) {
+      spdlog::info(
+          "monitoring onboard agents of '{}' (no world): {} robots in {} groups, frames from their {} at {} Hz of the "
+          "wall clock; outputs in {}",
+          scenario_.name, n_, scenario_.groupCount(), dds::topics::kState, scenario_.run.rate_hz,
+          o_.out_dir.empty() ? "(none)" : o_.out_dir);
+    } else {
+      spdlog::info("monitoring '{}': {} robots in {} groups, {} steps; outputs in {}", scenario_.name, n_,
+                   scenario_.groupCount(), scenario_.steps, o_.out_dir.empty() ? "(none)" : o_.out_dir);
+    }
   }
 
   void loop() {
@@ -105,15 +141,79 @@ class MonitorNode {
     while (!app::stopRequested() && !run_over_) {
       const auto seen = notifier_.generation();
       std::unique_lock<std::mutex> lock(mu_);
-      follower_->take(onChange());
-      // (grf/swarm is taken in its callback only: see drainSwarm)
+      if (follower_) follower_->take(onChange());
+      // (grf/swarm and grf/state are taken in their callbacks only: see drainSwarm)
       takeStatus();
-      follower_->poll(onChange());
+      if (follower_) follower_->poll(onChange());
+      if (state_frames_) waitingForRobots();
       liveLine(false);
       lock.unlock();
       notifier_.wait(seen, std::chrono::milliseconds(100));
     }
-    drainSwarm();  // what the world sent before it left (its last poses precede its leaving)
+    if (swarm_r_) drainSwarm();  // what the world sent before it left (its last poses precede its leaving)
+  }
+
+  // ---- onboard agents (no world) -----------------------------------------------------------------
+
+  // A frame waits at most this many steps for its last states; a silence of the whole swarm
+  // longer than this many seconds is skipped, not filled with stale frames.
+  static constexpr std::uint64_t kOnboardLag = 2;
+  static constexpr std::uint64_t kOnboardMaxGapS = 5;
+  std::uint64_t rateSteps() const {
+    return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::ceil(scenario_.run.rate_hz)));
+  }
+
+  // In the grf/state callback (Fast DDS holds the reader's lock, then we take mu_).
+  void takeStates() {
+    fdds::SampleInfo info;
+    const std::uint64_t now_step = wall_steps_->stepAt(dds::nowNs());
+    while (state_r_->take(state_in_, info)) {
+      if (!info.valid_data) continue;
+      if (!state_guard_.check(dds::checkRobotState(state_in_, shape_),
+                              [&] { return "robot " + std::to_string(state_in_.id()); })) {
+        continue;
+      }
+      // Steps are the wall clock's: a robot far from this host's step has a clock out of sync.
+      const std::uint64_t step = state_in_.step();
+      const std::uint64_t off = step > now_step ? step - now_step : now_step - step;
+      if (off > kOnboardLag + 1) {
+        ++clock_skews_;
+        const auto now = Clock::now();
+        if (now >= next_skew_log_) {
+          spdlog::warn(
+              "robot {} sends states of step {}, this host's clock is at step {} ({:.2f} s apart): a clock is out of "
+              "sync (chrony); {} such states so far",
+              state_in_.id(), step, now_step, static_cast<double>(off) / scenario_.run.rate_hz, clock_skews_);
+          next_skew_log_ = now + std::chrono::seconds(5);
+        }
+      }
+      state_frames_->onState(state_in_.id(), step, dds::fromMsg(state_in_));
+    }
+    while (state_frames_->next(incoming_, incoming_stale_)) {
+      const std::uint64_t first = *state_frames_->firstStep();
+      if (!first_frame_) {
+        spdlog::info("recording from wall-clock step {} (step 0 of the outputs: unix time {:.3f} s)", first,
+                     static_cast<double>(wall_steps_->startOf(first)) * 1e-9);
+      }
+      state_.step = incoming_.step - first;
+      state_.robots.swap(incoming_.robots);
+      stale_.swap(incoming_stale_);
+      record();
+    }
+  }
+
+  // The main loop, until every robot was heard: who is missing, every 5 s.
+  void waitingForRobots() {
+    if (state_frames_->started()) return;
+    const auto now = Clock::now();
+    if (now < next_wait_log_) return;
+    const std::vector<std::uint32_t> missing = state_frames_->unheard();
+    if (missing.empty()) return;
+    std::string ids;
+    for (std::size_t i = 0; i < missing.size() && i < 20; ++i) ids += (i ? ", " : "") + std::to_string(missing[i]);
+    if (missing.size() > 20) ids += ", ...";
+    spdlog::info("waiting for the first state of {} robot(s) on {}: {}", missing.size(), dds::topics::kState, ids);
+    next_wait_log_ = now + std::chrono::seconds(5);
   }
 
   void onWorldChange(WorldWatch::Change c) {
@@ -226,7 +326,7 @@ class MonitorNode {
         "step {}/{}  clusters {} (min {})  cohesion {:.3f}  collisions {}  agents {}/{}  "
         "{:.0f} steps/s",
         state_.step, scenario_.steps, metrics_.clusters, recorder_->tracker().minClusters(), metrics_.cohesion,
-        metrics_.collisions, agentsUp(), n_, elapsed > 0 ? static_cast<double>(frames_.recorded()) / elapsed : 0.0));
+        metrics_.collisions, agentsUp(), n_, elapsed > 0 ? static_cast<double>(recorder_->recorded()) / elapsed : 0.0));
   }
 
   int finish() {
@@ -235,8 +335,11 @@ class MonitorNode {
       ready_.store(false);
     }
     swarm_r_.reset();  // no callback touches it now (and mu_ is not held here: the callback takes it)
+    state_r_.reset();
     liveLine(true);
-    const bool interrupted = app::stopRequested() || !frames_.any() || frames_.lastStep() < scenario_.steps;
+    // Onboard agents run until they are stopped: a recording of them always ends interrupted.
+    const bool interrupted =
+        app::stopRequested() || state_frames_ || !frames_.any() || frames_.lastStep() < scenario_.steps;
     const double wall_s = first_frame_ ? std::chrono::duration<double>(Clock::now() - *first_frame_).count() : 0.0;
     const RunSummary s = recorder_->summarize(state_, metrics_, wall_s, interrupted, swarm_guard_.counters().rejected);
     int code = 0;
@@ -253,9 +356,17 @@ class MonitorNode {
     spdlog::info(
         "summary: steps {} recorded {} first_step {} missing_poses {} stale_steps {} republished {} "
         "min_clusters {} first_step_at_groups {} swarm samples: {}; agents reported {} rejected inputs{}",
-        s.steps, frames_.recorded(), rec.first_step, rec.missing_poses, rec.stale_steps, frames_.republished(),
-        s.min_clusters, s.first_step_at_groups ? std::to_string(*s.first_step_at_groups) : std::string("null"),
+        s.steps, state_frames_ ? state_frames_->counters().frames : frames_.recorded(), rec.first_step,
+        rec.missing_poses, rec.stale_steps, frames_.republished(), s.min_clusters,
+        s.first_step_at_groups ? std::to_string(*s.first_step_at_groups) : std::string("null"),
         swarm_guard_.counters().summary(), agent_rejected, interrupted ? " [interrupted]" : "");
+    if (state_frames_) {
+      const StateFramesCounters& fc = state_frames_->counters();
+      spdlog::info(
+          "onboard: frames {} complete {} stale_poses {} skipped_steps {} late_states {} clock_skews {}; states: {}",
+          fc.frames, fc.complete, fc.stale_poses, fc.skipped_steps, fc.late, clock_skews_,
+          state_guard_.counters().summary());
+    }
     if (metrics_w_) metrics_w_->waitForAcknowledgments(0.5);  // the world may wait for the last metrics
     status_r_.reset();
     metrics_w_.reset();
@@ -263,7 +374,8 @@ class MonitorNode {
     follower_.reset();
     hubs_.reset();
     if (code == 0 && world_gone_) code = 3;
-    if (code == 0 && !frames_.any() && !app::stopRequested()) {
+    const bool any = state_frames_ ? state_frames_->counters().frames > 0 : frames_.any();
+    if (code == 0 && !any && !app::stopRequested()) {
       spdlog::error("no step was received");
       code = 3;
     }
@@ -284,6 +396,11 @@ class MonitorNode {
   std::unique_ptr<dds::ParticipantHubs> hubs_;
   std::unique_ptr<dds::WorldFollower> follower_;
   std::unique_ptr<dds::Reader<msg::SwarmStatePubSubType>> swarm_r_;
+  std::unique_ptr<dds::Reader<msg::RobotStatePubSubType>> state_r_;  // --onboard
+  std::unique_ptr<StateFrames> state_frames_;                        // --onboard
+  std::unique_ptr<WallSteps> wall_steps_;                            // --onboard
+  std::uint64_t clock_skews_ = 0;
+  Clock::time_point next_skew_log_{}, next_wait_log_ = Clock::now() + std::chrono::seconds(2);
   std::unique_ptr<dds::Writer<msg::SwarmMetricsPubSubType>> metrics_w_;
   std::unique_ptr<dds::HubReader<msg::AgentStatusPubSubType>> status_r_;
   std::map<eprosima::fastrtps::rtps::InstanceHandle_t, std::uint32_t> status_instances_;
@@ -300,6 +417,7 @@ class MonitorNode {
 
   dds::InputGuard swarm_guard_{std::string(dds::topics::kSwarm)};
   dds::InputGuard status_guard_{std::string(dds::topics::kStatus)};
+  dds::InputGuard state_guard_{std::string(dds::topics::kState)};
 
   SwarmState state_;
   SwarmMetrics metrics_;
@@ -307,6 +425,7 @@ class MonitorNode {
   SwarmState incoming_;
   std::vector<bool> stale_, incoming_stale_;
   msg::AgentStatus status_in_;
+  msg::RobotState state_in_;
   msg::SwarmMetrics metrics_out_;
 };
 

@@ -17,6 +17,10 @@ struct MonitorOptions {
   bool quiet = false;                  ///< no live status line
   double status_lease_s = 1.5;         ///< liveliness lease requested on grf/status
   double world_wait_s = 10.0;          ///< how long a lost world may take to come back
+  /// Onboard agents (grf-agent --onboard), no world: frames from the robots' own grf/state, one
+  /// per step of the wall clock (grf/monitor/state_frames.hpp); needs scenario_file; runs until
+  /// SIGINT/SIGTERM.
+  bool onboard = false;
 };
 
 /// Runs until the world ends the run (grf/world says so, or a new run id appears) or

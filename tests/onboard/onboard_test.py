@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """Onboard agents with emulated robots, no world and no monitor (tests/onboard/CMakeLists.txt).
 
-    onboard_test.py DRIVE --domain D --bin-dir BUILD --source-dir SRC --work-dir DIR
+    onboard_test.py TEST --domain D --bin-dir BUILD --source-dir SRC --work-dir DIR
 
-DRIVE is diff_drive or holonomic (robots.drive). Four `grf-agent --onboard` processes, one per
+TEST diff_drive or holonomic (robots.drive): four `grf-agent --onboard` processes, one per
 robot of tests/onboard/onboard-2x2.yaml, `grf-robot-emu` for their robots and `grf-twist-probe`
 listening to the Twists the agents send, over UDP on loopback:
   1. the robots move: every agent takes its robot's pose and sends it non-zero Twists, and every
@@ -12,6 +12,9 @@ listening to the Twists the agents send, over UDP on loopback:
      from then on sends its robot zero Twists only;
   3. the poses come back (SIGCONT): every agent says so and commands its robot again;
   4. SIGINT: every agent exits 130, and the last Twist its robot got is zero.
+TEST monitor: the same swarm (diff drive) watched by `grf-monitor --onboard` from "a laptop" (the
+robots' own grf/state, no world): it records frames (metrics.csv, trajectory.csv with every robot at
+every step, moving), and on SIGINT writes summary.json (interrupted: such a swarm has no end).
 Every wait is for an event (a log line, a Twist, a trajectory row), with a generous limit; the
 figures printed (CPU and memory of each agent) are not checked.
 """
@@ -86,11 +89,12 @@ class Test:
     def __init__(self, args):
         self.args = args
         self.bin = Path(args.bin_dir)
-        self.dir = Path(args.work_dir) / args.drive
+        self.dir = Path(args.work_dir) / args.test
         shutil.rmtree(self.dir, ignore_errors=True)
         self.dir.mkdir(parents=True)
         self.scenario = Path(args.source_dir) / "tests/onboard/onboard-2x2.yaml"
-        self.sets = ["--set", f"run.domain={args.domain}", "--set", f"robots.drive={args.drive}"]
+        drive = "diff_drive" if args.test == "monitor" else args.test
+        self.sets = ["--set", f"run.domain={args.domain}", "--set", f"robots.drive={drive}"]
         self.procs = []
 
     def start(self, name, argv, stdout_path=None):
@@ -250,9 +254,55 @@ def run(t):
     check(sum(int(s["peer_received"]) for s in sums) > 0, "the agents heard each other's grf/state")
 
 
+def run_monitor(t):
+    agents = [t.start(f"agent{i}", [t.bin / "agent/grf-agent", "--id", i, "--onboard", "--scenario", t.scenario,
+                                    *t.sets]) for i in range(ROBOTS)]
+    t.start("robots", [t.bin / "emulator/grf-robot-emu", t.scenario, *t.sets])
+    out = t.dir / "monitor"
+    monitor = t.start("monitor", [t.bin / "monitor/grf-monitor", "--onboard", "--scenario", t.scenario, *t.sets,
+                                  "--out", out, "--trajectory", "--quiet"])
+    metrics = out / "metrics.csv"
+
+    def rows(n):
+        return metrics.exists() and len(metrics.read_text().splitlines()) > n
+
+    t.wait_for(lambda: rows(50), 90, "50 frames in the monitor's metrics.csv")
+    monitor.p.send_signal(signal.SIGINT)
+    try:
+        rc = monitor.p.wait(timeout=20)
+    except subprocess.TimeoutExpired:
+        raise TestFailure("grf-monitor did not exit within 20 s of SIGINT")
+    check(rc == 130, f"grf-monitor --onboard exits 130 after SIGINT (got {rc})")
+    s = json.loads((out / "summary.json").read_text())
+    check(s["robots"] == ROBOTS and s["groups"] == 2 and s["interrupted"] is True,
+          "summary.json: 4 robots in 2 groups, interrupted (onboard agents have no end)")
+    steps = [int(r["step"]) for r in csv.DictReader(open(metrics))]
+    check(steps[0] == 0 and all(b > a for a, b in zip(steps, steps[1:])) and len(steps) > 50,
+          f"metrics.csv: {len(steps)} frames from step 0, in order")
+    traj = list(csv.DictReader(open(out / "trajectory.csv")))
+    by_step = {}
+    for r in traj:
+        by_step.setdefault(int(r["step"]), []).append(r)
+    check(all(sorted(int(r["id"]) for r in rs) == list(range(ROBOTS)) for rs in by_step.values()),
+          "trajectory.csv: every robot at every step")
+    fresh = [r for r in traj if r["stale"] == "0"]
+    print(f"frames {len(by_step)}, robot-frames from the step's own state {len(fresh)} of {len(traj)}", flush=True)
+    check(len(fresh) > 0, "some robot-frames are of the step's own states")
+    first, last = by_step[min(by_step)], by_step[max(by_step)]
+    moved = [i for i in range(ROBOTS) if abs(float(first[i]["x"]) - float(last[i]["x"])) +
+             abs(float(first[i]["y"]) - float(last[i]["y"])) > 1e-3]
+    check(len(moved) == ROBOTS, "every robot moved between the first and the last frame")
+    check(all(abs(float(r["x"])) < 1.2 and abs(float(r["y"])) < 1.2 for r in traj), "every position in the arena")
+    m = re.search(r"onboard: frames (\d+) complete (\d+)", monitor.text())
+    check(m is not None and int(m.group(1)) >= len(steps), "the monitor reports its frames")
+    print(f"monitor: {m.group(0)}", flush=True)
+    for a in agents:
+        a.p.send_signal(signal.SIGINT)
+
+
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("drive", choices=["diff_drive", "holonomic"])
+    ap.add_argument("test", choices=["diff_drive", "holonomic", "monitor"])
     ap.add_argument("--domain", type=int, required=True)
     ap.add_argument("--bin-dir", required=True)
     ap.add_argument("--source-dir", required=True)
@@ -260,7 +310,7 @@ def main():
     t = Test(ap.parse_args())
     ok = False
     try:
-        run(t)
+        run_monitor(t) if t.args.test == "monitor" else run(t)
         ok = True
     except TestFailure as e:
         print(f"FAIL: {e}", flush=True)

@@ -7,7 +7,7 @@
 //
 // The rules:
 //  - Steps: no world numbers them, so the wall clock does. Step k is the interval
-//    [k / rate_hz, (k + 1) / rate_hz) seconds after the Unix epoch (WallSteps): agents on hosts
+//    [k / rate_hz, (k + 1) / rate_hz) seconds after the Unix epoch (grf/wall_steps.hpp): agents on hosts
 //    whose clocks agree (NTP, chrony) agree on step numbers without talking to each other; a
 //    clock off by e seconds shifts its steps by e * rate_hz. Peers' states of up to
 //    PeerNeighbourhood::kPeerStaleSteps older steps still count, so a clock error of a few
@@ -34,24 +34,9 @@
 #include "grf/neighbourhood.hpp"
 #include "grf/robot_interface.hpp"
 #include "grf/types.hpp"
+#include "grf/wall_steps.hpp"
 
 namespace grf::agent {
-
-/// The step numbers of the wall clock: step k lasts from k / rate_hz to (k + 1) / rate_hz
-/// seconds after the Unix epoch.
-class WallSteps {
- public:
-  /// Throws std::invalid_argument unless rate_hz is finite and > 0.
-  explicit WallSteps(double rate_hz);
-  /// The step of the instant `unix_ns` (nanoseconds since the epoch; 0 before it).
-  std::uint64_t stepAt(std::int64_t unix_ns) const;
-  /// The first nanosecond of step k (stepAt(startOf(k)) == k, stepAt(startOf(k) - 1) == k - 1).
-  std::int64_t startOf(std::uint64_t step) const;
-  double rateHz() const { return static_cast<double>(rate_hz_); }
-
- private:
-  long double rate_hz_;
-};
 
 struct OnboardSettings {
   RobotParams robot;
