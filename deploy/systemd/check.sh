@@ -8,7 +8,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 status=0
 cp "$here"/*.service "$tmp/"
-mv "$tmp/grf-agent@.service" "$tmp/grf-agent@3.service"  # verify needs an instance
+for t in "$tmp"/*@.service; do mv "$t" "${t%@.service}@3.service"; done  # verify needs an instance
 if command -v systemd-analyze >/dev/null; then
   out=$(cd "$tmp" && systemd-analyze verify ./*.service 2>&1 || true)
   # The grf binaries are not installed here: that one complaint is expected.
@@ -24,6 +24,7 @@ fi
 for unit in "$here"/*.service; do
   envfile=$(sed -n 's|^EnvironmentFile=-\{0,1\}/etc/grf-swarm/\(.*\)$|\1|p' "$unit")
   [ -n "$envfile" ] || continue
+  envfile=${envfile/-%i/}  # one env file per instance (robot-%i.env): robot.env.example
   example="$here/$envfile.example"
   [ -f "$example" ] || { echo "FAIL: $(basename "$unit") reads /etc/grf-swarm/$envfile but $envfile.example is missing"; status=1; continue; }
   for var in $(grep -o '\${\{0,1\}GRF_[A-Z_]*' "$unit" | tr -d '${' | sort -u); do

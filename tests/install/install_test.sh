@@ -29,6 +29,7 @@ contents=$(dpkg-deb -c "$deb" | awk '{print $6}')
 for f in ./usr/bin/grf-world ./usr/bin/grf-agent ./usr/bin/grf-monitor ./usr/bin/grf-launch ./usr/bin/grf-sim \
   ./usr/bin/grf-experiment ./usr/share/grf-swarm/fastdds/star.xml ./usr/share/grf-swarm/scenarios/default.yaml \
   ./usr/lib/systemd/system/grf-agent@.service ./usr/share/grf-swarm/systemd/agent.env.example \
+  ./usr/lib/systemd/system/grf-onboard@.service ./usr/share/grf-swarm/systemd/robot.env.example \
   ./usr/share/doc/grf-swarm/LICENSE; do
   grep -qxF "$f" <<<"$contents" || fail "$f is not in the package"
 done
@@ -37,6 +38,8 @@ root=$work/root
 dpkg -x "$deb" "$root"
 grep -q '^ExecStart=/usr/bin/grf-agent ' "$root/usr/lib/systemd/system/grf-agent@.service" ||
   fail "the agent unit does not start /usr/bin/grf-agent: $(grep ExecStart "$root/usr/lib/systemd/system/grf-agent@.service")"
+grep -q '^ExecStart=/usr/bin/grf-agent --onboard ' "$root/usr/lib/systemd/system/grf-onboard@.service" ||
+  fail "the onboard unit does not start /usr/bin/grf-agent --onboard"
 ! grep -rq /usr/local "$root/usr/lib/systemd/system" "$root/usr/share/grf-swarm/systemd" || fail "a unit still names /usr/local"
 for p in grf-world grf-agent grf-monitor grf-launch grf-sim grf-experiment; do
   v=$("$root/usr/bin/$p" --version)
