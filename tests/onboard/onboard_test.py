@@ -7,7 +7,8 @@ TEST diff_drive or holonomic (robots.drive): four `grf-agent --onboard` processe
 robot of tests/onboard/onboard-2x2.yaml, `grf-robot-emu` for their robots and `grf-twist-probe`
 listening to the Twists the agents send, over UDP on loopback:
   1. the robots move: every agent takes its robot's pose and sends it non-zero Twists, and every
-     robot's true position (the emulator's trajectory) leaves where it started;
+     robot's true position (the emulator's trajectory) leaves where it started; malformed poses
+     (the probe's, on robot 0's topic) are dropped and counted;
   2. the poses stop (the emulator frozen with SIGSTOP): every agent says its pose is stale and
      from then on sends its robot zero Twists only;
   3. the poses come back (SIGCONT): every agent says so and commands its robot again;
@@ -170,7 +171,7 @@ def summary(text):
 
 
 def run(t):
-    probe = t.start("probe", [t.bin / "tests/onboard/grf-twist-probe", t.scenario, *t.sets],
+    probe = t.start("probe", [t.bin / "tests/onboard/grf-twist-probe", t.scenario, *t.sets, "--bad-poses", 0],
                     stdout_path=t.dir / "twists.jsonl")
     agents = [t.start(f"agent{i}", [t.bin / "agent/grf-agent", "--id", i, "--onboard", "--scenario", t.scenario,
                                     *t.sets]) for i in range(ROBOTS)]
@@ -188,6 +189,7 @@ def run(t):
             ((r[-1][1] - r[0][1]) ** 2 + (r[-1][2] - r[0][2]) ** 2) ** 0.5 > min_m for r in traj.values())
 
     t.wait_for(lambda: moved(0.02), 60, "every robot to move 2 cm from its start")
+    t.wait_for(lambda: "malformed poses sent" in probe.text(), 60, "the probe's malformed poses")
     check(True, "every agent commands its robot and every robot moved more than 2 cm, with no world and no monitor")
     cpu0 = [a.cpu_s() for a in agents]
     wall0 = time.time()
@@ -250,7 +252,12 @@ def run(t):
               f"arena_stops {s['arena_stops']} sampler_mean_us {s['sampler_mean_us']}", flush=True)
         check(int(s["commands"]) > 0 and int(s["pose_timeouts"]) >= 1 and int(s["stops"]) >= 5,
               f"agent {i} counted its commands, its pose timeout and its zero Twists")
-        check(int(s["rejected"]) == 0, f"agent {i} rejected no sample")
+        if i == 0:
+            check(int(s["non_finite"]) >= 1 and int(s["invalid"]) >= 1,
+                  f"agent 0 dropped and counted the malformed poses (non-finite {s['non_finite']}, invalid "
+                  f"{s['invalid']})")
+        else:
+            check(int(s["rejected"]) == 0, f"agent {i} rejected no sample")
     check(sum(int(s["peer_received"]) for s in sums) > 0, "the agents heard each other's grf/state")
 
 
