@@ -437,8 +437,8 @@ class OnboardNode {
       lifecycle_.stopping();
       publishStatus();
     }
-    if (!twist_w_->waitForAcknowledgments(1.0) && twist_w_->matched() > 0) {
-      spdlog::warn("{}: the driver did not acknowledge the final zero Twist within 1 s", cmd_topic_);
+    if (!twist_w_->waitForAcknowledgments(2.0) && twist_w_->matched() > 0) {
+      spdlog::warn("{}: the driver did not acknowledge the final zero Twist within 2 s", cmd_topic_);
     }
     status_w_->waitForAcknowledgments(0.2);
     const OnboardCounters& oc = pilot_->counters();

@@ -215,10 +215,11 @@ def run(t):
 
     t.wait_for(lambda: all(stopped(i, t_stop) for i in range(ROBOTS)), 30,
                "5 zero Twists in a row to every robot after its poses stopped")
+    # Read again: the Twists that came meanwhile must be zeros too.
     after_stop = [x for x in t.twists() if x[0] >= t_stop]
-    check(all(not moving(x) for x in after_stop[-ROBOTS * 3:]),
-          f"poses stopped: every robot is sent zero Twists ({len(after_stop)} Twists since, the last "
-          f"{ROBOTS * 3} all zero)")
+    check(all(stopped(i, t_stop) for i in range(ROBOTS)),
+          f"poses stopped: every robot is sent zero Twists only ({len(after_stop)} Twists since the stop, "
+          f"{sum(1 for x in after_stop if not moving(x))} zero)")
 
     # 3. The poses come back: commanding again.
     emu.p.send_signal(signal.SIGCONT)
