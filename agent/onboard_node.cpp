@@ -286,7 +286,7 @@ class OnboardNode {
     const bool guard = why == StopReason::Arena || why == StopReason::Proximity;
     if (guard && why != guard_stop_) {
       const Vec2 at = pilot_->own().position;
-      spdlog::warn("robot {} at ({:.3f}, {:.3f}): zero Twist, {} (stop distance {} m)", id_, at.x, at.y,
+      spdlog::warn("robot {} at ({:.3f}, {:.3f}): zero Twist, {} (stop distance {:.3f} m)", id_, at.x, at.y,
                    stopReasonName(why), stopDistance(scenario_.robots, scenario_.metrics.robot_radius));
     } else if (!guard && why == StopReason::None && guard_stop_ != StopReason::None) {
       spdlog::info("robot {}: no longer {}: commanding again", id_, stopReasonName(guard_stop_));
