@@ -9,6 +9,7 @@ PACKAGES=(
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libfmt-dev
   libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  cyclonedds-dev cyclonedds-tools
   python3 python3-matplotlib python3-numpy procps iproute2 nftables debootstrap
   clang-format clang-tidy
 )

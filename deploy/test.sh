@@ -18,7 +18,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
     echo "== failed: $failed"
     for t in $failed; do
       case $t in
-        system.* | launch.*) ;;
+        system.* | launch.* | crossvendor.*) ;;
         *) echo "== $t is not a multi-process test: not retried"; exit 1 ;;
       esac
     done
