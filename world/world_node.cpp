@@ -148,6 +148,7 @@ class WorldNode {
       std::lock_guard<std::mutex> lock(mu_);
       ready_.store(false);
     }
+    if (robot_link_) stopRobots();  // again, for a run that ended early (interrupted, failed)
     // The end of the run, as agents and the monitor see it: the grf/world writer goes away
     // first (their readers unmatch at once), then everything else with the participant.
     // The poses are best-effort (acknowledged at once): give the monitor time to take the last
@@ -162,10 +163,6 @@ class WorldNode {
       world_w_->waitForAcknowledgments(1.0);
     } catch (const std::exception& e) {
       spdlog::warn("cannot publish the end of the run on grf/world: {}", e.what());
-    }
-    if (robot_link_) {
-      // The robots are not left running on their last command.
-      for (std::uint32_t i = 0; i < n_; ++i) robot_link_->send(i, BaseCommand{});
     }
     world_w_.reset();
     robot_link_.reset();
@@ -704,9 +701,16 @@ class WorldNode {
         last_log_step = state_.step;
       }
     }
+    if (bridge_) stopRobots();
   }
 
+
   // ---- bridge ------------------------------------------------------------------------------------
+
+  // The robots are not left running on their last command when the run ends.
+  void stopRobots() {
+    for (std::uint32_t i = 0; i < n_; ++i) robot_link_->send(i, BaseCommand{});
+  }
 
   void takePoses() {
     robot_link_->takePoses(pose_guard_, [&](std::uint32_t i, const dds::ros2::StampedPose& p, std::int64_t rx_ns) {

@@ -34,3 +34,6 @@ grf_system_test(world_killed 208 240)
 grf_system_test(monitor_restart 209 240)
 grf_system_test(world_restart 210 300)
 grf_system_test(world_killed_realtime 211 240)
+# Bridge mode: grf-world --mode bridge with grf-robot-emu over UDP (the ROS 2 topics).
+grf_system_test(bridge 212 240)
+grf_system_test(bridge_safety 213 240)

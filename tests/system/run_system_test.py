@@ -96,14 +96,14 @@ class Run:
         self.procs.append(p)
         return p
 
-    def world(self, scenario, *extra):
+    def world(self, scenario, *extra, wait_agents_s=60):
         # Processes started without the scenario file take run.transport from their defaults:
         # give them the world's, as every process of a run must use the same.
         m = re.search(r"^\s*transport:\s*(\w+)", Path(scenario).read_text(), re.M)
         if m:
             self.common = [*self.common, "--set", f"run.transport={m.group(1)}"]
-        return self.start("world", [self.bin / "world/grf-world", scenario, *self.common, "--wait-agents-s", "60",
-                                    *extra])
+        return self.start("world", [self.bin / "world/grf-world", scenario, *self.common, "--wait-agents-s",
+                                    wait_agents_s, *extra])
 
     def monitor(self, *extra, out="dist", name="monitor"):
         return self.start(name, [self.bin / "monitor/grf-monitor", "--out", self.dir / out, "--trajectory",
@@ -115,6 +115,10 @@ class Run:
         # lock (2 s timeout, then an uncaught exception): start agents 20 ms apart.
         time.sleep(0.02)
         return p
+
+    def robots(self, scenario, *extra, name="robots"):
+        """grf-robot-emu: emulated robots on the ROS 2 topics (bridge runs)."""
+        return self.start(name, [self.bin / "emulator/grf-robot-emu", scenario, *self.common, *extra])
 
     def sim(self, scenario, *extra, out="sim"):
         r = subprocess.run([str(self.bin / "sim/grf-sim"), str(scenario), "--out", str(self.dir / out),
@@ -690,6 +694,108 @@ def test_duplicate_agent(run):
     check("1 robot(s) were commanded by two agents at once" in world.text(), "the world's summary counts it")
     for a in agents:
         run.wait_exit(a, 30)
+
+
+def world_report(path):
+    return json.loads(Path(path).read_text())
+
+
+def emulated_rows(path):
+    """{id: [(t, x, y, heading), ...]} from grf-robot-emu --trajectory"""
+    out = {}
+    with open(path) as f:
+        for row in csv.DictReader(f):
+            out.setdefault(int(row["id"]), []).append(
+                (float(row["t_s"]), float(row["point_x"]), float(row["point_y"]), float(row["heading"])))
+    return out
+
+
+def test_bridge(run):
+    """Emulated e-pucks through the bridge: the agents drive real-looking robots over ROS 2 topics."""
+    scenario = run.src / "tests/system/scenarios/bridge-2x3.yaml"
+    robots = run.robots(scenario, "--trajectory", run.dir / "robots.csv")
+    world = run.world(scenario, "--report", run.dir / "world.json")
+    monitor = run.monitor("--scenario", scenario)
+    agents = [run.agent(i, "--scenario", scenario) for i in range(6)]
+    check(run.wait_exit(world, 120) == 0, "grf-world --mode bridge exits 0")
+    check(run.wait_exit(monitor, 30) == 0, "grf-monitor exits 0")
+    for a in agents:
+        check(run.wait_exit(a, 30) == 0, f"{a.name} exits 0")
+    robots.p.send_signal(signal.SIGINT)
+    check(run.wait_exit(robots, 15) == EXIT_SIGINT, "grf-robot-emu stops on SIGINT (130)")
+    r = world_report(run.dir / "world.json")
+    b = r["bridge"]
+    print(json.dumps(b, indent=1))
+    check(r["steps"] == 200, "200 ticks")
+    check(b["commands_sent"] == 200 * 6, "a Twist to every robot every tick")
+    check(b["poses_accepted"] > 200 * 6, "poses at the mocap rate (more than one per tick)")
+    check(b["poses_rejected"] == 0, "no unusable pose")
+    check(b["pose_to_command"]["count"] > 0, "the latency from pose to command was measured")
+    lat = b["pose_to_command"]
+    print(f"pose to command: mean {1e3 * lat['mean_s']:.1f} ms, p95 {1e3 * lat['p95_s']:.1f} ms")
+    em = emulated_rows(run.dir / "robots.csv")
+    check(sorted(em) == list(range(6)), "the emulator recorded every robot")
+    moved = [abs(rows[-1][1] - rows[0][1]) + abs(rows[-1][2] - rows[0][2]) for rows in em.values()]
+    turned = [max(x[3] for x in rows) - min(x[3] for x in rows) for rows in em.values()]
+    check(all(m > 0.02 for m in moved), f"every robot moved (by {min(moved):.3f} m at least)")
+    check(all(t > 0.1 for t in turned), "and turned (differential drive)")
+    # What the world saw of the robots is what the emulator did (the monitor's trajectory is
+    # the controlled points the world built from the poses): its last row matches, within what a
+    # robot moves in the tick or so before the world's final zero command reaches it.
+    traj = trajectory(run.dir / "dist/trajectory.csv")
+    last = traj[max(traj)]
+    for i, rows in em.items():
+        _, x, y, _, _ = last[i]
+        check(abs(x - rows[-1][1]) < 0.03 and abs(y - rows[-1][2]) < 0.03,
+              f"robot {i}: the world's last pose is the emulator's ({x:.3f}, {y:.3f})")
+    s = read_summary(run.dir / "dist/summary.json")
+    print(f"first step at groups: {s['first_step_at_groups']}, final clusters {s['final']['clusters']}")
+    check(s["first_step_at_groups"] is not None, "the emulated swarm segregated through the bridge")
+
+
+def test_bridge_safety(run):
+    """Each safety stop of the bridge, on real processes: a hung agent, a robot whose poses stop,
+    robots outside the arena and robots too close, each stopped and counted."""
+    scenario = run.src / "tests/system/scenarios/bridge-2x3.yaml"
+    # The emulated robots start in a larger arena than the world's: some begin outside it.
+    wide = ["--set", "arena.half_width=0.8", "--set", "init.spread=0.95"]
+    robots = run.robots(scenario, *wide, "--ids", "0-4", "--trajectory", run.dir / "robots.csv")
+    robot5 = run.robots(scenario, *wide, "--ids", "5", name="robot5")
+    world = run.world(scenario, "--report", run.dir / "world.json", "--set", "robots.stop_distance=0.3",
+                      "--set", "steps=100000", wait_agents_s=3)
+    # Robot 4 never has an agent: the world starts without it after 3 s.
+    agents = {i: run.agent(i, "--scenario", scenario) for i in (0, 1, 2, 3, 5)}
+    run.wait_for(lambda: "present after" in world.text() or "starting after" in world.text(), 60, "the run to start")
+    run.wait_for(lambda: "robot 4 stopped: silent agent" in world.text(), 30, "robot 4 (no agent) stopped")
+    # A hung agent: its commands stop, the robot is stopped within the command deadline, and
+    # moves again when the agent answers again.
+    agents[3].p.send_signal(signal.SIGSTOP)
+    run.wait_for(lambda: "robot 3 stopped: silent agent" in world.text(), 30, "robot 3 (hung agent) stopped")
+    agents[3].p.send_signal(signal.SIGCONT)
+    run.wait_for(lambda: "robot 3 no longer stopped for silent agent" in world.text(), 30, "robot 3 moving again")
+    # Robot 5's motion capture dies: its pose goes stale and it is stopped.
+    run.kill9(robot5)
+    killed_at = time.time()
+    run.wait_for(lambda: "robot 5 stopped: stale pose" in world.text(), 30, "robot 5 (no more poses) stopped")
+    line = next(l for l in world.text().splitlines() if "robot 5 stopped: stale pose" in l)
+    print(f"robot 5 stopped {log_time(line) - seconds_since_midnight(killed_at):.2f} s after its poses stopped "
+          "(pose timeout 0.3 s, ticks of 0.1 s)")
+    run.wait_for(lambda: "stopped: outside the arena" in world.text(), 60, "a robot outside the arena stopped")
+    run.wait_for(lambda: "stopped: too close to another robot" in world.text(), 60, "robots too close stopped")
+    world.p.send_signal(signal.SIGINT)
+    check(run.wait_exit(world, 30) == EXIT_SIGINT, "grf-world stops on SIGINT (130)")
+    b = world_report(run.dir / "world.json")["bridge"]
+    print(json.dumps(b, indent=1))
+    check(b["silent_agent_stops"] >= 2, "silent agents counted (robots 3 and 4)")
+    check(b["stale_pose_stops"] >= 1, "the stale pose counted")
+    check(b["arena_stops"] >= 1, "leaving the arena counted")
+    check(b["proximity_stops"] >= 1, "robots too close counted")
+    # Robot 4 was only ever sent zero: it never moved.
+    robots.p.send_signal(signal.SIGINT)
+    run.wait_exit(robots, 15)
+    rows = emulated_rows(run.dir / "robots.csv")[4]
+    check(max(abs(r[1] - rows[0][1]) + abs(r[2] - rows[0][2]) for r in rows) == 0.0,
+          "robot 4 (no agent) never moved")
 
 
 TESTS = {name[5:]: f for name, f in globals().items() if name.startswith("test_")}
