@@ -392,6 +392,7 @@ class WorldNode {
     }
     cmd_guard_.accept(Reject::None);
     if (v.awaited) resends_.noteAnswer(now, v.first_transmission);
+    if (bridge_) forwardNow(c.robot_id(), {c.vx(), c.vy()}, c.step());
   }
 
   // ---- start ------------------------------------------------------------------------------------
@@ -661,6 +662,8 @@ class WorldNode {
     if (bridge_) {
       takePoses();
       updateStateFromPoses({});
+      sent_.assign(n_, BaseCommand{});
+      bridge_running_ = true;
     }
     publishPoses();
     publishSensing();
@@ -701,9 +704,11 @@ class WorldNode {
         last_log_step = state_.step;
       }
     }
-    if (bridge_) stopRobots();
+    if (bridge_) {
+      bridge_running_ = false;
+      stopRobots();
+    }
   }
-
 
   // ---- bridge ------------------------------------------------------------------------------------
 
@@ -738,17 +743,16 @@ class WorldNode {
     }
   }
 
-  // One tick of the bridge: the agents' commands through the safety stops to the robots.
-  void bridgeTick() {
-    takePoses();
-    const auto now = Clock::now();
+  // What the safety stops look at, from the latest poses and commands.
+  void refreshChecks(Clock::time_point now) {
     checks_.resize(n_);
     for (std::uint32_t i = 0; i < n_; ++i) {
       checks_[i] =
           RobotCheck{controlledPoint(scenario_.robots, poses_.pose(i)), poses_.fresh(i, now), roster_.commandStale(i)};
     }
-    events_.clear();
-    safety_.apply(checks_, commands_, events_);
+  }
+
+  void logSafetyEvents() {
     for (const SafetyEvent& e : events_) {
       if (e.began) {
         spdlog::warn("tick {}: robot {} stopped: {}{}", state_.step, e.robot, stopReasonName(e.reason),
@@ -757,21 +761,42 @@ class WorldNode {
         spdlog::info("tick {}: robot {} no longer stopped for {}", state_.step, e.robot, stopReasonName(e.reason));
       }
     }
-    sent_.resize(n_);
-    const std::int64_t send_ns = dds::nowNs();
-    for (std::uint32_t i = 0; i < n_; ++i) {
-      sent_[i] = toBaseCommand(scenario_.robots, poses_.pose(i), commands_[i]);
-      if (robot_link_->send(i, sent_[i])) {
-        ++twists_sent_;
-      } else {
-        spdlog::warn("robot {}: cmd_vel write failed", i);
-      }
-      // A command computed from this step's sensing: from its pose's reception to now.
-      if (safety_.state(i) == StopReason::None && roster_.lastCommandStep(i) == sensed_step_ && sensed_rx_ns_[i] > 0 &&
-          latencies_s_.size() < kMaxLatencySamples) {
-        latencies_s_.push_back(1e-9 * static_cast<double>(send_ns - sensed_rx_ns_[i]));
-      }
+    events_.clear();
+  }
+
+  void sendTwist(std::uint32_t i, Vec2 u) {
+    sent_[i] = toBaseCommand(scenario_.robots, poses_.pose(i), u);
+    if (robot_link_->send(i, sent_[i])) {
+      ++twists_sent_;
+    } else {
+      spdlog::warn("robot {}: cmd_vel write failed", i);
     }
+  }
+
+  // A command goes to its robot as soon as it comes (called with mu_ held, in the DDS thread
+  // that received it), through the safety stops on the latest poses: from the pose it was
+  // computed from to the Twist there is then the agent's round trip, not a tick.
+  void forwardNow(std::uint32_t i, Vec2 u, std::uint64_t step) {
+    if (!bridge_running_) return;
+    takePoses();
+    refreshChecks(Clock::now());
+    checks_[i].agent_silent = false;  // it just answered
+    const bool passes = safety_.applyOne(i, checks_, u, events_);
+    logSafetyEvents();
+    sendTwist(i, u);
+    if (passes && sensed_step_ == step && sensed_rx_ns_[i] > 0 && latencies_s_.size() < kMaxLatencySamples) {
+      latencies_s_.push_back(1e-9 * static_cast<double>(dds::nowNs() - sensed_rx_ns_[i]));
+    }
+  }
+
+  // One tick of the bridge: every robot is sent its latest command through the safety stops
+  // (those whose agent went silent, or whose pose went stale, are stopped here).
+  void bridgeTick() {
+    takePoses();
+    refreshChecks(Clock::now());
+    safety_.apply(checks_, commands_, events_);
+    logSafetyEvents();
+    for (std::uint32_t i = 0; i < n_; ++i) sendTwist(i, commands_[i]);
     updateStateFromPoses(sent_);
     ++state_.step;
   }
@@ -827,6 +852,7 @@ class WorldNode {
   std::vector<BaseCommand> sent_;
   std::vector<double> latencies_s_;
   std::uint64_t twists_sent_ = 0;
+  bool bridge_running_ = false;  // commands are forwarded to the robots (the run is on)
   // Reused buffers: no allocation per step once grown.
   Neighbourhood nb_;
   msg::Sensing sensing_out_;

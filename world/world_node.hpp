@@ -39,14 +39,14 @@ struct BridgeReport {
   std::uint64_t poses_accepted = 0;
   std::uint64_t poses_rejected = 0;      ///< unusable samples (non-finite, bad quaternion), dropped and counted
   std::uint64_t poses_out_of_order = 0;  ///< stamps not newer than the robot's last (dropped)
-  std::uint64_t commands_sent = 0;       ///< Twist samples written
+  std::uint64_t commands_sent = 0;       ///< Twist samples written (each command as it comes, and every tick)
   std::uint64_t stale_pose_stops = 0;    ///< safety stops begun, by reason
   std::uint64_t silent_agent_stops = 0;
   std::uint64_t arena_stops = 0;
   std::uint64_t proximity_stops = 0;
   std::uint64_t stopped_robot_ticks = 0;  ///< robot-ticks commanded zero by a safety stop
   /// From the reception of the pose a command was computed from (the sensing of its step) to
-  /// the Twist that carries it.
+  /// the Twist that carries it (sent as soon as the command comes).
   LatencyStats pose_to_command;
 };
 

@@ -727,7 +727,8 @@ def test_bridge(run):
     b = r["bridge"]
     print(json.dumps(b, indent=1))
     check(r["steps"] == 200, "200 ticks")
-    check(b["commands_sent"] == 200 * 6, "a Twist to every robot every tick")
+    check(200 * 6 <= b["commands_sent"] <= 2 * 200 * 6 + 12,
+          "a Twist to every robot every tick, and one per command as it comes")
     check(b["poses_accepted"] > 200 * 6, "poses at the mocap rate (more than one per tick)")
     check(b["poses_rejected"] == 0, "no unusable pose")
     check(b["pose_to_command"]["count"] > 0, "the latency from pose to command was measured")

@@ -53,28 +53,32 @@ StopReason BridgeSafety::decide(std::uint32_t i, const std::vector<RobotCheck>& 
 void BridgeSafety::apply(const std::vector<RobotCheck>& robots, std::vector<Vec2>& commands,
                          std::vector<SafetyEvent>& events) {
   for (std::uint32_t i = 0; i < settings_.robots; ++i) {
-    std::string detail;
-    const StopReason now = decide(i, robots, commands[i], detail);
-    const StopReason before = state_[i];
-    if (now != before) {
-      if (before != StopReason::None) events.push_back({i, before, false, {}});
-      if (now != StopReason::None) {
-        events.push_back({i, now, true, detail});
-        switch (now) {
-          case StopReason::StalePose: ++counters_.stale_pose_stops; break;
-          case StopReason::SilentAgent: ++counters_.silent_agent_stops; break;
-          case StopReason::Arena: ++counters_.arena_stops; break;
-          case StopReason::Proximity: ++counters_.proximity_stops; break;
-          case StopReason::None: break;
-        }
-      }
-      state_[i] = now;
-    }
-    if (now != StopReason::None) {
-      commands[i] = {0.0, 0.0};
-      ++counters_.stopped_robot_ticks;
-    }
+    if (!applyOne(i, robots, commands[i], events)) ++counters_.stopped_robot_ticks;
   }
+}
+
+bool BridgeSafety::applyOne(std::uint32_t i, const std::vector<RobotCheck>& robots, Vec2& command,
+                            std::vector<SafetyEvent>& events) {
+  std::string detail;
+  const StopReason now = decide(i, robots, command, detail);
+  const StopReason before = state_[i];
+  if (now != before) {
+    if (before != StopReason::None) events.push_back({i, before, false, {}});
+    if (now != StopReason::None) {
+      events.push_back({i, now, true, detail});
+      switch (now) {
+        case StopReason::StalePose: ++counters_.stale_pose_stops; break;
+        case StopReason::SilentAgent: ++counters_.silent_agent_stops; break;
+        case StopReason::Arena: ++counters_.arena_stops; break;
+        case StopReason::Proximity: ++counters_.proximity_stops; break;
+        case StopReason::None: break;
+      }
+    }
+    state_[i] = now;
+  }
+  if (now == StopReason::None) return true;
+  command = {0.0, 0.0};
+  return false;
 }
 
 }  // namespace grf::world

@@ -55,6 +55,9 @@ class BridgeSafety {
   /// Zeroes the commands of the robots that must stop (commands[i] is robot i's world-frame
   /// velocity) and appends the stops that began or ended to `events`.
   void apply(const std::vector<RobotCheck>& robots, std::vector<Vec2>& commands, std::vector<SafetyEvent>& events);
+  /// The same for robot `i` alone (a command forwarded as soon as it comes); true when it passes.
+  bool applyOne(std::uint32_t i, const std::vector<RobotCheck>& robots, Vec2& command,
+                std::vector<SafetyEvent>& events);
 
   StopReason state(std::uint32_t robot) const { return state_[robot]; }
   const SafetyCounters& counters() const { return counters_; }
