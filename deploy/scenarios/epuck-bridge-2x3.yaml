@@ -11,7 +11,7 @@ seed: 1
 steps: 300                 # 30 s at 10 Hz
 controller: grf
 arena:
-  half_width: 0.6          # [-0.6, 0.6]^2 m: the smallest arena that holds 30 e-pucks
+  half_width: 0.6          # [-0.6, 0.6]^2 m: the 5x6 arena
 groups:
   count: 2
   size: 3
@@ -30,7 +30,7 @@ model:
   mass: 37                 # 0.3 / 0.09^2
   consensus_limit: 0.09    # 1.0 x 0.09
 sampler:
-  sigma: 0.036             # 0.4 x max_speed (0.2 x is slower, 0.6 x as slow)
+  sigma: 0.036             # 0.4 x max_speed
 noise:
   level: 0.0               # motion capture: the real sensing error is what it is
 init:
@@ -44,5 +44,16 @@ run:
   command_deadline_s: 0.5  # a command older than five periods stops the robot
   source: sensing
   transport: udp           # robots and the world on a LAN
-robots: {drive: diff_drive, lookahead: 0.03, axle_length: 0.053, wheel_max_speed: 0.128, pose_timeout_s: 0.3}
-emulator: {pose_rate_hz: 50, position_noise: 0.0005, heading_noise: 0.005, latency_s: 0.01, dropout: 0.02}
+robots:                    # e-pucks: 53 mm axle, 0.128 m/s at the rims (1000 steps/s)
+  drive: diff_drive
+  lookahead: 0.03
+  axle_length: 0.053
+  wheel_max_speed: 0.128
+  pose_timeout_s: 0.3
+  stop_distance: 0.08      # bridge stop within 8 cm (contact at 7.4 cm; group mates settle at 10-11 cm)
+emulator:                  # grf-robot-emu: motion capture at 50 Hz, 0.5 mm and 0.3 degree noise, 10 ms, 2 % lost
+  pose_rate_hz: 50
+  position_noise: 0.0005
+  heading_noise: 0.005
+  latency_s: 0.01
+  dropout: 0.02

@@ -712,7 +712,7 @@ def emulated_rows(path):
 
 def test_bridge(run):
     """Emulated e-pucks through the bridge: the agents drive real-looking robots over ROS 2 topics."""
-    scenario = run.src / "tests/system/scenarios/bridge-2x3.yaml"
+    scenario = run.src / "deploy/scenarios/epuck-bridge-2x3.yaml"
     robots = run.robots(scenario, "--trajectory", run.dir / "robots.csv")
     world = run.world(scenario, "--report", run.dir / "world.json")
     monitor = run.monitor("--scenario", scenario)
@@ -726,10 +726,10 @@ def test_bridge(run):
     r = world_report(run.dir / "world.json")
     b = r["bridge"]
     print(json.dumps(b, indent=1))
-    check(r["steps"] == 200, "200 ticks")
-    check(200 * 6 <= b["commands_sent"] <= 2 * 200 * 6 + 12,
+    check(r["steps"] == 300, "300 ticks")
+    check(300 * 6 <= b["commands_sent"] <= 2 * 300 * 6 + 12,
           "a Twist to every robot every tick, and one per command as it comes")
-    check(b["poses_accepted"] > 200 * 6, "poses at the mocap rate (more than one per tick)")
+    check(b["poses_accepted"] > 300 * 6, "poses at the mocap rate (more than one per tick)")
     check(b["poses_rejected"] == 0, "no unusable pose")
     check(b["pose_to_command"]["count"] > 0, "the latency from pose to command was measured")
     lat = b["pose_to_command"]
@@ -751,18 +751,21 @@ def test_bridge(run):
               f"robot {i}: the world's last pose is the emulator's ({x:.3f}, {y:.3f})")
     s = read_summary(run.dir / "dist/summary.json")
     print(f"first step at groups: {s['first_step_at_groups']}, final clusters {s['final']['clusters']}")
+    rows = metrics_rows(run.dir / "dist/metrics.csv")
+    check(int(rows[0]["clusters"]) > 2, f"the swarm starts mixed ({rows[0]['clusters']} clusters)")
     check(s["first_step_at_groups"] is not None, "the emulated swarm segregated through the bridge")
+    check(int(rows[-1]["clusters"]) == 2, "and is still segregated at the end")
 
 
 def test_bridge_safety(run):
     """Each safety stop of the bridge, on real processes: a hung agent, a robot whose poses stop,
     robots outside the arena and robots too close, each stopped and counted."""
-    scenario = run.src / "tests/system/scenarios/bridge-2x3.yaml"
+    scenario = run.src / "deploy/scenarios/epuck-bridge-2x3.yaml"
     # The emulated robots start in a larger arena than the world's: some begin outside it.
-    wide = ["--set", "arena.half_width=0.8", "--set", "init.spread=0.95"]
+    wide = ["--set", "arena.half_width=0.9", "--set", "init.spread=0.95"]
     robots = run.robots(scenario, *wide, "--ids", "0-4", "--trajectory", run.dir / "robots.csv")
     robot5 = run.robots(scenario, *wide, "--ids", "5", name="robot5")
-    world = run.world(scenario, "--report", run.dir / "world.json", "--set", "robots.stop_distance=0.3",
+    world = run.world(scenario, "--report", run.dir / "world.json", "--set", "robots.stop_distance=0.25",
                       "--set", "steps=100000", wait_agents_s=3)
     # Robot 4 never has an agent: the world starts without it after 3 s.
     agents = {i: run.agent(i, "--scenario", scenario) for i in (0, 1, 2, 3, 5)}
