@@ -757,6 +757,31 @@ def test_bridge(run):
     check(int(rows[-1]["clusters"]) == 2, "and is still segregated at the end")
 
 
+def test_bridge_epuck_5x6(run):
+    """The acceptance run: 30 emulated e-pucks (5 groups x 6, differential drive) segregate
+    through the bridge in real time (1500 ticks at 10 Hz: 2.5 minutes)."""
+    scenario = run.src / "deploy/scenarios/epuck-bridge-5x6.yaml"
+    robots = run.robots(scenario)
+    world = run.world(scenario, "--report", run.dir / "world.json")
+    monitor = run.monitor("--scenario", scenario)
+    agents = [run.agent(i, "--scenario", scenario) for i in range(30)]
+    check(run.wait_exit(world, 400) == 0, "grf-world --mode bridge exits 0")
+    check(run.wait_exit(monitor, 30) == 0, "grf-monitor exits 0")
+    for a in agents:
+        check(run.wait_exit(a, 30) == 0, f"{a.name} exits 0")
+    robots.p.send_signal(signal.SIGINT)
+    run.wait_exit(robots, 15)
+    b = world_report(run.dir / "world.json")["bridge"]
+    print(json.dumps(b, indent=1))
+    s = read_summary(run.dir / "dist/summary.json")
+    rows = metrics_rows(run.dir / "dist/metrics.csv")
+    print(f"clusters at the start {rows[0]['clusters']}, first at 5 at step {s['first_step_at_groups']}, "
+          f"at the end {rows[-1]['clusters']}")
+    check(int(rows[0]["clusters"]) > 5, "the swarm starts mixed")
+    check(s["first_step_at_groups"] is not None, "30 emulated e-pucks reach 5 clusters through the bridge")
+    check(int(rows[-1]["clusters"]) == 5, "and are segregated at the end")
+
+
 def test_bridge_safety(run):
     """Each safety stop of the bridge, on real processes: a hung agent, a robot whose poses stop,
     robots outside the arena and robots too close, each stopped and counted."""
