@@ -37,6 +37,7 @@ grf_system_test(world_killed_realtime 211 240)
 # Bridge mode: grf-world --mode bridge with grf-robot-emu over UDP (the ROS 2 topics).
 grf_system_test(bridge 212 240)
 grf_system_test(bridge_safety 213 240)
+grf_system_test(bridge_peer 215 240)
 # The acceptance run (2.5 minutes of real time): label long, left out of deploy/test.sh unless
 # GRF_LONG_TESTS=1.
 grf_system_test(bridge_epuck_5x6 214 600)

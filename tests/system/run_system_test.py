@@ -710,9 +710,10 @@ def emulated_rows(path):
     return out
 
 
-def test_bridge(run):
+def test_bridge(run, source="sensing"):
     """Emulated e-pucks through the bridge: the agents drive real-looking robots over ROS 2 topics."""
     scenario = run.src / "deploy/scenarios/epuck-bridge-2x3.yaml"
+    run.common = [*run.common, "--set", f"run.source={source}"]
     robots = run.robots(scenario, "--trajectory", run.dir / "robots.csv")
     world = run.world(scenario, "--report", run.dir / "world.json")
     monitor = run.monitor("--scenario", scenario)
@@ -755,6 +756,12 @@ def test_bridge(run):
     check(int(rows[0]["clusters"]) > 2, f"the swarm starts mixed ({rows[0]['clusters']} clusters)")
     check(s["first_step_at_groups"] is not None, "the emulated swarm segregated through the bridge")
     check(int(rows[-1]["clusters"]) == 2, "and is still segregated at the end")
+
+
+def test_bridge_peer(run):
+    """The same through the bridge in peer mode: agents take their own pose from grf/pose (built
+    from the robots' poses) and their neighbours from each other's grf/state."""
+    test_bridge(run, source="peer")
 
 
 def test_bridge_epuck_5x6(run):
