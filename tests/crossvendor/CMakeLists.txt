@@ -4,7 +4,8 @@
 # the same idl/Ros2Types.idl that fastddsgen reads. Without Cyclone DDS (cyclonedds-dev,
 # cyclonedds-tools) nothing here is built and the tests report themselves skipped.
 #
-# Domains 150-159 are this folder's; the robots' namespaces carry the test's process id as well.
+# Domains 160-169 are this folder's (crossvendor.fastdds.* 160-163, crossvendor.bridge 165);
+# the robots' namespaces carry the test's process id as well.
 
 find_package(CycloneDDS CONFIG QUIET)
 find_program(GRF_IDLC_EXECUTABLE idlc)
@@ -58,3 +59,10 @@ target_compile_definitions(grf_crossvendor_tests PRIVATE
 add_dependencies(grf_crossvendor_tests grf-cyclone-robots)
 gtest_discover_tests(grf_crossvendor_tests TEST_PREFIX "crossvendor.fastdds." DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS crossvendor TIMEOUT 180)
+
+# The bridge end to end: grf-launch --mode bridge --robots external with grf-cyclone-robots as the
+# robots (bridge_test.sh): they move, and the swarm segregates.
+add_test(NAME crossvendor.bridge COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bridge_test.sh)
+set_tests_properties(crossvendor.bridge PROPERTIES
+  ENVIRONMENT "GRF_BUILD_DIR=${PROJECT_BINARY_DIR};GRF_SOURCE_DIR=${PROJECT_SOURCE_DIR};GRF_TEST_WORK=${CMAKE_CURRENT_BINARY_DIR}/work;GRF_TEST_DOMAIN=165"
+  LABELS crossvendor TIMEOUT 420 SKIP_RETURN_CODE 77)

@@ -5,8 +5,8 @@
 //
 // Nothing here waits a fixed time for something to happen: every step waits for its condition
 // (a pose, a match, a position reached, a pose that stopped changing) with a generous deadline.
-// Each test uses its own domain (150 + n, or $GRF_TEST_DOMAIN + n) and robot namespace and its own directory under the
-// build tree, which it removes again.
+// Each test uses its own domain (160 + n, or $GRF_TEST_DOMAIN + n), its own robot namespace and
+// its own directory under the build tree, which it removes again.
 
 #include "Ros2Types.h"
 #include "Ros2TypesPubSubTypes.h"
@@ -91,7 +91,7 @@ void configureVendors() {
 
 std::uint32_t domainFor(int n) {
   const char* base = std::getenv("GRF_TEST_DOMAIN");
-  return static_cast<std::uint32_t>((base != nullptr ? std::atoi(base) : 150) + n);
+  return static_cast<std::uint32_t>((base != nullptr ? std::atoi(base) : 160) + n);
 }
 
 // The robots' ROS namespace: unique to this process, so that other runs on the same host and
