@@ -13,7 +13,7 @@ find_program(GRF_IDLC_EXECUTABLE idlc)
 set(GRF_CROSSVENDOR_TESTS crossvendor.fastdds crossvendor.bridge)
 
 if(NOT CycloneDDS_FOUND OR NOT GRF_IDLC_EXECUTABLE)
-  set(reason "Cyclone DDS not found (CycloneDDS_DIR='${CycloneDDS_DIR}', idlc='${GRF_IDLC_EXECUTABLE}'): install cyclonedds-dev and cyclonedds-tools (deploy/setup.sh)")
+  set(reason "Cyclone DDS not found (CycloneDDS_DIR: ${CycloneDDS_DIR}, idlc: ${GRF_IDLC_EXECUTABLE}): install cyclonedds-dev and cyclonedds-tools (deploy/setup.sh)")
   message(STATUS "crossvendor: ${reason}; grf-cyclone-robots is not built and the crossvendor tests are skipped")
   foreach(name IN LISTS GRF_CROSSVENDOR_TESTS)
     add_test(NAME ${name} COMMAND sh -c "echo 'SKIPPED: ${reason}'; exit 77")
