@@ -280,6 +280,39 @@ TEST(BuildPlan, OneMonitorOneWorldOneAgentPerRobot) {
             (std::vector<std::string>{"GRF_RUN_ID=run-1", "GRF_FASTDDS_PROFILES=/x/fastdds"}));
 }
 
+// run.mode bridge: the emulated robots start first (the world waits for their poses), with the
+// run's overrides, and write their trajectory next to the monitor's; --robots external starts none.
+TEST(BuildPlan, BridgeRunsStartTheEmulatedRobotsFirst) {
+  LaunchOptions o;
+  o.scenario_path = "/tmp/s.yaml";
+  o.out_dir = "/tmp/out";
+  o.trajectory = true;
+  o.overrides = {"run.domain=7"};
+  grf::Scenario sc = smallScenario();
+  sc.run.mode = grf::RunMode::Bridge;
+  EXPECT_TRUE(emulatesRobots(o, sc));
+  Binaries bins{"/b/grf-world", "/b/grf-agent", "/b/grf-monitor", ""};
+  bins.emulator = "/b/grf-robot-emu";
+  const auto plan = buildPlan(o, sc, bins, "run-1", {});
+  ASSERT_EQ(plan.size(), 9u);
+  EXPECT_EQ(plan[0].spec.name, "robots");
+  EXPECT_EQ(plan[0].role, Role::Robots);
+  EXPECT_TRUE(isService(Role::Robots));
+  EXPECT_FALSE(isService(Role::World));
+  const auto robots = argsOf(plan, "robots");
+  EXPECT_EQ(robots.front(), "/tmp/s.yaml");
+  EXPECT_TRUE(has(robots, "run.domain=7"));
+  EXPECT_TRUE(has(robots, "/tmp/out/robots.csv"));
+  const auto world = argsOf(plan, "world");
+  EXPECT_TRUE(has(world, "--report"));
+  EXPECT_TRUE(has(world, "/tmp/out/world.json"));
+  o.robots = "external";
+  EXPECT_FALSE(emulatesRobots(o, sc));
+  sc.run.mode = grf::RunMode::RealTime;
+  o.robots.clear();
+  EXPECT_FALSE(emulatesRobots(o, sc));
+}
+
 // --only names the parts of a run; the processes are named after their roles.
 TEST(BuildPlan, RoleAndPartNames) {
   EXPECT_EQ(onlyNames(), (std::vector<std::string>{"world", "monitor", "agents"}));
@@ -292,6 +325,7 @@ TEST(BuildPlan, RoleAndPartNames) {
   EXPECT_TRUE(o.start_world);
   EXPECT_FALSE(o.start_monitor || o.start_agents);
   EXPECT_STREQ(roleName(Role::DiscoveryServer), "discovery-server");
+  EXPECT_STREQ(roleName(Role::Robots), "robots");
   EXPECT_STREQ(roleName(Role::Agent), "agent");
 }
 
