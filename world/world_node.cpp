@@ -238,6 +238,7 @@ class WorldNode {
     BridgeReport b;
     b.poses_accepted = poses_.counters().accepted;
     b.poses_out_of_order = poses_.counters().out_of_order;
+    b.pose_clock_resets = poses_.counters().clock_resets;
     b.poses_rejected = pose_guard_.counters().rejected;
     b.commands_sent = twists_sent_;
     const SafetyCounters& c = safety_.counters();
@@ -249,12 +250,14 @@ class WorldNode {
     b.pose_to_command = summarise(latencies_s_);
     report_.bridge = b;
     spdlog::info(
-        "bridge: poses accepted {}, rejected {}, out of order {}; commands sent {}; safety stops: stale pose {}, "
+        "bridge: poses accepted {}, rejected {}, out of order {}, clock resets {}; commands sent {}; safety stops: "
+        "stale pose {}, "
         "silent agent {}, outside the arena {}, too close {} ({} robot-ticks stopped); pose to command {:.1f} ms mean, "
         "{:.1f} ms p95, {:.1f} ms max ({} commands)",
-        b.poses_accepted, b.poses_rejected, b.poses_out_of_order, b.commands_sent, b.stale_pose_stops,
-        b.silent_agent_stops, b.arena_stops, b.proximity_stops, b.stopped_robot_ticks, 1e3 * b.pose_to_command.mean_s,
-        1e3 * b.pose_to_command.p95_s, 1e3 * b.pose_to_command.max_s, b.pose_to_command.count);
+        b.poses_accepted, b.poses_rejected, b.poses_out_of_order, b.pose_clock_resets, b.commands_sent,
+        b.stale_pose_stops, b.silent_agent_stops, b.arena_stops, b.proximity_stops, b.stopped_robot_ticks,
+        1e3 * b.pose_to_command.mean_s, 1e3 * b.pose_to_command.p95_s, 1e3 * b.pose_to_command.max_s,
+        b.pose_to_command.count);
   }
 
   static LatencyStats summarise(std::vector<double> v) {
@@ -886,6 +889,7 @@ std::string reportJson(const WorldReport& r) {
     o["poses_accepted"] = b.poses_accepted;
     o["poses_rejected"] = b.poses_rejected;
     o["poses_out_of_order"] = b.poses_out_of_order;
+    o["pose_clock_resets"] = b.pose_clock_resets;
     o["commands_sent"] = b.commands_sent;
     o["stale_pose_stops"] = b.stale_pose_stops;
     o["silent_agent_stops"] = b.silent_agent_stops;

@@ -39,6 +39,7 @@ struct BridgeReport {
   std::uint64_t poses_accepted = 0;
   std::uint64_t poses_rejected = 0;      ///< unusable samples (non-finite, bad quaternion), dropped and counted
   std::uint64_t poses_out_of_order = 0;  ///< stamps not newer than the robot's last (dropped)
+  std::uint64_t pose_clock_resets = 0;   ///< older stamps taken after the robot's pose went stale
   std::uint64_t commands_sent = 0;       ///< Twist samples written (each command as it comes, and every tick)
   std::uint64_t stale_pose_stops = 0;    ///< safety stops begun, by reason
   std::uint64_t silent_agent_stops = 0;

@@ -159,5 +159,17 @@ TEST(PoseTracker, FreshWithinTheTimeoutAndInOrderOnly) {
   EXPECT_EQ(t.counters().accepted, 3u);
 }
 
+TEST(PoseTracker, AStaleRobotFollowsASourceWhoseClockWentBack) {
+  PoseTracker t(1, 0.3);
+  const auto t0 = Clock::now();
+  // One sample stamped far in the future (a bad clock), then the real source's.
+  EXPECT_EQ(t.onPose(0, Pose2{{0.5, 0.5}, 0.0}, 9000000000000000000, t0), PoseVerdict::Accepted);
+  EXPECT_EQ(t.onPose(0, Pose2{{0.1, 0.1}, 0.0}, 1000, t0 + milliseconds(100)), PoseVerdict::OutOfOrder);
+  EXPECT_EQ(t.onPose(0, Pose2{{0.1, 0.1}, 0.0}, 2000, t0 + milliseconds(301)), PoseVerdict::Accepted);
+  EXPECT_EQ(t.pose(0).position.x, 0.1);
+  EXPECT_EQ(t.counters().clock_resets, 1u);
+  EXPECT_TRUE(t.fresh(0, t0 + milliseconds(400)));
+}
+
 }  // namespace
 }  // namespace grf::world

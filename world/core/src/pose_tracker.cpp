@@ -9,10 +9,14 @@ PoseTracker::PoseTracker(std::uint32_t robots, double pose_timeout_s)
 PoseVerdict PoseTracker::onPose(std::uint32_t robot, const Pose2& pose, std::int64_t stamp_ns,
                                 Clock::time_point received) {
   Robot& r = robots_[robot];
-  if (r.seen && stamp_ns <= r.stamp_ns) {
+  // Out of order only while the last pose is fresh: once it is stale, a source whose clock went
+  // back (a restarted tracker, another publisher) is taken, or one bad stamp far in the future
+  // would freeze the robot for good.
+  if (r.seen && stamp_ns <= r.stamp_ns && received - r.received <= timeout_) {
     ++counters_.out_of_order;
     return PoseVerdict::OutOfOrder;
   }
+  if (r.seen && stamp_ns <= r.stamp_ns) ++counters_.clock_resets;
   r.seen = true;
   r.pose = pose;
   r.stamp_ns = stamp_ns;

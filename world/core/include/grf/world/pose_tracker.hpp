@@ -15,7 +15,8 @@ enum class PoseVerdict { Accepted, OutOfOrder };
 
 struct PoseCounters {
   std::uint64_t accepted = 0;
-  std::uint64_t out_of_order = 0;  ///< a stamp not newer than the robot's last one (dropped)
+  std::uint64_t out_of_order = 0;  ///< a stamp not newer than the robot's last fresh one (dropped)
+  std::uint64_t clock_resets = 0;  ///< an older stamp taken because the last pose was stale
 };
 
 class PoseTracker {
@@ -25,7 +26,8 @@ class PoseTracker {
   PoseTracker(std::uint32_t robots, double pose_timeout_s);
 
   /// A pose of `robot` stamped `stamp_ns` (its header), received at `received`. Samples whose
-  /// stamp is not newer than the last accepted one are dropped (a reordered or repeated sample).
+  /// stamp is not newer than the last accepted one are dropped (a reordered or repeated sample),
+  /// unless that one is stale by now (the source's clock went back: it is followed).
   PoseVerdict onPose(std::uint32_t robot, const Pose2& pose, std::int64_t stamp_ns, Clock::time_point received);
 
   bool seen(std::uint32_t robot) const { return robots_[robot].seen; }
