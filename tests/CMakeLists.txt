@@ -1,6 +1,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# DDS domains: every multi-process test and benchmark has its own, so that ctest -j runs them
+# side by side and an ad hoc run never talks to a test (one that shares a domain and topic names
+# with another run receives its samples). Ranges: 100-107 tests/launch scale; 120-139
+# tests/bench/scale_bench.sh; 140-149 ad hoc runs by hand; 150-159 tests/bench/bridge_bench.sh;
+# 160-169 tests/crossvendor; 171-180 tests/launch and tests/install; 200-229 tests/system;
+# 225-231 tests/dds.
+
 # Unit tests of the core: one file per concern, one executable.
 file(GLOB GRF_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
 add_executable(grf_unit_tests ${GRF_UNIT_TESTS})
