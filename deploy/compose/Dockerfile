@@ -1,6 +1,9 @@
 # The grf-swarm image: Debian 12, the packages of deploy/setup.sh, the project built in Release.
-# Build from the repository root (docker-compose.yml does this):
+# deploy/compose/image.sh builds it from the checkout's git tree (and makes debian:12 from Debian
+# packages when no registry gives it: base-image.sh); by hand, from the repository root:
 #   docker build -f deploy/compose/Dockerfile -t grf-swarm:latest .
+# Build arguments: JOBS (parallel build jobs, default: the build machine's cores), NICE (niceness
+# of the package installation and the build, default 0: a shared machine keeps its other work).
 # Every binary is on PATH: grf-world, grf-agent, grf-monitor, grf-sim, grf-launch.
 FROM debian:12
 
@@ -9,11 +12,16 @@ ENV DEBIAN_FRONTEND=noninteractive \
 WORKDIR /opt/grf-swarm
 
 # The package list first (its own layer: source edits do not reinstall the packages).
+ARG NICE=0
 COPY deploy/setup.sh deploy/setup.sh
-RUN ./deploy/setup.sh && rm -rf /var/lib/apt/lists/*
+RUN nice -n "$NICE" ./deploy/setup.sh && rm -rf /var/lib/apt/lists/*
 
+# A build tree that came with the sources (a context without the .dockerignore) is not reused:
+# its CMake cache names another directory.
+ARG JOBS=
 COPY . .
-RUN BUILD_DIR=/opt/grf-swarm/build JOBS="$(nproc)" ./deploy/build.sh \
+RUN rm -rf build build.configure.log \
+ && BUILD_DIR=/opt/grf-swarm/build JOBS="${JOBS:-$(nproc)}" nice -n "$NICE" ./deploy/build.sh \
       -DGRF_BUILD_TESTS=OFF -DGRF_BUILD_BENCHMARKS=OFF \
  && find build -name '*.o' -delete
 
