@@ -2,8 +2,9 @@
 # Checks deploy/compose without a container engine: docker-compose.yml parses (python3's yaml
 # module when present, else a line-based check) and describes a consistent run: a world, a monitor
 # and one agent per robot of the scenario, ids 0..N-1 once each, all on the UDP profile and the same
-# domain and scenario, the world waiting for the monitor; the Dockerfile builds on Debian 12 with
-# deploy/setup.sh and deploy/build.sh. Exit 0 when all holds.
+# domain and scenario, the world waiting for the monitor, every program under service.sh with the
+# shared sync volume; the Dockerfile builds on Debian 12 with deploy/setup.sh and deploy/build.sh.
+# Exit 0 when all holds.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -98,6 +99,16 @@ if yaml is not None:
             err("service %s: GRF_FASTDDS_PROFILES must name the image's deploy/fastdds" % n)
         scenarios.add(e.get("GRF_SCENARIO"))
     if world and "--monitor" not in command_of(world[0]): err("the world does not wait for the monitor (--monitor)")
+    # service.sh: signals passed on, and no container leaves before the world and the monitor are
+    # done (their marks in the shared sync volume).
+    for role, group in (("world", world), ("monitor", monitor), ("agent", agents)):
+        for n in group:
+            if not re.search(r"/opt/grf-swarm/deploy/compose/service\.sh %s grf-%s\b" % (role, role), command_of(n)):
+                err("service %s does not run grf-%s under deploy/compose/service.sh %s" % (n, role, role))
+            if "sync:/sync" not in (services[n].get("volumes") or []):
+                err("service %s does not mount the sync volume at /sync" % n)
+    if "sync" not in (doc.get("volumes") or {}):
+        err("no top-level sync volume")
     if monitor and "/runs" not in " ".join(services[monitor[0]].get("volumes") or []):
         err("the monitor's /runs is not a volume (the outputs would stay in the container)")
     if len(scenarios) != 1 or None in scenarios:
@@ -120,6 +131,9 @@ if yaml is not None:
                     err("%d robots in %s, but the agent services have ids %s" % (robots, scen, sorted(ids)))
                 profile = os.path.join(root, "deploy/fastdds/udp.xml")
                 if not os.path.exists(profile): err("deploy/fastdds/udp.xml is missing")
+    counts = {env_of(n).get("GRF_AGENTS") for n in names}
+    if counts != {str(len(agents))}:
+        err("GRF_AGENTS is %s, but there are %d agent services" % (sorted(c or "unset" for c in counts), len(agents)))
     summary = "%d services: %s, %s, %d agents" % (len(names), world, monitor, len(agents))
 else:
     # No yaml module: a line-based check of the same essentials.
@@ -145,6 +159,8 @@ else:
 # The Dockerfile: Debian 12, the project's setup and build scripts.
 df = open(os.path.join(here, "Dockerfile")).read()
 if not re.search(r"^FROM\s+debian:(12|bookworm)\b", df, re.M): err("Dockerfile is not FROM debian:12")
+for script in ("deploy/compose/service.sh", "deploy/compose/image.sh", "deploy/compose/base-image.sh"):
+    if not os.access(os.path.join(root, script), os.X_OK): err("%s is not executable" % script)
 for script in ("deploy/setup.sh", "deploy/build.sh"):
     if script not in df: err("Dockerfile does not run %s" % script)
     if not os.access(os.path.join(root, script), os.X_OK): err("%s is not executable" % script)
