@@ -55,3 +55,12 @@ add_test(NAME install.find-package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/inst
 set_tests_properties(install.find-package PROPERTIES
   ENVIRONMENT "GRF_BUILD_DIR=${PROJECT_BINARY_DIR};GRF_SOURCE_DIR=${PROJECT_SOURCE_DIR};GRF_TEST_WORK=${CMAKE_CURRENT_BINARY_DIR}/work"
   LABELS "install" TIMEOUT 600)
+
+# deploy/compose really run (tests/containers/compose_test.sh): the default scenario as 20 containers
+# over UDP, byte-identical to grf-sim. Needs a docker engine (or root to start one) and docker-compose;
+# builds the images when missing or stale (cold: about 10 minutes), so deploy/test.sh runs it only
+# with GRF_CONTAINER_TESTS=1 (label containers). Skipped (77) where it cannot run.
+add_test(NAME containers.compose COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/containers/compose_test.sh)
+set_tests_properties(containers.compose PROPERTIES
+  ENVIRONMENT "GRF_BUILD_DIR=${PROJECT_BINARY_DIR};GRF_SOURCE_DIR=${PROJECT_SOURCE_DIR};GRF_TEST_WORK=${CMAKE_CURRENT_BINARY_DIR}/work;GRF_TEST_DOMAIN=180"
+  LABELS "containers" TIMEOUT 3600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
