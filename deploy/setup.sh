@@ -12,6 +12,11 @@ PACKAGES=(
   python3 python3-matplotlib python3-numpy procps iproute2 nftables debootstrap
   clang-format clang-tidy
 )
+# The container test (tests/containers, GRF_CONTAINER_TESTS=1): an engine, compose v1 and git (the
+# image is built from the git tree; debootstrap, above, makes its debian:12 base).
+if [ "${GRF_CONTAINER_TESTS:-0}" = 1 ]; then
+  PACKAGES+=(docker.io docker-compose git)
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -11,9 +11,18 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/deploy/check-style.sh"
 # The multi-process tests run real processes against deadlines on whatever machine this is; one
 # that fails is run once more, alone, and reported as such. Unit tests are not retried.
+# The container test (label containers: deploy/compose run as 20 containers, image builds included)
+# would take CI past its 30 minutes: it runs only with GRF_CONTAINER_TESTS=1.
+ctest_select=()
+if [ "${GRF_CONTAINER_TESTS:-0}" = 1 ]; then
+  echo "== container tests included (GRF_CONTAINER_TESTS=1; label containers)"
+else
+  ctest_select=(-LE containers)
+  echo "== container tests skipped (label containers); run them with GRF_CONTAINER_TESTS=1 deploy/test.sh, or: cd build && ctest -L containers"
+fi
 (
   cd "$root/build"
-  if ! ctest --output-on-failure -j "$(nproc)" --timeout 600; then
+  if ! ctest --output-on-failure -j "$(nproc)" --timeout 600 "${ctest_select[@]}"; then
     failed=$(sed 's/^[0-9]*://' Testing/Temporary/LastTestsFailed.log | tr '\n' ' ')
     echo "== failed: $failed"
     for t in $failed; do
