@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the grf-swarm image docker-compose.yml runs (deploy/compose/Dockerfile), from the files of
-# this git checkout as they are in the working tree (tracked ones and new ones git does not ignore),
-# and makes the debian:12 base image first if it is missing (base-image.sh). Reuses the image when
+# this git checkout as they are in the working tree (tracked ones and new ones git does not ignore;
+# not tests/ nor the experiments' results and report, which the image's build does not use), and
+# makes the debian:12 base image first if it is missing (base-image.sh). Reuses the image when
 # nothing it is made of has changed: the image carries the git tree id of those files and the id
 # of its base image as labels, and a build happens only when one of them differs.
 #
@@ -40,15 +41,18 @@ grep -q '^FROM debian:12' "$here/Dockerfile" || fail "deploy/compose/Dockerfile 
 base_id=$(docker image inspect -f '{{.Id}}' "$base")
 
 # The tree the image is made of: the index with the working tree's content and its new files added,
-# in a copy of the index (the checkout's own index is left alone). deploy/compose/runs is the
-# compose run's outputs, not a source.
+# in a copy of the index (the checkout's own index is left alone), without what the image's build
+# never reads: the tests (it builds with GRF_BUILD_TESTS=OFF), the experiments' committed results
+# and report, and deploy/compose/runs (a compose run's outputs). Editing those rebuilds nothing.
+excluded=(tests experiments/results experiments/report deploy/compose/runs)
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/grf-image.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 index=$(git -C "$root" rev-parse --path-format=absolute --git-path index)
-[ -f "$index" ] && cp "$index" "$tmp/index"
+if [ -f "$index" ]; then cp "$index" "$tmp/index"; fi
 export GIT_INDEX_FILE=$tmp/index
-git -C "$root" add -A -- . ':(exclude)deploy/compose/runs' ||
-  fail "git add into a temporary index failed"
+git -C "$root" add -A -- . ':(exclude)deploy/compose/runs' || fail "git add into a temporary index failed"
+git -C "$root" rm -r -q --cached --ignore-unmatch -- "${excluded[@]}" >/dev/null ||
+  fail "git rm --cached of ${excluded[*]} in the temporary index failed"
 tree=$(git -C "$root" write-tree)
 unset GIT_INDEX_FILE
 
