@@ -107,19 +107,13 @@ else
   say "dockerd $(docker version -f '{{.Server.Version}}') (pid $dockerd_pid) answers after $((SECONDS - t0)) s"
 fi
 
-# ---- the images
-t0=$SECONDS
-rc=0
-"$compose_dir/base-image.sh" debian:12 || rc=$?
-[ $rc = 2 ] && skip "no debian:12 image and none can be made here (above)"
-[ $rc = 0 ] || fail "base-image.sh failed"
-base_s=$((SECONDS - t0))
+# ---- the images: debian:12 (base-image.sh, called by image.sh) and grf-swarm:latest
 t0=$SECONDS
 rc=0
 GRF_IMAGE=grf-swarm:latest GRF_IMAGE_LOG=$work/image-build.log "$compose_dir/image.sh" || rc=$?
-[ $rc = 2 ] && skip "the grf-swarm image cannot be built here (above)"
-[ $rc = 0 ] || fail "image.sh failed"
-image_s=$((SECONDS - t0))
+[ $rc = 2 ] && skip "the images cannot be made here (above)"
+[ $rc = 0 ] || fail "image.sh failed (above)"
+images_s=$((SECONDS - t0))
 
 # ---- the run
 mkdir -p "$work/runs"
@@ -129,9 +123,10 @@ compose_up=1
 t0=$SECONDS
 rc=0
 timeout -k 30 "${GRF_COMPOSE_TIMEOUT_S:-900}" "${compose[@]}" -f "$compose_dir/docker-compose.yml" -p "$project" \
-  up --no-build --abort-on-container-exit --exit-code-from world >"$work/up.log" 2>&1 || rc=$?
+  up --no-build --no-color --abort-on-container-exit --exit-code-from world >"$work/up.log" 2>&1 || rc=$?
 run_s=$((SECONDS - t0))
-grep -E 'world.*\| .*summary|monitor.*\| .*summary' "$work/up.log" | cut -c1-240 || true
+# The world's run line and the monitor's summary (v1 prefixes world_1, v2 world-1).
+grep -E '^(world[-_]1 +\|.*\] info: run |monitor[-_]1 +\|.*\] info: summary: )' "$work/up.log" | cut -c1-200 || true
 if [ $rc != 0 ]; then
   tail -n 40 "$work/up.log"
   [ $rc = 124 ] && fail "docker-compose up did not end within ${GRF_COMPOSE_TIMEOUT_S:-900} s"
@@ -166,5 +161,5 @@ if ! cmp "$traj" "$work/sim/trajectory.csv"; then
   fail "the compose run's trajectory.csv differs from grf-sim's ($(wc -l <"$traj") and $(wc -l <"$work/sim/trajectory.csv") lines)"
 fi
 say "trajectory.csv: $(wc -l <"$traj") lines, byte-identical to grf-sim $scenario --trajectory"
-say "times: base image $base_s s, grf-swarm image $image_s s, compose run $run_s s"
+say "times: images $images_s s, compose run $run_s s"
 say "ok"
