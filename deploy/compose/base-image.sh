@@ -21,8 +21,8 @@ fail() { echo "base-image: FAIL: $*" >&2; exit 1; }
 command -v docker >/dev/null || unmet "no docker client (apt-get install docker.io)"
 docker info >/dev/null 2>&1 || unmet "no docker engine answers (start dockerd: dockerd --storage-driver=overlay2 &)"
 
-if id=$(docker image inspect -f '{{.Id}}' "$image" 2>/dev/null); then
-  say "$image is present ($id): nothing to do"
+if present=$(docker image inspect -f '{{.Id}}' "$image" 2>/dev/null); then
+  say "$image is present ($present): nothing to do"
   exit 0
 fi
 

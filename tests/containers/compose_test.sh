@@ -91,7 +91,7 @@ else
   [ "$(id -u)" -eq 0 ] || skip "no docker engine answers, and starting one needs root"
   command -v dockerd >/dev/null || skip "no docker engine answers and there is no dockerd (apt-get install docker.io)"
   say "no docker engine answers: starting dockerd --storage-driver=overlay2"
-  dockerd --storage-driver=overlay2 >"$work/dockerd.log" 2>&1 &
+  dockerd --storage-driver=overlay2 >"$work/dockerd.log" 2>&1 9>&- &  # not holding the lock
   dockerd_pid=$!
   t0=$SECONDS
   until docker info >/dev/null 2>&1; do
@@ -145,7 +145,8 @@ for id in $(dc ps -a -q); do
     bad=1
   fi
 done
-[ $n = 20 ] || fail "expected 20 containers (world, monitor, 18 agents), found $n"
+services=$(dc config --services | wc -l)
+[ "$n" = "$services" ] || fail "expected a container per service ($services), found $n"
 [ $bad = 0 ] || { tail -n 40 "$work/up.log"; fail "a container exited non-zero (above)"; }
 say "all $n containers exited 0"
 
