@@ -76,3 +76,9 @@ add_test(NAME containers.compose COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/contai
 set_tests_properties(containers.compose PROPERTIES
   ENVIRONMENT "GRF_BUILD_DIR=${PROJECT_BINARY_DIR};GRF_SOURCE_DIR=${PROJECT_SOURCE_DIR};GRF_TEST_WORK=${CMAKE_CURRENT_BINARY_DIR}/work;GRF_TEST_DOMAIN=180"
   LABELS "containers" TIMEOUT 3600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+# The compose variant with emulated robots (deploy/compose/docker-compose.bridge.yml): the world as
+# the bridge to grf-robot-emu's e-pucks in containers, in real time; the swarm must segregate.
+add_test(NAME containers.compose_bridge COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/containers/compose_test.sh)
+set_tests_properties(containers.compose_bridge PROPERTIES
+  ENVIRONMENT "GRF_BUILD_DIR=${PROJECT_BINARY_DIR};GRF_SOURCE_DIR=${PROJECT_SOURCE_DIR};GRF_TEST_WORK=${CMAKE_CURRENT_BINARY_DIR}/work;GRF_TEST_DOMAIN=181;GRF_COMPOSE_VARIANT=bridge"
+  LABELS "containers" TIMEOUT 3600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

@@ -4,7 +4,7 @@
 #   docker build -f deploy/compose/Dockerfile -t grf-swarm:latest .
 # Build arguments: JOBS (parallel build jobs, default: the build machine's cores), NICE (niceness
 # of the package installation and the build, default 0: a shared machine keeps its other work).
-# Every binary is on PATH: grf-world, grf-agent, grf-monitor, grf-sim, grf-launch.
+# Every binary is on PATH: grf-world, grf-agent, grf-monitor, grf-sim, grf-launch, grf-robot-emu.
 FROM debian:12
 
 ENV DEBIAN_FRONTEND=noninteractive \
@@ -25,7 +25,7 @@ RUN rm -rf build build.configure.log \
       -DGRF_BUILD_TESTS=OFF -DGRF_BUILD_BENCHMARKS=OFF \
  && find build -name '*.o' -delete
 
-ENV PATH=/opt/grf-swarm/build/world:/opt/grf-swarm/build/sim:/opt/grf-swarm/build/agent:/opt/grf-swarm/build/monitor:/opt/grf-swarm/build/launcher:$PATH \
+ENV PATH=/opt/grf-swarm/build/world:/opt/grf-swarm/build/sim:/opt/grf-swarm/build/agent:/opt/grf-swarm/build/monitor:/opt/grf-swarm/build/launcher:/opt/grf-swarm/build/emulator:$PATH \
     GRF_FASTDDS_PROFILES=/opt/grf-swarm/deploy/fastdds
 
 # A one-container run by default (shared memory inside it); compose runs one process per container.

@@ -14,14 +14,23 @@
 # engine are shared.
 # Exit 77 (ctest SKIP_RETURN_CODE) where it cannot run: no docker or compose, no engine and none
 # can be started, no base image and none can be made, not a git checkout.
-# Environment (set by ctest): GRF_BUILD_DIR, GRF_SOURCE_DIR, GRF_TEST_WORK, GRF_TEST_DOMAIN;
-# GRF_COMPOSE_TIMEOUT_S bounds the compose run (default 900).
+# GRF_COMPOSE_VARIANT=bridge runs docker-compose.bridge.yml instead: the world as the bridge to
+# emulated e-pucks (grf-robot-emu in a container of its own), in real time: the run must end well
+# and the swarm segregate (the robots container is stopped by compose at the end: 130 is its
+# good exit).
+# Environment (set by ctest): GRF_BUILD_DIR, GRF_SOURCE_DIR, GRF_TEST_WORK, GRF_TEST_DOMAIN,
+# GRF_COMPOSE_VARIANT (default or bridge); GRF_COMPOSE_TIMEOUT_S bounds the compose run (default 900).
 set -euo pipefail
 src=${GRF_SOURCE_DIR:?set GRF_SOURCE_DIR to the source tree}
 build=${GRF_BUILD_DIR:?set GRF_BUILD_DIR to the host build}
 domain=${GRF_TEST_DOMAIN:-180}
 compose_dir=$src/deploy/compose
-scenario=deploy/scenarios/default.yaml
+variant=${GRF_COMPOSE_VARIANT:-default}
+case $variant in
+  default) compose_file=docker-compose.yml scenario=deploy/scenarios/default.yaml ;;
+  bridge) compose_file=docker-compose.bridge.yml scenario=deploy/scenarios/epuck-bridge-2x3.yaml ;;
+  *) echo "FAIL: GRF_COMPOSE_VARIANT must be default or bridge, got '$variant'" >&2; exit 1 ;;
+esac
 fail() { echo "FAIL: $*" >&2; exit 1; }
 skip() { echo "SKIP: $*"; exit 77; }
 say() { echo "-- $*"; }
@@ -42,7 +51,7 @@ work=$(mktemp -d "${GRF_TEST_WORK:-${TMPDIR:-/tmp}}/containers-compose.XXXXXX")
 project=grfcompose$$$(od -An -N3 -tx1 /dev/urandom | tr -d ' \n')
 dockerd_pid=""
 compose_up=0
-dc() { "${compose[@]}" -f "$compose_dir/docker-compose.yml" -p "$project" "$@"; }
+dc() { "${compose[@]}" -f "$compose_dir/$compose_file" -p "$project" "$@"; }
 cleanup() {
   local rc=$? i
   set +e
@@ -122,7 +131,7 @@ say "$(dc version --short 2>/dev/null || dc version | head -1): project $project
 compose_up=1
 t0=$SECONDS
 rc=0
-timeout -k 30 "${GRF_COMPOSE_TIMEOUT_S:-900}" "${compose[@]}" -f "$compose_dir/docker-compose.yml" -p "$project" \
+timeout -k 30 "${GRF_COMPOSE_TIMEOUT_S:-900}" "${compose[@]}" -f "$compose_dir/$compose_file" -p "$project" \
   up --no-build --no-color --abort-on-container-exit --exit-code-from world >"$work/up.log" 2>&1 || rc=$?
 run_s=$((SECONDS - t0))
 # The world's run line and the monitor's summary (v1 prefixes world_1, v2 world-1).
@@ -140,6 +149,9 @@ n=0
 for id in $(dc ps -a -q); do
   read -r name code <<<"$(docker inspect -f '{{.Name}} {{.State.ExitCode}}' "$id")"
   n=$((n + 1))
+  if [ "$variant" = bridge ] && [[ $name == *robots* ]] && [ "$code" = 130 ]; then
+    continue  # the emulated robots run until compose stops them
+  fi
   if [ "$code" != 0 ]; then
     echo "container ${name#/} exited $code"
     bad=1
@@ -148,7 +160,28 @@ done
 services=$(dc config --services | wc -l)
 [ "$n" = "$services" ] || fail "expected a container per service ($services), found $n"
 [ $bad = 0 ] || { tail -n 40 "$work/up.log"; fail "a container exited non-zero (above)"; }
-say "all $n containers exited 0"
+say "all $n containers ended well"
+
+if [ "$variant" = bridge ]; then
+  grep -q '"interrupted": *false' "$work/runs/summary.json" ||
+    fail "the monitor's summary.json does not say interrupted: false: $(tr -d '\n' <"$work/runs/summary.json" | cut -c1-400)"
+  python3 - "$work/runs" <<'PY' || fail "the emulated swarm did not segregate through the bridge (above)"
+import csv, json, sys
+runs = sys.argv[1]
+s = json.load(open(f"{runs}/summary.json"))
+rows = list(csv.DictReader(open(f"{runs}/metrics.csv")))
+b = json.load(open(f"{runs}/world.json"))["bridge"]
+print(f"-- clusters {rows[0]['clusters']} at step 0, first at the groups at step {s['first_step_at_groups']}, "
+      f"{rows[-1]['clusters']} at the end; poses accepted {b['poses_accepted']}, commands sent {b['commands_sent']}, "
+      f"pose to command {1e3 * b['pose_to_command']['mean_s']:.1f} ms mean")
+ok = int(rows[0]["clusters"]) > 2 and s["first_step_at_groups"] is not None and int(rows[-1]["clusters"]) == 2
+ok = ok and b["poses_accepted"] > 0 and b["poses_rejected"] == 0
+sys.exit(0 if ok else 1)
+PY
+  say "times: images $images_s s, compose run $run_s s"
+  say "ok"
+  exit 0
+fi
 
 # ---- the outputs against the host's grf-sim
 traj=$work/runs/trajectory.csv
