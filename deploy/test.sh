@@ -11,15 +11,25 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/deploy/check-style.sh"
 # The multi-process tests run real processes against deadlines on whatever machine this is; one
 # that fails is run once more, alone, and reported as such. Unit tests are not retried.
-# The container test (label containers: deploy/compose run as 20 containers, image builds included)
-# would take CI past its 30 minutes: it runs only with GRF_CONTAINER_TESTS=1.
-ctest_select=()
+# Left out unless asked for, to keep CI within its 30 minutes: the container tests (label
+# containers: deploy/compose run as containers, image builds included; GRF_CONTAINER_TESTS=1) and
+# the long runs (label long: 30 emulated e-pucks through the bridge, 2.5 minutes of real time;
+# GRF_LONG_TESTS=1).
+excluded=()
 if [ "${GRF_CONTAINER_TESTS:-0}" = 1 ]; then
   echo "== container tests included (GRF_CONTAINER_TESTS=1; label containers)"
 else
-  ctest_select=(-LE containers)
+  excluded+=(containers)
   echo "== container tests skipped (label containers); run them with GRF_CONTAINER_TESTS=1 deploy/test.sh, or: cd build && ctest -L containers"
 fi
+if [ "${GRF_LONG_TESTS:-0}" = 1 ]; then
+  echo "== long tests included (GRF_LONG_TESTS=1; label long)"
+else
+  excluded+=(long)
+  echo "== long tests skipped (label long); run them with GRF_LONG_TESTS=1 deploy/test.sh, or: cd build && ctest -L long"
+fi
+ctest_select=()
+if [ ${#excluded[@]} -gt 0 ]; then ctest_select=(-LE "^($(IFS='|'; echo "${excluded[*]}"))$"); fi
 (
   cd "$root/build"
   if ! ctest --output-on-failure -j "$(nproc)" --timeout 600 "${ctest_select[@]}"; then
