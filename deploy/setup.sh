@@ -9,9 +9,15 @@ PACKAGES=(
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libfmt-dev
   libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  cyclonedds-dev cyclonedds-tools
   python3 python3-matplotlib python3-numpy procps iproute2 nftables debootstrap
   clang-format clang-tidy
 )
+# The container test (tests/containers, GRF_CONTAINER_TESTS=1): an engine, compose v1 and git (the
+# image is built from the git tree; debootstrap, above, makes its debian:12 base).
+if [ "${GRF_CONTAINER_TESTS:-0}" = 1 ]; then
+  PACKAGES+=(docker.io docker-compose git)
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -1,6 +1,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# DDS domains: every multi-process test and benchmark has its own, so that ctest -j runs them
+# side by side and an ad hoc run never talks to a test (one that shares a domain and topic names
+# with another run receives its samples). Ranges: 100-107 tests/launch scale; 120-139
+# tests/bench/scale_bench.sh; 140-149 ad hoc runs by hand; 150-159 tests/bench/bridge_bench.sh;
+# 160-169 tests/crossvendor; 171-181 tests/launch, tests/install and tests/containers; 185-186
+# tests/launch (--source); 190-192 tests/onboard; 200-229 tests/system; 225-231 tests/dds.
+
 # Unit tests of the core: one file per concern, one executable.
 file(GLOB GRF_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
 add_executable(grf_unit_tests ${GRF_UNIT_TESTS})
@@ -41,6 +48,9 @@ endif()
 if(GRF_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/crossvendor/CMakeLists.txt)
+  add_subdirectory(crossvendor)
+endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/experiments/CMakeLists.txt)
   add_subdirectory(experiments)
 endif()
@@ -60,3 +70,18 @@ add_test(NAME install.find-package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/inst
 set_tests_properties(install.find-package PROPERTIES
   ENVIRONMENT "GRF_BUILD_DIR=${PROJECT_BINARY_DIR};GRF_SOURCE_DIR=${PROJECT_SOURCE_DIR};GRF_TEST_WORK=${CMAKE_CURRENT_BINARY_DIR}/work"
   LABELS "install" TIMEOUT 600)
+
+# deploy/compose really run (tests/containers/compose_test.sh): the default scenario as 20 containers
+# over UDP, byte-identical to grf-sim. Needs a docker engine (or root to start one) and docker-compose;
+# builds the images when missing or stale (cold: about 10 minutes), so deploy/test.sh runs it only
+# with GRF_CONTAINER_TESTS=1 (label containers). Skipped (77) where it cannot run.
+add_test(NAME containers.compose COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/containers/compose_test.sh)
+set_tests_properties(containers.compose PROPERTIES
+  ENVIRONMENT "GRF_BUILD_DIR=${PROJECT_BINARY_DIR};GRF_SOURCE_DIR=${PROJECT_SOURCE_DIR};GRF_TEST_WORK=${CMAKE_CURRENT_BINARY_DIR}/work;GRF_TEST_DOMAIN=180"
+  LABELS "containers" TIMEOUT 3600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+# The compose variant with emulated robots (deploy/compose/docker-compose.bridge.yml): the world as
+# the bridge to grf-robot-emu's e-pucks in containers, in real time; the swarm must segregate.
+add_test(NAME containers.compose_bridge COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/containers/compose_test.sh)
+set_tests_properties(containers.compose_bridge PROPERTIES
+  ENVIRONMENT "GRF_BUILD_DIR=${PROJECT_BINARY_DIR};GRF_SOURCE_DIR=${PROJECT_SOURCE_DIR};GRF_TEST_WORK=${CMAKE_CURRENT_BINARY_DIR}/work;GRF_TEST_DOMAIN=181;GRF_COMPOSE_VARIANT=bridge"
+  LABELS "containers" TIMEOUT 3600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
