@@ -101,7 +101,7 @@ TEST(BridgeSafety, OutsideTheArenaStopsUnlessHeadingBackIn) {
   EXPECT_EQ(s.counters().arena_stops, 2u);
 }
 
-TEST(BridgeSafety, TooCloseStopsBothUnlessMovingApart) {
+TEST(BridgeSafety, TooCloseStopsOnlyACommandThatApproaches) {
   BridgeSafety s(settings(3));
   std::vector<RobotCheck> r{{{0.0, 0.0}, true, false}, {{0.08, 0.0}, true, false}, {{0.5, 0.5}, true, false}};
   std::vector<SafetyEvent> ev;
@@ -115,16 +115,20 @@ TEST(BridgeSafety, TooCloseStopsBothUnlessMovingApart) {
   EXPECT_EQ(ev[0].robot, 0u);
   EXPECT_EQ(ev[0].reason, StopReason::Proximity);
   EXPECT_NE(ev[0].detail.find("robot 1"), std::string::npos) << ev[0].detail;
-  // Standing still near another robot is stopped too (zero leads nowhere away).
+  // Standing still near another robot is not a stop (it brings nobody closer).
   std::vector<Vec2> still{{0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}};
   s.apply(r, still, ev);
-  EXPECT_EQ(s.state(1), StopReason::Proximity);
-  // 0 now backs away: it moves again.
+  EXPECT_EQ(s.state(0), StopReason::None);
+  EXPECT_EQ(s.state(1), StopReason::None);
+  // 0 drives towards 1 again, then sideways and back: stopped, then moving.
+  std::vector<Vec2> again{{0.05, 0.01}, {0.0, 0.0}, {0.0, 0.0}};
+  s.apply(r, again, ev);
+  EXPECT_EQ(again[0].x, 0.0);
   std::vector<Vec2> away{{-0.04, 0.01}, {0.0, 0.0}, {0.0, 0.0}};
   s.apply(r, away, ev);
   EXPECT_EQ(away[0].x, -0.04);
   EXPECT_EQ(s.state(0), StopReason::None);
-  EXPECT_EQ(s.counters().proximity_stops, 2u);  // 0 once, 1 once
+  EXPECT_EQ(s.counters().proximity_stops, 2u);  // robot 0, twice
 }
 
 TEST(BridgeSafety, StalePoseComesBeforeTheOtherReasons) {

@@ -1,5 +1,7 @@
 #include "grf/agent/onboard.hpp"
 
+#include "grf/motion_stops.hpp"
+
 #include <cmath>
 
 namespace grf::agent {
@@ -76,13 +78,10 @@ StopReason OnboardPilot::safety(Vec2 u, const Neighbourhood& nb, Clock::time_poi
   if (!fresh(now)) return StopReason::StalePose;
   // Outside the arena: only a command that leads back in on every axis it is out on.
   const Vec2 p = controlledPoint(s_.robot, pose_);
-  const double w = s_.arena_half_width;
-  if ((std::fabs(p.x) > w && u.x * p.x >= 0.0) || (std::fabs(p.y) > w && u.y * p.y >= 0.0)) return StopReason::Arena;
+  if (leavesArena(p, u, s_.arena_half_width)) return StopReason::Arena;
   // Too close to a neighbour: only a command that brings it closer to none of them.
-  const double d2 = s_.stop_distance * s_.stop_distance;
   for (const Neighbour& n : nb.neighbours) {
-    const Vec2 r = n.rel_position;
-    if (r.x * r.x + r.y * r.y < d2 && u.x * r.x + u.y * r.y > 0.0) return StopReason::Proximity;
+    if (approachesTooClose(n.rel_position, u, s_.stop_distance)) return StopReason::Proximity;
   }
   return StopReason::None;
 }

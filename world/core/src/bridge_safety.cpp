@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "grf/motion_stops.hpp"
+
 namespace grf::world {
 
 const char* stopReasonName(StopReason r) {
@@ -27,23 +29,16 @@ StopReason BridgeSafety::decide(std::uint32_t i, const std::vector<RobotCheck>& 
   if (me.agent_silent) return StopReason::SilentAgent;
   const double w = settings_.arena_half_width;
   const Vec2 p = me.point;
-  // Outside on an axis: the command must not lead further out on it.
-  const bool out_x = std::abs(p.x) > w, out_y = std::abs(p.y) > w;
-  if (out_x || out_y) {
-    const bool outward = (out_x && p.x * u.x >= 0.0) || (out_y && p.y * u.y >= 0.0);
-    if (outward) {
-      detail = fmt::format("at ({:.3f}, {:.3f}), the arena is [-{}, {}]^2", p.x, p.y, w, w);
-      return StopReason::Arena;
-    }
+  if (leavesArena(p, u, w)) {
+    detail = fmt::format("at ({:.3f}, {:.3f}), the arena is [-{}, {}]^2", p.x, p.y, w, w);
+    return StopReason::Arena;
   }
-  const double d2 = settings_.stop_distance * settings_.stop_distance;
   for (std::uint32_t j = 0; j < robots.size(); ++j) {
     if (j == i) continue;
-    const Vec2 away = p - robots[j].point;
-    const double r2 = away.x * away.x + away.y * away.y;
-    if (r2 >= d2) continue;
-    if (u.x * away.x + u.y * away.y <= 0.0) {  // not leading away from j
-      detail = fmt::format("robot {} at {:.3f} m (stop distance {} m)", j, std::sqrt(r2), settings_.stop_distance);
+    const Vec2 rel = robots[j].point - p;
+    if (approachesTooClose(rel, u, settings_.stop_distance)) {
+      detail = fmt::format("robot {} at {:.3f} m (stop distance {} m)", j, std::sqrt(rel.x * rel.x + rel.y * rel.y),
+                           settings_.stop_distance);
       return StopReason::Proximity;
     }
   }

@@ -3,9 +3,9 @@
 //   - its pose is stale (older than robots.pose_timeout_s) or never came;
 //   - its agent is silent (no command within run.command_deadline_s; the Roster decides);
 //   - it is outside the arena, unless its command leads back in;
-//   - another robot is closer than the stop distance, unless its command leads away from
-//     every such robot.
-// The last two let a stopped robot recover by itself instead of freezing the swarm. Each stop is
+//   - its command brings it closer to another robot that is nearer than the stop distance.
+// The last two (grf/motion_stops.hpp, shared with onboard agents) let a stopped robot recover
+// by itself instead of freezing the swarm. Each stop is
 // an event when it begins and when it ends (logged by the shell) and is counted. DDS-free.
 #pragma once
 
