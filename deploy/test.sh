@@ -49,13 +49,14 @@ if [ ${#excluded[@]} -gt 0 ]; then ctest_select=(-LE "^($(IFS='|'; echo "${exclu
 
 if [ "${GRF_SANITIZERS:-1}" != 0 ]; then
   # The in-process test executables; the multi-process system tests run in the pass above.
-  # AddressSanitizer + UndefinedBehaviorSanitizer: all of them (core, node cores, IDL, experiment
-  # runner, launcher). ThreadSanitizer: those whose code runs threads (the core's simulation and
+  # AddressSanitizer + UndefinedBehaviorSanitizer: the core, the node cores, the experiment runner
+  # and the launcher (not the IDL round trips: fastddsgen's code and Fast CDR, whose build under the
+  # sanitizers cost CI minutes it does not have). ThreadSanitizer: those whose code runs threads (the core's simulation and
   # the application layer's signals in grf_unit_tests, the experiment runner's jobs); the node
   # cores, the IDL round trips and the launcher are single-threaded.
   for san in address thread; do
     if [ $san = address ]; then
-      tests="tests/grf_unit_tests tests/grf_node_tests tests/idl/grf_idl_tests tests/experiments/grf_experiment_tests tests/launch/grf_launch_unit_tests"
+      tests="tests/grf_unit_tests tests/grf_node_tests tests/experiments/grf_experiment_tests tests/launch/grf_launch_unit_tests"
     else
       tests="tests/grf_unit_tests tests/experiments/grf_experiment_tests"
     fi

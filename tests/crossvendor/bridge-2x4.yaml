@@ -2,10 +2,10 @@
 # 1.2 x 1.2 m arena, run by grf-world --mode bridge against grf-cyclone-robots (Cyclone DDS),
 # over UDP. Measured with grf-sim (dt = 1 / rate_hz): from 4-8 clusters at the start, seeds 1-8
 # all reach 2 clusters and stay there, within 0.3-21 s of simulated time (most within 5 s);
-# 800 ticks at 20 Hz are 40 s of real time.
+# 400 ticks at 20 Hz are 20 s of real time (seed 3 reached 2 clusters at ticks 18-49 in five runs).
 name: crossvendor-bridge
 seed: 3
-steps: 800
+steps: 400
 controller: grf
 arena:
   half_width: 0.6

@@ -82,7 +82,7 @@ robots_up() { grep -q "robots on domain" "$work/robots.log"; }
 wait_until 30 robots_up || fail "grf-cyclone-robots did not come up: $(cat "$work/robots.log")"
 note "$(head -1 "$work/robots.log")"
 
-# 3. The run. --timeout bounds it (800 ticks at 20 Hz are 40 s).
+# 3. The run. --timeout bounds it (400 ticks at 20 Hz are 20 s).
 start=$SECONDS
 "$build/launcher/grf-launch" "$scenario" --mode bridge --robots external --out "$work/run" --trajectory \
   --discovery-timeout 60 --timeout 300 "${sets[@]}" >"$work/launch.out" 2>"$work/launch.err" &

@@ -713,7 +713,8 @@ def emulated_rows(path):
 def test_bridge(run, source="sensing"):
     """Emulated e-pucks through the bridge: the agents drive real-looking robots over ROS 2 topics."""
     scenario = run.src / "deploy/scenarios/epuck-bridge-2x3.yaml"
-    run.common = [*run.common, "--set", f"run.source={source}"]
+    # 150 ticks (15 s): this seed segregates by tick 20 (16 in every run here).
+    run.common = [*run.common, "--set", f"run.source={source}", "--set", "steps=150"]
     robots = run.robots(scenario, "--trajectory", run.dir / "robots.csv")
     world = run.world(scenario, "--report", run.dir / "world.json")
     monitor = run.monitor("--scenario", scenario)
@@ -727,10 +728,10 @@ def test_bridge(run, source="sensing"):
     r = world_report(run.dir / "world.json")
     b = r["bridge"]
     print(json.dumps(b, indent=1))
-    check(r["steps"] == 300, "300 ticks")
-    check(300 * 6 <= b["commands_sent"] <= 2 * 300 * 6 + 12,
+    check(r["steps"] == 150, "150 ticks")
+    check(150 * 6 <= b["commands_sent"] <= 2 * 150 * 6 + 12,
           "a Twist to every robot every tick, and one per command as it comes")
-    check(b["poses_accepted"] > 300 * 6, "poses at the mocap rate (more than one per tick)")
+    check(b["poses_accepted"] > 150 * 6, "poses at the mocap rate (more than one per tick)")
     check(b["poses_rejected"] == 0, "no unusable pose")
     check(b["pose_to_command"]["count"] > 0, "the latency from pose to command was measured")
     lat = b["pose_to_command"]
