@@ -159,17 +159,12 @@ class AgentNode {
                                                                 o_.peer_wait_s, realtime_, scenario_.run.rate_hz},
                                                    initialState(scenario_).robots[id_].position);
       state_cft_ = p.filteredTopic(p.topic<msg::RobotStatePubSubType>(dds::topics::kState), "grf/state/near" + me,
-                                   "x > %0 AND x < %1 AND y > %2 AND y < %3", boxParameters(peers_->box()));
+                                   kBoxFilterExpression, boxFilterParameters(peers_->box()));
       state_r_ = std::make_unique<dds::Reader<msg::RobotStatePubSubType>>(
           p, state_cft_, dds::readerQos(dds::TopicKind::State, qs), &notifier_, [this] { onInput(); });
     }
     nb_.self_id = id_;
     nb_.self_group = group_;
-  }
-
-  static std::vector<std::string> boxParameters(const Box& b) {
-    return {fmt::format("{:.6f}", b.x0), fmt::format("{:.6f}", b.x1), fmt::format("{:.6f}", b.y0),
-            fmt::format("{:.6f}", b.y1)};
   }
 
   // ---- the loop ---------------------------------------------------------------------------------
@@ -417,7 +412,7 @@ class AgentNode {
       std::lock_guard<std::mutex> lock(mu_);
       if (!box_pending_) return;
       box_pending_ = false;
-      parameters = boxParameters(peers_->box());
+      parameters = boxFilterParameters(peers_->box());
       ++box_updates_;
     }
     if (state_cft_->set_expression_parameters(parameters) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {

@@ -134,7 +134,7 @@ class OnboardNode {
         p, dds::topics::kState, dds::writerQos(dds::TopicKind::State, qs), &notifier_);
     const std::string me = std::to_string(id_);
     state_cft_ = p.filteredTopic(p.topic<msg::RobotStatePubSubType>(dds::topics::kState), "grf/state/near" + me,
-                                 "x > %0 AND x < %1 AND y > %2 AND y < %3", boxParameters(peers_->box()));
+                                 kBoxFilterExpression, boxFilterParameters(peers_->box()));
     state_r_ = std::make_unique<dds::Reader<msg::RobotStatePubSubType>>(
         p, state_cft_, dds::readerQos(dds::TopicKind::State, qs), &notifier_, [this] { onPeerStates(); });
     const auto pose_qos = ros2::readerQos(ros2::Profile::SensorData);
@@ -153,11 +153,6 @@ class OnboardNode {
         id_, group_, scenario_.name, pose_topic_, poseTypeName(scenario_.robots.pose_type), cmd_topic_,
         driveLabel(scenario_.robots), dds::topics::kState, scenario_.run.rate_hz, scenario_.run.transport,
         scenario_.run.domain);
-  }
-
-  static std::vector<std::string> boxParameters(const Box& b) {
-    return {fmt::format("{:.6f}", b.x0), fmt::format("{:.6f}", b.x1), fmt::format("{:.6f}", b.y0),
-            fmt::format("{:.6f}", b.y1)};
   }
 
   // ---- inputs (DDS threads) ---------------------------------------------------------------------
@@ -378,7 +373,7 @@ class OnboardNode {
       std::lock_guard<std::mutex> lock(mu_);
       if (!box_pending_) return;
       box_pending_ = false;
-      parameters = boxParameters(peers_->box());
+      parameters = boxFilterParameters(peers_->box());
       ++box_updates_;
     }
     if (state_cft_->set_expression_parameters(parameters) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {

@@ -175,3 +175,16 @@ TEST(PeerNeighbourhood, EqualsNoiseFreeSensingOfTheSameStates) {
 
 }  // namespace
 }  // namespace grf::agent
+
+namespace grf::agent {
+namespace {
+
+// The box as the content filter's parameters: the same test as Box::contains, six decimals.
+TEST(PeerBoxFilter, ParametersAreTheBoxInFilterOrder) {
+  const Box b{-0.25, 1.5, -3.0, 0.1234567};
+  EXPECT_EQ(boxFilterParameters(b), (std::vector<std::string>{"-0.250000", "1.500000", "-3.000000", "0.123457"}));
+  EXPECT_STREQ(kBoxFilterExpression, "x > %0 AND x < %1 AND y > %2 AND y < %3");
+}
+
+}  // namespace
+}  // namespace grf::agent

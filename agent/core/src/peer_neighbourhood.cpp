@@ -1,5 +1,7 @@
 #include "grf/agent/peer_neighbourhood.hpp"
 
+#include <cstdio>
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -84,6 +86,16 @@ void PeerNeighbourhood::build(std::uint64_t t, Neighbourhood& out) const {
     builder_.offer(out, j, peer.state.group, peer.state.position - own_.position, peer.state.velocity - own_.velocity);
   }
   builder_.end(out, own_.position);
+}
+
+std::vector<std::string> boxFilterParameters(const Box& b) {
+  std::vector<std::string> out;
+  for (double v : {b.x0, b.x1, b.y0, b.y1}) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.6f", v);
+    out.emplace_back(text);
+  }
+  return out;
 }
 
 }  // namespace grf::agent

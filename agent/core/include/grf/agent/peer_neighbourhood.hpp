@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "grf/neighbourhood_builder.hpp"
@@ -31,6 +32,11 @@ struct Box {
   bool contains(double x, double y) const { return x > x0 && x < x1 && y > y0 && y < y1; }
   Vec2 centre() const { return {0.5 * (x0 + x1), 0.5 * (y0 + y1)}; }
 };
+
+/// The grf/state content filter of a box (the test of Box::contains, in DDS-SQL), and the box as
+/// its parameters (%0..%3: x0, x1, y0, y1), for the agents that read their peers through it.
+inline constexpr const char* kBoxFilterExpression = "x > %0 AND x < %1 AND y > %2 AND y < %3";
+std::vector<std::string> boxFilterParameters(const Box& b);
 
 struct PeerSettings {
   std::uint32_t self_id = 0;
