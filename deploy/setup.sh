@@ -7,12 +7,17 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools default-jre-headless
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libfmt-dev
-  libcli11-dev nlohmann-json3-dev
+  libcli11-dev nlohmann-json3-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   cyclonedds-dev cyclonedds-tools
   python3 python3-matplotlib python3-numpy procps iproute2 nftables debootstrap
   clang-format clang-tidy
 )
+# deploy/test.sh (setup.sh --tests): the browser tests of the view (tests/browser): Debian's
+# Chromium, driven headless through Selenium and ChromeDriver from Debian's Python.
+if [ "${1:-}" = --tests ]; then
+  PACKAGES+=(chromium chromium-driver python3-selenium)
+fi
 # The container test (tests/containers, GRF_CONTAINER_TESTS=1): an engine, compose v1 and git (the
 # image is built from the git tree; debootstrap, above, makes its debian:12 base).
 if [ "${GRF_CONTAINER_TESTS:-0}" = 1 ]; then

@@ -4,7 +4,7 @@
 # GRF_SANITIZERS=0 skips the sanitizer passes (for a quick local run).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-"$root/deploy/setup.sh"
+"$root/deploy/setup.sh" --tests
 "$root/deploy/build.sh"
 # Style: clang-format and clang-tidy (.clang-format, .clang-tidy) over every tracked C++ file; a
 # new finding fails the run (deploy/check-style.sh lists it). About 5 minutes on 2 cores.

@@ -15,6 +15,7 @@
 #include "grf/cli_counts.hpp"
 #include "grf/install_paths.hpp"
 #include "grf/scenario.hpp"
+#include "grf/view/http_endpoint.hpp"
 #include "launcher.hpp"
 
 namespace {
@@ -99,6 +100,18 @@ int run(int argc, char** argv) {
                  "Seconds from SIGINT to SIGTERM when stopping the children (default 3; SIGKILL at most 2 s later)")
       ->check(CLI::Range(0.1, 600.0))
       ->group(adv);
+  app.add_option("--http", o.http,
+                 "The monitor serves the live view at [ADDRESS:]PORT (default address 127.0.0.1), e.g. --http 8080")
+      ->check([](const std::string& v) {
+        try {
+          grf::view::parseHttpEndpoint(v);
+          return std::string();
+        } catch (const std::exception& e) {
+          return std::string(e.what());
+        }
+      });
+  app.add_flag("--http-control", o.http_control,
+               "Operator actions from the live view (pause, resume, halt or release a robot, end the run)");
   app.add_option("--ready-regex", o.ready_regex,
                  "POSIX extended regex of the world's log line saying all agents are present")
       ->group(adv);

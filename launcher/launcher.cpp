@@ -4,6 +4,7 @@
 #include "grf/install_paths.hpp"
 #include "grf/run_recorder.hpp"
 #include "grf/scenario.hpp"
+#include "grf/view/http_endpoint.hpp"
 
 #include <poll.h>
 #include <signal.h>
@@ -213,7 +214,8 @@ class Run {
   void finish();
   void writeLaunchJson(std::optional<int> exit_code) const;  // none: still running
   void printSummary() const;
-  void checkOutputs();  // a run that was not interrupted here must have reached its last step
+  void checkOutputs();           // a run that was not interrupted here must have reached its last step
+  bool endedByOperator() const;  // world.json: an operator ended the run (not a failure)
   Child* world() {
     for (auto& c : children_)
       if (c.plan.role == Role::World) return &c;
@@ -506,6 +508,18 @@ void Run::finish() {
   shm_left_ = shm_.newFiles();  // in use by processes of other runs, or of ours that survived
 }
 
+// The world's report says an operator ended the run (grf/control): an early end, not a failure.
+bool Run::endedByOperator() const {
+  std::ifstream in(fs::path(o_.out_dir) / "world.json");
+  if (!in) return false;
+  try {
+    const auto j = nlohmann::json::parse(in);
+    return j.contains("operator") && j["operator"].value("ended_run", false);
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 void Run::checkOutputs() {
   // Every process ended well, but did the run reach its end? (A world stopped by someone else
   // exits 130 and fails the launch already; this catches what ends early with exit 0.) The
@@ -519,9 +533,13 @@ void Run::checkOutputs() {
   } else {
     try {
       const auto j = nlohmann::json::parse(in);
-      if (j.value("interrupted", false))
+      if (j.value("interrupted", false) && !endedByOperator()) {
         why = "the run stopped early (summary.json: interrupted, " + std::to_string(j.value("steps", 0ull)) + " of " +
               std::to_string(sc_.steps) + " steps)";
+      } else if (j.value("interrupted", false)) {
+        spdlog::info("an operator ended the run after {} of {} steps (world.json: operator.ended_run)",
+                     j.value("steps", 0ull), sc_.steps);
+      }
     } catch (const std::exception& e) {
       why = path.string() + " is not valid JSON (" + e.what() + ")";
     }
@@ -614,6 +632,14 @@ int Run::execute() {
     }
     spdlog::info("started {}process group {}; logs in {}", what, static_cast<int>(pgid_),
                  (fs::path(o_.out_dir) / "logs").string());
+    if (!o_.http.empty() && o_.start_monitor) {
+      const view::HttpEndpoint at = view::parseHttpEndpoint(o_.http);
+      if (at.port != 0) {
+        spdlog::info("live view: {}{}", at.url(at.port), o_.http_control ? " (operator actions allowed)" : "");
+      } else {
+        spdlog::info("live view: on a free port, which the monitor's log names");
+      }
+    }
   }
   writeLaunchJson(std::nullopt);  // the pids, for whoever watches the run
   if (!started) {
@@ -763,6 +789,8 @@ std::vector<PlannedChild> buildPlan(const LaunchOptions& o, const Scenario& sc, 
     c.spec.exe = bins.monitor;
     c.spec.args = {"--out", o.out_dir, "--scenario", scenario, "--quiet"};
     if (o.trajectory) c.spec.args.push_back("--trajectory");
+    if (!o.http.empty()) c.spec.args.insert(c.spec.args.end(), {"--http", o.http});
+    if (o.http_control) c.spec.args.push_back("--http-control");
     c.spec.args.insert(c.spec.args.end(), sets.begin(), sets.end());
     plan.push_back(std::move(c));
   }

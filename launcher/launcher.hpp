@@ -59,6 +59,8 @@ struct LaunchOptions {
   double timeout_s = 0;                          // the whole run; 0 = none
   std::string ready_regex = kDefaultReadyRegex;  // a line of the world's log: all agents are there
   std::string shm_dir = "/dev/shm";
+  std::string http;           // the monitor's live view, "[ADDR:]PORT" ("" = none)
+  bool http_control = false;  // ... with operator actions
 };
 
 // The scenario overrides every process of the run gets (and the launcher reads the scenario

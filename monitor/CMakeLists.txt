@@ -6,4 +6,4 @@ target_link_libraries(grf_monitor_core PUBLIC grf_core PRIVATE $<BUILD_INTERFACE
 
 # grf-monitor: swarm metrics of a distributed run over DDS (grf_dds), a shell around the core.
 add_executable(grf-monitor grf_monitor_main.cpp monitor_node.cpp)
-target_link_libraries(grf-monitor PRIVATE grf_monitor_core grf_dds grf_app grf_build_flags CLI11::CLI11)
+target_link_libraries(grf-monitor PRIVATE grf_monitor_core grf_view_http grf_dds grf_app grf_build_flags CLI11::CLI11)

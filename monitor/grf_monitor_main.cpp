@@ -32,6 +32,15 @@ int run(int argc, char** argv) {
   app.add_flag("--onboard", o.onboard,
                "Onboard agents (grf-agent --onboard), no world: record the robots' own grf/state, one frame per "
                "step of the wall clock, until stopped (needs --scenario and a clock in sync with the robots')");
+  app.add_option("--http", o.http,
+                 "Serve the live view at [ADDRESS:]PORT (address default 127.0.0.1; 0.0.0.0 for every interface)");
+  app.add_flag("--http-control", o.http_control,
+               "Allow operator actions from the view: pause, resume, halt or release a robot, end the run "
+               "(published on grf/control; the view is read-only without it)");
+  app.add_option("--http-period-ms", o.http_period_ms, "At most one frame per this many ms to viewers (default 50)")
+      ->check(CLI::Range(1u, 60000u));
+  app.add_option("--http-max-viewers", o.http_max_viewers, "Open live streams allowed at once (default 8)")
+      ->check(CLI::Range(1u, 256u));
   app.add_option("--set", o.overrides, "Override one scenario key: --set run.domain=7");
   app.add_flag("-q,--quiet", o.quiet, "No live status line");
   app.add_option("--status-lease-s", o.status_lease_s, "Liveliness lease requested on grf/status")

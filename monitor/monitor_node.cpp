@@ -10,7 +10,10 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
+
+#include <unistd.h>
 
 #include <spdlog/spdlog.h>
 
@@ -30,7 +33,11 @@
 #include "grf/monitor/state_frames.hpp"
 #include "grf/run_recorder.hpp"
 #include "grf/scenario.hpp"
+#include "grf/view/http_endpoint.hpp"
+#include "grf/view/live_view.hpp"
+#include "grf/view/view_json.hpp"
 #include "grf/wall_steps.hpp"
+#include "view_server.hpp"
 
 namespace grf::monitor {
 
@@ -87,6 +94,15 @@ class MonitorNode {
     realtime_ = isRealTime(scenario_.run.mode) || o_.onboard;
     agents_.assign(n_, AgentState::Stopping);
     agent_seen_.assign(n_, false);
+    health_.assign(n_, view::AgentHealth{});
+    for (std::uint32_t i = 0, g = 0, k = 0; i < n_; ++i, ++k) {
+      while (k >= scenario_.group_sizes[g]) {
+        k = 0;
+        ++g;
+      }
+      health_[i].id = i;
+      health_[i].group = g;
+    }
 
     auto qs = dds::QosSettings::of(scenario_);
     qs.status_lease_s = o_.status_lease_s;
@@ -124,6 +140,7 @@ class MonitorNode {
     ro.stale_column = realtime_;  // real time: a lost step is recorded from the last poses, marked stale
     ro.recording = true;
     recorder_ = std::make_unique<RunRecorder>(scenario_, ro);
+    if (!o_.http.empty()) startView(p, qs);
     if (o_.onboard) {
       spdlog::info(
           "monitoring onboard agents of '{}' (no world): {} robots in {} groups, frames from their {} at {} Hz of the "
@@ -136,6 +153,82 @@ class MonitorNode {
     }
   }
 
+  // ---- the live view (--http) -------------------------------------------------------------------
+
+  void startView(dds::Participant& p, const dds::QosSettings& qs) {
+    const view::HttpEndpoint at = view::parseHttpEndpoint(o_.http);
+    view::LiveViewSettings vs;
+    vs.frame_period = std::chrono::milliseconds(o_.http_period_ms);
+    vs.max_viewers = o_.http_max_viewers;
+    live_view_ = std::make_unique<view::LiveView>(vs);
+    const std::string run_id = follower_ && follower_->watch().found() ? follower_->watch().runId() : "";
+    live_view_->setScene(
+        view::sceneJson(scenario_, run_id, o_.onboard ? "onboard" : view::modeName(scenario_.run.mode)),
+        scenario_.groupCount());
+    view::ViewHandlers h;
+    h.state_json = [this] { return live_view_->stateJson(view::Clock::now()); };
+    h.metrics_csv = [this] { return live_view_->metricsCsv(); };
+    h.live = live_view_.get();
+    if (o_.http_control && !o_.onboard) {
+      control_w_ = std::make_unique<dds::Writer<msg::OperatorCommandPubSubType>>(
+          p, dds::topics::kControl, dds::writerQos(dds::TopicKind::Control, qs), &notifier_);
+      issuer_ = dds::participantName(dds::Role::Monitor) + "/" + std::to_string(::getpid());
+      h.control = [this](OperatorAction a, std::optional<std::uint32_t> robot) { return operatorRequest(a, robot); };
+    } else if (o_.http_control) {
+      spdlog::warn("--http-control: onboard agents have no world to act on; the view is read-only");
+    }
+    view_server_ = std::make_unique<view::ViewServer>(at, std::move(h), o_.http_max_viewers);
+    spdlog::info("live view: {} ({}; at most {} viewers, a frame per {} ms at most)", view_server_->url(),
+                 control_w_ ? "operator actions allowed" : "read-only", o_.http_max_viewers, o_.http_period_ms);
+    publishControlView();
+  }
+
+  // In an HTTP thread: one operator request, published on grf/control for the world to apply.
+  view::ControlAnswer operatorRequest(OperatorAction a, std::optional<std::uint32_t> robot) {
+    OperatorRequest r;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (!follower_ || !follower_->watch().found()) return {409, "no world has been found yet: nothing to act on\n"};
+      if (follower_->watch().over()) return {409, "the run is over\n"};
+      if (robot && *robot >= n_) {
+        return {400, fmt::format("robot {} is not in this swarm (robots 0 to {})\n", *robot, n_ - 1)};
+      }
+      r.run_id = follower_->watch().runId();
+    }
+    r.action = a;
+    r.robot = robot.value_or(0);
+    r.sequence = ++control_sequence_;
+    r.issuer = issuer_;
+    msg::OperatorCommand out;  // this HTTP thread's own
+    dds::toMsg(r, out);
+    if (!control_w_->write(out)) return {500, "grf/control: the write failed\n"};
+    spdlog::info("operator: sent {}", describe(r));
+    std::string body = "{\"ok\":true,\"sent\":";
+    view::appendJsonString(body, describe(r));
+    return {200, body + "}"};
+  }
+
+  // With mu_ held: the agents' health and what the world says of the operator's actions.
+  void publishControlView() {
+    if (!live_view_) return;
+    const auto now = view::Clock::now();
+    view::ControlView c;
+    c.enabled = control_w_ != nullptr;
+    if (c.enabled) {
+      for (OperatorAction a : {OperatorAction::Pause, OperatorAction::Resume, OperatorAction::Halt,
+                               OperatorAction::Release, OperatorAction::End}) {
+        if (operatorAllows(scenario_.run.mode, a)) c.actions.emplace_back(operatorActionName(a));
+      }
+    }
+    if (follower_ && follower_->info()) {
+      c.paused = follower_->info()->paused();
+      c.halted.assign(follower_->info()->halted().begin(), follower_->info()->halted().end());
+    }
+    live_view_->onControl(c, now);
+    live_view_->onAgents(health_, now);
+    live_view_->flush(now);
+  }
+
   void loop() {
     ready_.store(true);
     while (!app::stopRequested() && !run_over_) {
@@ -146,6 +239,7 @@ class MonitorNode {
       takeStatus();
       if (follower_) follower_->poll(onChange());
       if (state_frames_) waitingForRobots();
+      publishControlView();
       liveLine(false);
       lock.unlock();
       notifier_.wait(seen, std::chrono::milliseconds(100));
@@ -283,6 +377,7 @@ class MonitorNode {
     }
     metrics_computer_->compute(state_, metrics_);
     recorder_->record(state_, metrics_, &stale_);
+    if (live_view_) live_view_->onFrame(state_, metrics_, &stale_, view::Clock::now());
     dds::toMsg(metrics_, metrics_out_);
     if (!metrics_w_->write(metrics_out_)) spdlog::warn("grf/metrics: write of step {} failed", state_.step);
     for (int c = 1; c < answer_copies_; ++c) metrics_w_->write(metrics_out_);
@@ -305,6 +400,16 @@ class MonitorNode {
       agents_[status_in_.id()] = dds::fromMsg(status_in_.state());
       agent_seen_[status_in_.id()] = true;
       agent_rejected_[status_in_.id()] = status_in_.samples_rejected();
+      view::AgentHealth& h = health_[status_in_.id()];
+      h.heard = true;
+      h.last_step = status_in_.last_step();
+      h.sampler_mean_us = status_in_.sampler_mean_us();
+      h.sampler_max_us = status_in_.sampler_max_us();
+      h.rejected = status_in_.samples_rejected();
+      h.heard_at = view::Clock::now();
+    }
+    for (std::uint32_t i = 0; i < n_; ++i) {
+      health_[i].state = agents_[i];  // a lost agent's liveliness turns it Stopping
     }
   }
 
@@ -337,6 +442,7 @@ class MonitorNode {
     swarm_r_.reset();  // no callback touches it now (and mu_ is not held here: the callback takes it)
     state_r_.reset();
     liveLine(true);
+    stopView();
     // Onboard agents run until they are stopped: a recording of them always ends interrupted.
     const bool interrupted =
         app::stopRequested() || state_frames_ || !frames_.any() || frames_.lastStep() < scenario_.steps;
@@ -382,6 +488,19 @@ class MonitorNode {
     return code;
   }
 
+  // The run is over: viewers get the last frame and an end event (a second at most to read it).
+  void stopView() {
+    if (!live_view_) return;
+    live_view_->end(state_.step);
+    const auto until = Clock::now() + std::chrono::seconds(1);
+    while (live_view_->viewers() > 0 && Clock::now() < until)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    const view::LiveViewCounters c = live_view_->counters();
+    view_server_.reset();
+    spdlog::info("live view: {} frames recorded, {} sent to viewers, {} viewers refused", c.frames_offered,
+                 c.frames_encoded, c.viewers_refused);
+  }
+
   MonitorOptions o_;
   app::StatusLine live_;
   Scenario scenario_;
@@ -406,6 +525,13 @@ class MonitorNode {
   std::map<eprosima::fastrtps::rtps::InstanceHandle_t, std::uint32_t> status_instances_;
   std::vector<AgentState> agents_;
   std::vector<bool> agent_seen_;
+  std::vector<view::AgentHealth> health_;
+  // The live view (--http): declared before the server, which is destroyed first.
+  std::unique_ptr<view::LiveView> live_view_;
+  std::unique_ptr<dds::Writer<msg::OperatorCommandPubSubType>> control_w_;
+  std::string issuer_;
+  std::atomic<std::uint64_t> control_sequence_{0};
+  std::unique_ptr<view::ViewServer> view_server_;
   std::map<std::uint32_t, std::uint64_t> agent_rejected_;
 
   std::unique_ptr<MetricsComputer> metrics_computer_;

@@ -21,6 +21,11 @@ struct MonitorOptions {
   /// per step of the wall clock (grf/monitor/state_frames.hpp); needs scenario_file; runs until
   /// SIGINT/SIGTERM.
   bool onboard = false;
+  /// The live view (view/PROTOCOL.md): "[ADDR:]PORT" to serve it at (empty: none).
+  std::string http;
+  bool http_control = false;      ///< operator actions allowed through the view (grf/control)
+  unsigned http_period_ms = 50;   ///< at most one frame per this many ms to viewers
+  unsigned http_max_viewers = 8;  ///< open /events streams
 };
 
 /// Runs until the world ends the run (grf/world says so, or a new run id appears) or

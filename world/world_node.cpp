@@ -36,6 +36,7 @@
 #include "grf/sensing.hpp"
 #include "grf/world.hpp"
 #include "grf/world/bridge_safety.hpp"
+#include "grf/world/operator_control.hpp"
 #include "grf/world/pose_tracker.hpp"
 #include "grf/world/roster.hpp"
 #include "grf/world/step_resends.hpp"
@@ -100,6 +101,7 @@ class WorldNode {
     run_id_ = options.run_id.empty()
                   ? scenario.name + "-" + std::to_string(scenario.seed) + "-" + std::to_string(::getpid())
                   : options.run_id;
+    control_ = std::make_unique<OperatorControl>(n_, run_id_, scenario.run.mode);
     auto qs = dds::QosSettings::of(scenario);
     qs.status_lease_s = options.status_lease_s;
     hubs_ = std::make_unique<dds::ParticipantHubs>(
@@ -125,6 +127,8 @@ class WorldNode {
         [this](std::size_t hub) { onInput([&] { takeCommands(hub); }); });
     status_r_ = std::make_unique<dds::HubReader<msg::AgentStatusPubSubType>>(
         *hubs_, dds::topics::kStatus, dds::readerQos(dds::TopicKind::Status, qs), &notifier_);
+    control_r_ = std::make_unique<dds::Reader<msg::OperatorCommandPubSubType>>(
+        p, dds::topics::kControl, dds::readerQos(dds::TopicKind::Control, qs), &notifier_);
     if (options.monitor) {
       metrics_r_ = std::make_unique<dds::Reader<msg::SwarmMetricsPubSubType>>(
           p, dds::topics::kMetrics, dds::readerQos(dds::TopicKind::Metrics, qs), &notifier_,
@@ -157,7 +161,7 @@ class WorldNode {
     // The run is over: said on grf/world (reliable), so that agents and the monitor end too,
     // and tell this from a world that was killed (whose liveliness just lapses).
     try {
-      auto info = dds::makeWorldInfo(published_, run_id_);
+      auto info = worldInfo();
       info->ended(true);
       world_w_->write(*info);
       world_w_->waitForAcknowledgments(1.0);
@@ -165,6 +169,7 @@ class WorldNode {
       spdlog::warn("cannot publish the end of the run on grf/world: {}", e.what());
     }
     world_w_.reset();
+    control_r_.reset();
     robot_link_.reset();
     metrics_r_.reset();
     status_r_.reset();
@@ -205,6 +210,9 @@ class WorldNode {
     report_.duplicate_agents = rc.duplicate_agents;
     const ResendTimer& resend_timer = resends_.timer();
     report_.interrupted = report_.interrupted || app::stopRequested();
+    report_.operator_applied = control_->counters().applied;
+    report_.operator_refused = control_->counters().refused;
+    if (control_->paused()) resumedAfterPause();  // the pause lasted until the end
     spdlog::info("run {}: {} steps ({}), {} robots, {:.2f} s, {:.1f} steps/s{}", run_id_, report_.steps,
                  runModeLabel(scenario_.run.mode), n_, report_.wall_s,
                  report_.wall_s > 0 ? static_cast<double>(report_.steps) / report_.wall_s : 0.0,
@@ -303,10 +311,19 @@ class WorldNode {
     if (!options_.checkpoint.empty()) writeCheckpoint(options_.checkpoint, Checkpoint{run_id_, state_});
   }
 
+  // grf/world now: the run, and the operator's actions in force.
+  std::unique_ptr<msg::WorldInfo> worldInfo() const {
+    auto info = dds::makeWorldInfo(published_, run_id_);
+    info->paused(control_->paused());
+    const std::vector<std::uint32_t> halted = control_->haltedRobots();
+    info->halted().assign(halted.begin(), halted.end());
+    return info;
+  }
+
   void publishWorldInfo() {
     published_ = scenario_;
     published_.source.clear();
-    auto info = dds::makeWorldInfo(published_, run_id_);
+    auto info = worldInfo();
     if (!world_w_->write(*info)) throw dds::DdsError("cannot publish grf/world");
     spdlog::info("run {}: {} robots in {} groups, {} steps, {}, neighbours from {}, transport {}, domain {}", run_id_,
                  n_, scenario_.groupCount(), scenario_.steps, runModeLabel(scenario_.run.mode),
@@ -342,6 +359,7 @@ class WorldNode {
   // world publishes).
   void pollInputs() {
     if (bridge_) takePoses();
+    takeControl();
     fdds::SampleInfo info;
     while (status_r_->take(status_in_, info)) {
       if (!info.valid_data) {
@@ -355,6 +373,58 @@ class WorldNode {
       status_instances_[info.instance_handle] = status_in_.id();
       roster_.onStatus(status_in_.id(), dds::fromMsg(status_in_.state()), Clock::now());
     }
+  }
+
+  // Operator requests (grf/control), with mu_ held: applied, logged, and what holds then said on
+  // grf/world. A pause's length is noted (real time shifts the command deadlines by it).
+  void takeControl() {
+    fdds::SampleInfo info;
+    while (control_r_->take(control_in_, info)) {
+      if (!info.valid_data) continue;
+      if (!control_guard_.check(dds::checkOperatorCommand(control_in_, shape_),
+                                [&] { return "request " + std::to_string(control_in_.request()); })) {
+        continue;
+      }
+      const bool was_paused = control_->paused();
+      const OperatorVerdict v = control_->apply(dds::fromMsg(control_in_));
+      if (v.refused) {
+        spdlog::warn("step {}: operator: {}", state_.step, v.detail);
+      } else {
+        spdlog::info("step {}: operator: {}", state_.step, v.detail);
+      }
+      if (!was_paused && control_->paused()) paused_at_ = Clock::now();
+      if (was_paused && !control_->paused()) resumedAfterPause();
+    }
+    if (control_->version() != published_control_) {
+      published_control_ = control_->version();
+      if (!world_w_->write(*worldInfo())) spdlog::warn("grf/world: cannot publish the operator's actions");
+    }
+  }
+
+  void resumedAfterPause() {
+    const Clock::duration paused = Clock::now() - paused_at_;
+    report_.paused_s += std::chrono::duration<double>(paused).count();
+    if (!lockstep_) roster_.shiftCommandTimes(paused);
+  }
+
+  // Lock-step, before a step's inputs go out: while paused, nothing is sent (the agents wait for
+  // their next input). Returns false when the run is to stop or end.
+  bool holdWhilePaused(std::unique_lock<std::mutex>& lock) {
+    while (control_->paused() && !control_->endRequested()) {
+      if (app::stopRequested()) return false;
+      const auto seen = notifier_.generation();
+      pollInputs();
+      if (!control_->paused()) break;
+      lock.unlock();
+      notifier_.wait(seen, std::chrono::milliseconds(100));
+      lock.lock();
+    }
+    return !control_->endRequested() && !app::stopRequested();
+  }
+
+  void holdHalted() {
+    control_->holdHalted(commands_);
+    for (std::uint32_t i = 0; i < n_; ++i) report_.halted_robot_steps += control_->halted(i) ? 1 : 0;
   }
 
   // An agent that takes its neighbours from elsewhere than this world sends them (sensing or
@@ -517,6 +587,7 @@ class WorldNode {
 
   void integrateStep() {
     roster_.lockStepCommands(commands_);
+    holdHalted();
     integrate(state_, commands_, scenario_);
   }
 
@@ -617,7 +688,7 @@ class WorldNode {
         if (learn) resends_.learn();
         return true;
       }
-      if (app::stopRequested()) return false;
+      if (app::stopRequested() || control_->endRequested()) return false;
       const auto now = Clock::now();
       if (now >= check) {
         check = checkLiveness(t, now, next_warn);
@@ -635,6 +706,23 @@ class WorldNode {
     }
   }
 
+  // One lock-step round: the inputs of step t out, every answer in. False when interrupted or
+  // ended by the operator.
+  bool waitStepOrEnd(std::uint64_t t, std::unique_lock<std::mutex>& lock) {
+    roster_.beginStep(t);
+    const auto sent = Clock::now();
+    publishSensing();
+    return waitStep(t, lock, sent);
+  }
+
+  // The operator ended the run: logged once, reported, and not an interruption.
+  bool endedByOperator() {
+    if (!control_->endRequested() || app::stopRequested()) return false;
+    if (!report_.ended_by_operator) spdlog::info("step {}: the operator ended the run", state_.step);
+    report_.ended_by_operator = true;
+    return true;
+  }
+
   void runLockStep() {
     std::unique_lock<std::mutex> lock(mu_);
     saveCheckpoint();
@@ -643,11 +731,8 @@ class WorldNode {
     std::uint64_t last_log_step = 0;
     while (state_.step < scenario_.steps) {
       const std::uint64_t t = state_.step;
-      roster_.beginStep(t);
-      const auto sent = Clock::now();
-      publishSensing();
-      if (!waitStep(t, lock, sent)) {
-        report_.interrupted = true;
+      if (!holdWhilePaused(lock) || !waitStepOrEnd(t, lock)) {
+        if (!endedByOperator()) report_.interrupted = true;
         return;
       }
       learnCopies();
@@ -687,7 +772,7 @@ class WorldNode {
     std::uint64_t overruns = 0;
     auto last_log = Clock::now();
     std::uint64_t last_log_step = 0;
-    while (state_.step < scenario_.steps && !app::stopRequested()) {
+    while (state_.step < scenario_.steps && !app::stopRequested() && !endedByOperator()) {
       for (;;) {
         const auto seen = notifier_.generation();
         pollInputs();
@@ -697,8 +782,16 @@ class WorldNode {
         notifier_.wait(seen, next - now);
         lock.lock();
       }
-      if (app::stopRequested()) break;
+      if (app::stopRequested() || endedByOperator()) break;
+      if (control_->paused()) {
+        // Paused: no tick (the step stays, nothing is sent); real robots are held at zero.
+        if (bridge_) stopRobots();
+        next += period;
+        if (Clock::now() > next + period) next = Clock::now() + period;
+        continue;
+      }
       roster_.realTimeCommands(state_.step, Clock::now(), commands_);
+      holdHalted();
       if (bridge_) {
         bridgeTick();
       } else {
@@ -793,7 +886,8 @@ class WorldNode {
   // that received it), through the safety stops on the latest poses: from the pose it was
   // computed from to the Twist there is then the agent's round trip, not a tick.
   void forwardNow(std::uint32_t i, Vec2 u, std::uint64_t step) {
-    if (!bridge_running_) return;
+    if (!bridge_running_ || control_->paused()) return;
+    if (control_->halted(i)) u = Vec2{0.0, 0.0};
     takePoses();
     refreshChecks(Clock::now());
     checks_[i].agent_silent = false;  // it just answered
@@ -854,6 +948,12 @@ class WorldNode {
   std::map<eprosima::fastrtps::rtps::InstanceHandle_t, std::uint32_t> status_instances_;
 
   dds::InputGuard cmd_guard_, status_guard_, metrics_guard_;
+  dds::InputGuard control_guard_{std::string(dds::topics::kControl)};
+  std::unique_ptr<OperatorControl> control_;
+  std::unique_ptr<dds::Reader<msg::OperatorCommandPubSubType>> control_r_;
+  std::uint64_t published_control_ = 0;  // the control_->version() grf/world last said
+  Clock::time_point paused_at_{};
+  msg::OperatorCommand control_in_;
 
   // Bridge (run.mode bridge).
   dds::InputGuard pose_guard_;
@@ -895,6 +995,11 @@ std::string reportJson(const WorldReport& r) {
   j["resent_samples"] = r.resent_samples;
   j["resend_rounds"] = r.resend_rounds;
   j["duplicate_agents"] = r.duplicate_agents;
+  j["operator"] = {{"applied", r.operator_applied},
+                   {"refused", r.operator_refused},
+                   {"ended_run", r.ended_by_operator},
+                   {"halted_robot_steps", r.halted_robot_steps},
+                   {"paused_s", r.paused_s}};
   if (r.resumed_at) j["resumed_at"] = *r.resumed_at;
   if (r.bridge) {
     const BridgeReport& b = *r.bridge;

@@ -65,6 +65,11 @@ struct WorldReport {
   double wall_s = 0.0;
   double discovery_s = 0.0;  ///< from start until every agent (and the monitor) was present
   bool interrupted = false;
+  bool ended_by_operator = false;           ///< an operator ended the run (grf/control)
+  std::uint64_t operator_applied = 0;       ///< operator requests that changed something
+  std::uint64_t operator_refused = 0;       ///< ... refused (another run, a bad robot id)
+  std::uint64_t halted_robot_steps = 0;     ///< robot-steps commanded zero by the operator
+  double paused_s = 0.0;                    ///< time the run spent paused
   std::optional<std::uint64_t> resumed_at;  ///< the step a restarted world resumed the run at
   std::optional<BridgeReport> bridge;       ///< bridge runs only
 };

@@ -84,17 +84,48 @@ std::string formatDouble(double v) {
 
 // ---------------------------------------------------------------- metrics.csv
 
-MetricsCsvWriter::MetricsCsvWriter(const std::string& path, std::uint32_t groups)
-    : f_(openForWriting(path, "metrics file")), groups_(groups), path_(path) {
+std::string metricsCsvHeader(std::uint32_t groups) {
   std::string header = "step,clusters,cohesion,velocity_error,collisions";
   for (const char* name : {"clusters_g", "cohesion_g", "velocity_error_g"}) {
-    for (std::uint32_t g = 0; g < groups_; ++g) {
+    for (std::uint32_t g = 0; g < groups; ++g) {
       header += ',';
       header += name;
       appendInt(header, g);
     }
   }
   header += '\n';
+  return header;
+}
+
+void appendMetricsCsvRow(std::string& s, const SwarmMetrics& m, std::uint32_t groups) {
+  appendInt(s, m.step);
+  s += ',';
+  appendInt(s, m.clusters);
+  s += ',';
+  appendDouble(s, m.cohesion);
+  s += ',';
+  appendDouble(s, m.velocity_error);
+  s += ',';
+  appendInt(s, m.collisions);
+  // Per-group columns; a value missing from `m` leaves its field empty (rows stay rectangular).
+  for (std::uint32_t g = 0; g < groups; ++g) {
+    s += ',';
+    if (g < m.group_clusters.size()) appendInt(s, m.group_clusters[g]);
+  }
+  for (std::uint32_t g = 0; g < groups; ++g) {
+    s += ',';
+    if (g < m.group_cohesion.size()) appendDouble(s, m.group_cohesion[g]);
+  }
+  for (std::uint32_t g = 0; g < groups; ++g) {
+    s += ',';
+    if (g < m.group_velocity_error.size()) appendDouble(s, m.group_velocity_error[g]);
+  }
+  s += '\n';
+}
+
+MetricsCsvWriter::MetricsCsvWriter(const std::string& path, std::uint32_t groups)
+    : f_(openForWriting(path, "metrics file")), groups_(groups), path_(path) {
+  const std::string header = metricsCsvHeader(groups_);
   try {
     writeAll(f_, header.data(), header.size(), path_);
   } catch (...) {
@@ -110,29 +141,7 @@ MetricsCsvWriter::~MetricsCsvWriter() {
 void MetricsCsvWriter::write(const SwarmMetrics& m) {
   std::string& s = row_;
   s.clear();
-  appendInt(s, m.step);
-  s += ',';
-  appendInt(s, m.clusters);
-  s += ',';
-  appendDouble(s, m.cohesion);
-  s += ',';
-  appendDouble(s, m.velocity_error);
-  s += ',';
-  appendInt(s, m.collisions);
-  // Per-group columns; a value missing from `m` leaves its field empty (rows stay rectangular).
-  for (std::uint32_t g = 0; g < groups_; ++g) {
-    s += ',';
-    if (g < m.group_clusters.size()) appendInt(s, m.group_clusters[g]);
-  }
-  for (std::uint32_t g = 0; g < groups_; ++g) {
-    s += ',';
-    if (g < m.group_cohesion.size()) appendDouble(s, m.group_cohesion[g]);
-  }
-  for (std::uint32_t g = 0; g < groups_; ++g) {
-    s += ',';
-    if (g < m.group_velocity_error.size()) appendDouble(s, m.group_velocity_error[g]);
-  }
-  s += '\n';
+  appendMetricsCsvRow(s, m, groups_);
   writeAll(f_, s.data(), s.size(), path_);
 }
 

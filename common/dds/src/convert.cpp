@@ -245,4 +245,45 @@ NeighbourSource fromMsg(grf_msgs::NeighbourSource s) {
   return s == grf_msgs::SourcePeer ? NeighbourSource::Peer : NeighbourSource::Sensing;  // checkStatus: in range
 }
 
+grf_msgs::OperatorAction toMsg(OperatorAction a) {
+  switch (a) {
+    case OperatorAction::Pause: return grf_msgs::ActionPause;
+    case OperatorAction::Resume: return grf_msgs::ActionResume;
+    case OperatorAction::Halt: return grf_msgs::ActionHalt;
+    case OperatorAction::Release: return grf_msgs::ActionRelease;
+    case OperatorAction::End: return grf_msgs::ActionEnd;
+  }
+  return grf_msgs::ActionPause;
+}
+
+OperatorAction fromMsg(grf_msgs::OperatorAction a) {  // checkOperatorCommand: in range
+  switch (a) {
+    case grf_msgs::ActionResume: return OperatorAction::Resume;
+    case grf_msgs::ActionHalt: return OperatorAction::Halt;
+    case grf_msgs::ActionRelease: return OperatorAction::Release;
+    case grf_msgs::ActionEnd: return OperatorAction::End;
+    default: return OperatorAction::Pause;
+  }
+}
+
+void toMsg(const OperatorRequest& in, grf_msgs::OperatorCommand& out) {
+  checkBound(in.run_id.size(), grf_msgs::MAX_RUN_ID, "run id characters", "MAX_RUN_ID");
+  checkBound(in.issuer.size(), grf_msgs::MAX_ISSUER, "issuer characters", "MAX_ISSUER");
+  out.request(in.sequence);
+  out.action(toMsg(in.action));
+  out.robot_id(in.robot);
+  out.run_id(in.run_id);
+  out.issuer(in.issuer);
+}
+
+OperatorRequest fromMsg(const grf_msgs::OperatorCommand& in) {
+  OperatorRequest r;
+  r.action = fromMsg(in.action());
+  r.robot = in.robot_id();
+  r.run_id = in.run_id().to_string();
+  r.sequence = in.request();
+  r.issuer = in.issuer().to_string();
+  return r;
+}
+
 }  // namespace grf::dds

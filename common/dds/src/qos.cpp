@@ -13,6 +13,8 @@
 // | grf/metrics | best-effort* | volatile        | keep-last 1 |                                          |
 // | grf/status  | reliable     | transient-local | keep-last 1 | keyed; liveliness (manual by topic) with |
 // |             |              |                 |             | a configurable lease, see writerQos      |
+// | grf/control | reliable     | volatile        | keep-last 16| operator requests: a burst is not lost;  |
+// |             |              |                 |             | volatile, so no old request is replayed  |
 //
 // * The per-step topics are best-effort at the DDS level and made reliable by the lock-step
 //   protocol itself (world_node.cpp): the world re-sends a step's Sensing (or poses) to every
@@ -36,6 +38,8 @@ using eprosima::fastrtps::Duration_t;
 
 namespace {
 
+constexpr std::int32_t kControlDepth = 16;
+
 Duration_t seconds(double s) {
   if (!(s > 0.0) || !std::isfinite(s)) return eprosima::fastrtps::c_TimeInfinite;
   const double whole = std::floor(s);
@@ -52,10 +56,12 @@ template <class Qos>
 void commonLimits(Qos& q, TopicKind t, const QosSettings& s) {
   const std::int32_t instances = instancesFor(t, s);
   q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-  q.history().depth = 1;
+  // Operator requests come in bursts (halt three robots): each must arrive, none replace another.
+  const std::int32_t depth = t == TopicKind::Control ? kControlDepth : 1;
+  q.history().depth = depth;
   q.resource_limits().max_instances = instances;
-  q.resource_limits().max_samples_per_instance = 1;
-  q.resource_limits().max_samples = instances;
+  q.resource_limits().max_samples_per_instance = depth;
+  q.resource_limits().max_samples = instances * depth;
   // Preallocate little (the default is 100 samples of maximum size): the pools grow to what an
   // endpoint really holds during the first steps and then stay (an agent's filtered Sensing
   // reader holds one sample, not one per robot). Saves RSS in every agent.
@@ -69,7 +75,8 @@ void commonLimits(Qos& q, TopicKind t, const QosSettings& s) {
 bool reliable(TopicKind t, const QosSettings& s, bool writer) {
   switch (t) {
     case TopicKind::World:
-    case TopicKind::Status: return true;
+    case TopicKind::Status:
+    case TopicKind::Control: return true;
     case TopicKind::State: return writer && s.state_reliable;
     default: return false;  // per-step topics: see the table above
   }
@@ -87,7 +94,9 @@ QosSettings QosSettings::of(const Scenario& scenario) {
   return s;
 }
 
-bool isKeyed(TopicKind t) { return !(t == TopicKind::World || t == TopicKind::Metrics || t == TopicKind::Swarm); }
+bool isKeyed(TopicKind t) {
+  return !(t == TopicKind::World || t == TopicKind::Metrics || t == TopicKind::Swarm || t == TopicKind::Control);
+}
 
 fdds::DataWriterQos writerQos(TopicKind t, const QosSettings& s) {
   fdds::DataWriterQos q = fdds::DATAWRITER_QOS_DEFAULT;

@@ -181,6 +181,17 @@ Reject checkWorldInfo(const grf_msgs::WorldInfo& w) {
   if (Reject r = checkCircles(w.circles()); r != Reject::None) return r;
   if (w.robot_count() == 0 || w.group_count() == 0 || w.group_count() > grf_msgs::MAX_GROUPS) return Reject::Invalid;
   if (static_cast<std::uint32_t>(w.mode()) > static_cast<std::uint32_t>(grf_msgs::Bridge)) return Reject::Invalid;
+  if (w.halted().size() > grf_msgs::MAX_ROBOTS) return Reject::Oversize;
+  for (const std::uint32_t id : w.halted()) {
+    if (id >= w.robot_count()) return Reject::UnknownId;
+  }
+  return Reject::None;
+}
+
+Reject checkOperatorCommand(const grf_msgs::OperatorCommand& c, const SwarmShape& shape) {
+  if (static_cast<std::uint32_t>(c.action()) > static_cast<std::uint32_t>(grf_msgs::ActionEnd)) return Reject::Invalid;
+  const bool on_robot = c.action() == grf_msgs::ActionHalt || c.action() == grf_msgs::ActionRelease;
+  if (on_robot && !shape.knownId(c.robot_id())) return Reject::UnknownId;
   return Reject::None;
 }
 

@@ -234,6 +234,12 @@ void Roster::realTimeCommands(std::uint64_t step, Clock::time_point now, std::ve
   }
 }
 
+void Roster::shiftCommandTimes(Clock::duration paused) {
+  for (Robot& rb : robots_) {
+    if (rb.have_cmd) rb.cmd_time += paused;
+  }
+}
+
 bool Roster::allActive(std::vector<std::uint32_t>* missing) const {
   bool all = true;
   for (std::uint32_t i = 0; i < n_; ++i) {

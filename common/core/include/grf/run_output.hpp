@@ -16,6 +16,11 @@ namespace grf {
 // Shortest decimal form that reads back to the same double.
 std::string formatDouble(double v);
 
+/// The header line of metrics.csv for `groups` groups (with its newline), and one row: the one
+/// format of the file, of grf-monitor's GET /metrics.csv and of what grf-view reads back.
+std::string metricsCsvHeader(std::uint32_t groups);
+void appendMetricsCsvRow(std::string& out, const SwarmMetrics& m, std::uint32_t groups);
+
 class MetricsCsvWriter {
  public:
   MetricsCsvWriter(const std::string& path, std::uint32_t groups);

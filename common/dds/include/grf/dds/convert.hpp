@@ -14,6 +14,7 @@
 #include "grf/metrics.hpp"
 #include "grf/neighbourhood.hpp"
 #include "grf/obstacles.hpp"
+#include "grf/operator.hpp"
 #include "grf/scenario.hpp"
 #include "grf/types.hpp"
 
@@ -54,6 +55,11 @@ void fromMsg(const grf_msgs::SwarmMetrics& in, SwarmMetrics& out);
 grf_msgs::AgentState toMsg(AgentState s);
 AgentState fromMsg(grf_msgs::AgentState s);
 grf_msgs::NeighbourSource toMsg(NeighbourSource s);
+grf_msgs::OperatorAction toMsg(OperatorAction a);
+OperatorAction fromMsg(grf_msgs::OperatorAction a);
+/// An operator request (grf/operator.hpp); throws std::length_error past the IDL's bounds.
+void toMsg(const OperatorRequest& in, grf_msgs::OperatorCommand& out);
+OperatorRequest fromMsg(const grf_msgs::OperatorCommand& in);
 NeighbourSource fromMsg(grf_msgs::NeighbourSource s);
 
 // ---- WorldInfo ---------------------------------------------------------------------------------

@@ -14,7 +14,7 @@
 namespace grf::dds {
 
 /// One entry per row of the topic table.
-enum class TopicKind { World, Sensing, Cmd, Pose, Swarm, State, Metrics, Status };
+enum class TopicKind { World, Sensing, Cmd, Pose, Swarm, State, Metrics, Status, Control };
 
 /// What the QoS depends on: the swarm and the run.
 struct QosSettings {

@@ -24,6 +24,8 @@ inline constexpr const char* kState = "grf/state";
 inline constexpr const char* kMetrics = "grf/metrics";
 /// AgentStatus, keyed by robot id: health, timing, rejected-input counters. agent -> world, monitor.
 inline constexpr const char* kStatus = "grf/status";
+/// OperatorCommand: pause, resume, halt or release a robot, end the run. monitor --http-control -> world.
+inline constexpr const char* kControl = "grf/control";
 
 /// The per-robot topics written by the world (grf/sensing, grf/pose) are split into DDS
 /// partitions of kRobotsPerPartition consecutive robots, with one world writer per partition;
@@ -53,6 +55,6 @@ inline std::uint32_t robotsInPartition(std::uint32_t index, std::uint32_t robots
 }
 
 /// Every topic name, for checks and tooling.
-inline constexpr std::string_view kAll[] = {kWorld, kSensing, kCmd, kPose, kSwarm, kState, kMetrics, kStatus};
+inline constexpr std::string_view kAll[] = {kWorld, kSensing, kCmd, kPose, kSwarm, kState, kMetrics, kStatus, kControl};
 
 }  // namespace grf::dds::topics

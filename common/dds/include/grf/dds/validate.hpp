@@ -60,6 +60,8 @@ Reject checkMetrics(const grf_msgs::SwarmMetrics& m, const SwarmShape& shape);
 Reject checkStatus(const grf_msgs::AgentStatus& a, const SwarmShape& shape);
 /// A WorldInfo's structure (bounds, finite geometry, counts); its YAML is checked by parsing it.
 Reject checkWorldInfo(const grf_msgs::WorldInfo& w);
+/// An OperatorCommand: a known action; a robot id within the swarm for halt and release.
+Reject checkOperatorCommand(const grf_msgs::OperatorCommand& c, const SwarmShape& shape);
 
 /// One input topic's guard: counts every sample and logs rejections at most once per
 /// `log_period` (with how many were suppressed in between).

@@ -120,6 +120,9 @@ class Roster {
   void lockStepCommands(std::vector<Vec2>& out);
   /// Real time: the velocities to integrate at `now` (zero where the command is too old).
   void realTimeCommands(std::uint64_t step, Clock::time_point now, std::vector<Vec2>& out);
+  /// Real time, after a pause of `paused`: the commands are as fresh as when it began (a pause is
+  /// not run time; without this every robot would be stopped for want of a fresh command).
+  void shiftCommandTimes(Clock::duration paused);
 
   // ---- queries -----------------------------------------------------------------------------
   /// Every robot Active; the others go to `missing` (if given).
