@@ -49,7 +49,8 @@ int run(int argc, char** argv) {
   try {
     const grf::view::HttpEndpoint at = grf::view::parseHttpEndpoint(http);
     const grf::view::RecordedRun recorded = grf::view::RecordedRun::load(dir);
-    const std::string scene = grf::view::sceneJson(recorded.scenario(), recorded.scenario().name, "replay");
+    const std::string scene = grf::view::sceneJson(recorded.scenario(), recorded.scenario().name,
+                                                   grf::view::modeName(recorded.scenario().run.mode));
     const std::string state = replayState(recorded, scene);
     grf::view::ViewHandlers h;
     h.state_json = [&] { return state; };

@@ -8,6 +8,8 @@
 //       (exit 0) or --timeout-s passes (exit 1). Prints K's last status as one JSON line.
 //   grf-probe status [--timeout-s S] --set run.domain=D
 //       Prints every AgentStatus sample as a JSON line until the world leaves or the timeout.
+//   grf-probe metrics [--timeout-s S] --set run.domain=D
+//       Prints grf/metrics as CSV lines "step,clusters" (what the browser test compares the page with).
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -237,8 +239,9 @@ std::string json(const msg::VelocityCommand& c) {
 
 // Prints every sample of `topic` as a JSON line until --timeout-s or a stop signal, and with
 // `until_world_gone` until the world is gone too.
-template <class PubSubType>
-int printSamples(const Common& c, const char* topic, dds::TopicKind kind, bool until_world_gone) {
+template <class PubSubType, class Format>
+int printSamples(const Common& c, const char* topic, dds::TopicKind kind, bool until_world_gone, Format format,
+                 const char* header = nullptr) {
   Session session;
   if (!session.join(c)) return 2;
   const grf::Scenario& sc = session.scenario;
@@ -251,10 +254,11 @@ int printSamples(const Common& c, const char* topic, dds::TopicKind kind, bool u
   typename PubSubType::type sample;
   fdds::SampleInfo si;
   const auto deadline = Clock::now() + std::chrono::duration<double>(c.timeout_s);
+  if (header) std::printf("%s\n", header);
   while (Clock::now() < deadline && !grf::app::stopRequested() && !(until_world_gone && session.worldGone())) {
     const auto seen = n.generation();
     while (reader.take(sample, si)) {
-      if (si.valid_data) std::printf("%s\n", json(sample).c_str());
+      if (si.valid_data) std::printf("%s\n", format(sample).c_str());
     }
     std::fflush(stdout);
     n.wait(seen, std::chrono::milliseconds(100));
@@ -278,6 +282,7 @@ int run(int argc, char** argv) {
   inj->add_option("--kinds", kinds, "Comma-separated: nan,group,oversize,duplicate,unknown-id");
   grf::cli::addCount(*inj, "--rounds", rounds, "How many samples of each kind", 1);
   auto* st = app.add_subcommand("status", "Print AgentStatus samples as JSON lines");
+  auto* mt = app.add_subcommand("metrics", "Print grf/metrics as CSV lines step,clusters (header first)");
   auto* cm = app.add_subcommand("commands", "Print VelocityCommand samples as JSON lines (not over star)");
   std::string log_level;
   grf::app::addLogLevelOption(app, log_level);
@@ -292,12 +297,20 @@ int run(int argc, char** argv) {
     }
     if (*st)
       return grf::app::exitCode(
-          printSamples<msg::AgentStatusPubSubType>(c, grf::dds::topics::kStatus, grf::dds::TopicKind::Status, true));
+          printSamples<msg::AgentStatusPubSubType>(c, grf::dds::topics::kStatus, grf::dds::TopicKind::Status, true,
+                                                   [](const msg::AgentStatus& a) { return json(a); }));
+    if (*mt) {
+      return grf::app::exitCode(printSamples<msg::SwarmMetricsPubSubType>(
+          c, grf::dds::topics::kMetrics, grf::dds::TopicKind::Metrics, true,
+          [](const msg::SwarmMetrics& m) { return std::to_string(m.step()) + "," + std::to_string(m.clusters()); },
+          "step,clusters"));
+    }
     // What agents command once their world is gone is the point: on past the world's end. The
     // run must let agents meet a tool (multicast discovery: run.transport=udp or shm), not star.
     if (*cm)
       return grf::app::exitCode(
-          printSamples<msg::VelocityCommandPubSubType>(c, grf::dds::topics::kCmd, grf::dds::TopicKind::Cmd, false));
+          printSamples<msg::VelocityCommandPubSubType>(c, grf::dds::topics::kCmd, grf::dds::TopicKind::Cmd, false,
+                                                       [](const msg::VelocityCommand& v) { return json(v); }));
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 2;

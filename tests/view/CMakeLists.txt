@@ -7,3 +7,25 @@ target_link_libraries(grf_view_tests PRIVATE grf_view_http grf_view_core grf_bui
                                              PkgConfig::HTTPLIB nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(grf_view_tests PRIVATE GRF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(grf_view_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# Against a running swarm: grf-launch with --http (domain 108, port 18100).
+add_executable(grf_view_live_test live_endpoints_test.cpp)
+target_link_libraries(grf_view_live_test PRIVATE grf_build_flags GTest::gtest_main PkgConfig::HTTPLIB
+                                                 nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(grf_view_live_test PRIVATE GRF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  GRF_BINARY_DIR="${PROJECT_BINARY_DIR}" GRF_TEST_WORK="${CMAKE_CURRENT_BINARY_DIR}/work")
+add_test(NAME view.live_endpoints COMMAND grf_view_live_test)
+set_tests_properties(view.live_endpoints PROPERTIES LABELS "system;view" TIMEOUT 300
+  ENVIRONMENT "GRF_FASTDDS_PROFILES=${PROJECT_SOURCE_DIR}/deploy/fastdds")
+
+# The page in a real browser: Debian's headless Chromium through Selenium (tests/browser), run
+# with Debian's Python, which has python3-selenium (deploy/setup.sh --tests installs them).
+foreach(mode live replay)
+  add_test(NAME view.browser_${mode}
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/browser/browser_test.py ${mode}
+                   --bin-dir ${PROJECT_BINARY_DIR} --source-dir ${PROJECT_SOURCE_DIR}
+                   --work-dir ${CMAKE_CURRENT_BINARY_DIR}/work/browser_${mode} --domain 109
+                   --port $<IF:$<STREQUAL:${mode},live>,18101,18102>)
+  set_tests_properties(view.browser_${mode} PROPERTIES LABELS "system;view;browser" TIMEOUT 300
+                       ENVIRONMENT "GRF_FASTDDS_PROFILES=${PROJECT_SOURCE_DIR}/deploy/fastdds")
+endforeach()
