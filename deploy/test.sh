@@ -51,14 +51,15 @@ if [ "${GRF_SANITIZERS:-1}" != 0 ]; then
   # The in-process test executables; the multi-process system tests run in the pass above.
   # AddressSanitizer + UndefinedBehaviorSanitizer: the core, the node cores, the experiment runner
   # and the launcher (not the IDL round trips: fastddsgen's code and Fast CDR, whose build under the
-  # sanitizers cost CI minutes it does not have). ThreadSanitizer: those whose code runs threads (the core's simulation and
-  # the application layer's signals in grf_unit_tests, the experiment runner's jobs); the node
+  # sanitizers cost CI minutes it does not have) and the view (its live state and HTTP server). ThreadSanitizer: those
+  # whose code runs threads (the core's simulation and the application layer's signals in grf_unit_tests, the
+  # experiment runner's jobs, the view's LiveView between the monitor and the HTTP threads); the node
   # cores, the IDL round trips and the launcher are single-threaded.
   for san in address thread; do
     if [ $san = address ]; then
-      tests="tests/grf_unit_tests tests/grf_node_tests tests/experiments/grf_experiment_tests tests/launch/grf_launch_unit_tests"
+      tests="tests/grf_unit_tests tests/grf_node_tests tests/experiments/grf_experiment_tests tests/launch/grf_launch_unit_tests tests/view/grf_view_tests"
     else
-      tests="tests/grf_unit_tests tests/experiments/grf_experiment_tests"
+      tests="tests/grf_unit_tests tests/experiments/grf_experiment_tests tests/view/grf_view_tests"
     fi
     targets=$(for t in $tests; do basename "$t"; done | tr '\n' ' ')
     dir=$root/build-$san

@@ -110,6 +110,8 @@ int run(int argc, char** argv) {
           return std::string(e.what());
         }
       });
+  app.add_option("--http-max-viewers", o.http_max_viewers, "Live streams the view serves at once (default 8)")
+      ->check(CLI::Range(1u, 256u));
   app.add_flag("--http-control", o.http_control,
                "Operator actions from the live view (pause, resume, halt or release a robot, end the run)");
   app.add_option("--ready-regex", o.ready_regex,

@@ -791,6 +791,9 @@ std::vector<PlannedChild> buildPlan(const LaunchOptions& o, const Scenario& sc, 
     if (o.trajectory) c.spec.args.push_back("--trajectory");
     if (!o.http.empty()) c.spec.args.insert(c.spec.args.end(), {"--http", o.http});
     if (o.http_control) c.spec.args.push_back("--http-control");
+    if (o.http_max_viewers > 0) {
+      c.spec.args.insert(c.spec.args.end(), {"--http-max-viewers", std::to_string(o.http_max_viewers)});
+    }
     c.spec.args.insert(c.spec.args.end(), sets.begin(), sets.end());
     plan.push_back(std::move(c));
   }

@@ -61,6 +61,7 @@ struct LaunchOptions {
   std::string shm_dir = "/dev/shm";
   std::string http;           // the monitor's live view, "[ADDR:]PORT" ("" = none)
   bool http_control = false;  // ... with operator actions
+  unsigned http_max_viewers = 0;  // ... its bound on open streams (0 = the monitor's default)
 };
 
 // The scenario overrides every process of the run gets (and the launcher reads the scenario

@@ -442,11 +442,11 @@ class MonitorNode {
     swarm_r_.reset();  // no callback touches it now (and mu_ is not held here: the callback takes it)
     state_r_.reset();
     liveLine(true);
-    stopView();
     // Onboard agents run until they are stopped: a recording of them always ends interrupted.
     const bool interrupted =
         app::stopRequested() || state_frames_ || !frames_.any() || frames_.lastStep() < scenario_.steps;
     const double wall_s = first_frame_ ? std::chrono::duration<double>(Clock::now() - *first_frame_).count() : 0.0;
+    stopView();  // after the run's wall time: viewers may take up to a second to leave
     const RunSummary s = recorder_->summarize(state_, metrics_, wall_s, interrupted, swarm_guard_.counters().rejected);
     int code = 0;
     try {

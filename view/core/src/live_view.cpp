@@ -75,8 +75,8 @@ void LiveView::onControl(const ControlView& c, Clock::time_point now) {
 
 void LiveView::encodeAgentsLocked(Clock::time_point now) {
   ++agents_seq_;
-  agents_event_ = fmt::format("event: agents\ndata: {{\"agents\":{},\"control\":{}}}\n\n", agentsJsonLocked(now),
-                              controlJsonLocked());
+  agents_event_ = fmt::format("event: agents\ndata: {{\"agents\":{},\"control\":{},\"run\":{}}}\n\n",
+                              agentsJsonLocked(now), controlJsonLocked(), runJsonLocked());
   last_agents_ = now;
   cv_.notify_all();
 }
@@ -131,10 +131,13 @@ std::string LiveView::stateJson(Clock::time_point now) {
   std::lock_guard<std::mutex> lock(mu_);
   if (pending_) encodePendingLocked(now);  // what is known now, not what was last due
   return fmt::format(
-      "{{\"kind\":\"live\",\"scene\":{},\"frame\":{},\"metrics\":{},\"agents\":{},\"control\":{},"
-      "\"run\":{{\"ended\":{},\"recorded\":{},\"viewers\":{},\"max_viewers\":{}}}}}",
-      scene_, frame_json_, metrics_json_, agentsJsonLocked(now), controlJsonLocked(), ended_at_.has_value(), recorded_,
-      viewers_, settings_.max_viewers);
+      "{{\"kind\":\"live\",\"scene\":{},\"frame\":{},\"metrics\":{},\"agents\":{},\"control\":{},\"run\":{}}}", scene_,
+      frame_json_, metrics_json_, agentsJsonLocked(now), controlJsonLocked(), runJsonLocked());
+}
+
+std::string LiveView::runJsonLocked() const {
+  return fmt::format("{{\"ended\":{},\"recorded\":{},\"viewers\":{},\"max_viewers\":{}}}", ended_at_.has_value(),
+                     recorded_, viewers_, settings_.max_viewers);
 }
 
 std::string LiveView::metricsCsv() const {

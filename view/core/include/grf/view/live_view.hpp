@@ -105,6 +105,7 @@ class LiveView {
   void encodeAgentsLocked(Clock::time_point now);
   std::string agentsJsonLocked(Clock::time_point now) const;
   std::string controlJsonLocked() const;
+  std::string runJsonLocked() const;
 
   LiveViewSettings settings_;
   mutable std::mutex mu_;
