@@ -14,7 +14,7 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-install(TARGETS grf-world grf-agent grf-monitor grf-launch grf-sim grf-experiment grf-robot-emu
+install(TARGETS grf-world grf-agent grf-monitor grf-launch grf-sim grf-experiment grf-robot-emu grf-view
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/deploy/fastdds/ DESTINATION ${CMAKE_INSTALL_DATADIR}/grf-swarm/fastdds
         COMPONENT runtime FILES_MATCHING PATTERN "*.xml" PATTERN "README.md" PATTERN "certs" EXCLUDE)

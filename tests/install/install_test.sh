@@ -41,7 +41,7 @@ grep -q '^ExecStart=/usr/bin/grf-agent ' "$root/usr/lib/systemd/system/grf-agent
 grep -q '^ExecStart=/usr/bin/grf-agent --onboard ' "$root/usr/lib/systemd/system/grf-onboard@.service" ||
   fail "the onboard unit does not start /usr/bin/grf-agent --onboard"
 ! grep -rq /usr/local "$root/usr/lib/systemd/system" "$root/usr/share/grf-swarm/systemd" || fail "a unit still names /usr/local"
-for p in grf-world grf-agent grf-monitor grf-launch grf-sim grf-experiment; do
+for p in grf-world grf-agent grf-monitor grf-launch grf-sim grf-experiment grf-robot-emu grf-view; do
   v=$("$root/usr/bin/$p" --version)
   [[ $v =~ ^$p\ [0-9]+\.[0-9]+\.[0-9]+$ ]] || fail "$p --version printed '$v'"
 done

@@ -8,15 +8,19 @@ target_link_libraries(grf_view_tests PRIVATE grf_view_http grf_view_core grf_bui
 target_compile_definitions(grf_view_tests PRIVATE GRF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(grf_view_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
-# Against a running swarm: grf-launch with --http (domain 108, port 18100).
+# Against a running swarm: grf-launch with --http.
 add_executable(grf_view_live_test live_endpoints_test.cpp)
 target_link_libraries(grf_view_live_test PRIVATE grf_build_flags GTest::gtest_main PkgConfig::HTTPLIB
                                                  nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(grf_view_live_test PRIVATE GRF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GRF_BINARY_DIR="${PROJECT_BINARY_DIR}" GRF_TEST_WORK="${CMAKE_CURRENT_BINARY_DIR}/work")
+# In real time (domain 108, port 18100) and in lock-step (domain 111, port 18103).
 add_test(NAME view.live_endpoints COMMAND grf_view_live_test)
 set_tests_properties(view.live_endpoints PROPERTIES LABELS "system;view" TIMEOUT 300
   ENVIRONMENT "GRF_FASTDDS_PROFILES=${PROJECT_SOURCE_DIR}/deploy/fastdds")
+add_test(NAME view.live_endpoints_lockstep COMMAND grf_view_live_test)
+set_tests_properties(view.live_endpoints_lockstep PROPERTIES LABELS "system;view" TIMEOUT 300
+  ENVIRONMENT "GRF_FASTDDS_PROFILES=${PROJECT_SOURCE_DIR}/deploy/fastdds;GRF_VIEW_TEST_MODE=lockstep;GRF_VIEW_TEST_PORT=18103;GRF_VIEW_TEST_DOMAIN=111")
 
 # The page in a real browser: Debian's headless Chromium through Selenium (tests/browser), run
 # with Debian's Python, which has python3-selenium (deploy/setup.sh --tests installs them).

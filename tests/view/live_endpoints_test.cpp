@@ -13,6 +13,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -27,11 +28,18 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 using nlohmann::json;
 
-constexpr int kPort = 18100;
-constexpr const char* kDomain = "108";
+// ctest runs this twice: in real time (the scenario's mode) and with GRF_VIEW_TEST_MODE=lockstep,
+// each on its own port and domain (GRF_VIEW_TEST_PORT, GRF_VIEW_TEST_DOMAIN).
+std::string env(const char* name, const char* fallback) {
+  const char* v = std::getenv(name);
+  return v && *v ? v : fallback;
+}
+const std::string kMode = env("GRF_VIEW_TEST_MODE", "realtime");
+const int kPort = std::stoi(env("GRF_VIEW_TEST_PORT", "18100"));
+const std::string kDomain = env("GRF_VIEW_TEST_DOMAIN", "108");
 constexpr int kRobots = 6;
 
-const fs::path kWork = fs::path(GRF_TEST_WORK) / "live_endpoints";
+const fs::path kWork = fs::path(GRF_TEST_WORK) / ("live_endpoints_" + kMode);
 
 // Waits until `done` holds, up to `limit` (a deadline for a hung run, not a timing assumption).
 bool waitFor(const std::function<bool()>& done, std::chrono::seconds limit = std::chrono::seconds(60)) {
@@ -98,17 +106,10 @@ class LiveEndpoints : public ::testing::Test {
     fs::create_directories(kWork);
     const std::string launch = std::string(GRF_BINARY_DIR) + "/launcher/grf-launch";
     const std::string scenario = std::string(GRF_SOURCE_DIR) + "/tests/view/data/live-2x3.yaml";
-    std::vector<std::string> args{launch,
-                                  scenario,
-                                  "--out",
-                                  (kWork / "out").string(),
-                                  "--set",
-                                  std::string("run.domain=") + kDomain,
-                                  "--http",
-                                  std::to_string(kPort),
-                                  "--http-control",
-                                  "--timeout",
-                                  "300"};
+    std::vector<std::string> args{
+        launch,   scenario, "--out",  (kWork / "out").string(), "--set",          "run.domain=" + kDomain,
+        "--mode", kMode,    "--http", std::to_string(kPort),    "--http-control", "--timeout",
+        "300"};
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -156,7 +157,7 @@ TEST_F(LiveEndpoints, RoutesAnswerWithTheirStatusAndContentType) {
   const json j = json::parse(st->body);
   EXPECT_EQ(j["kind"], "live");
   EXPECT_EQ(j["scene"]["robots"], kRobots);
-  EXPECT_EQ(j["scene"]["mode"], "realtime");
+  EXPECT_EQ(j["scene"]["mode"], kMode);
   EXPECT_EQ(j["agents"].size(), static_cast<std::size_t>(kRobots));
   EXPECT_TRUE(j["control"]["enabled"].get<bool>());
   auto csv = c.Get("/metrics.csv");
