@@ -19,10 +19,12 @@ namespace {
 
 using std::chrono::milliseconds;
 
-SwarmState swarm(std::uint64_t step) {
+SwarmState swarm(std::uint64_t step, std::uint32_t robots = 4) {
   SwarmState s;
   s.step = step;
-  for (std::uint32_t i = 0; i < 4; ++i) s.robots.push_back(RobotState{i, i / 2, {0.1 * i, 0.001 * step}, {0, 0}});
+  for (std::uint32_t i = 0; i < robots; ++i) {
+    s.robots.push_back(RobotState{i, i % 2, {0.1 * i + 1e-5 * step, 0.001 * step}, {0.3, -0.2}});
+  }
   return s;
 }
 
@@ -39,7 +41,7 @@ SwarmMetrics metrics(std::uint64_t step) {
 // A live view fed a frame every `period` by a thread of its own, served on a free port.
 class Served : public ::testing::Test {
  protected:
-  void start(unsigned max_viewers, bool control) {
+  void start(unsigned max_viewers, bool control, std::uint32_t robots = 4, int write_timeout_s = 5) {
     LiveViewSettings s;
     s.frame_period = milliseconds(5);
     s.max_viewers = max_viewers;
@@ -56,10 +58,10 @@ class Served : public ::testing::Test {
         return ControlAnswer{200, R"({"ok":true})"};
       };
     }
-    server_ = std::make_unique<ViewServer>(HttpEndpoint{"127.0.0.1", 0}, std::move(h), max_viewers);
-    feeder_ = std::thread([this] {
+    server_ = std::make_unique<ViewServer>(HttpEndpoint{"127.0.0.1", 0}, std::move(h), max_viewers, write_timeout_s);
+    feeder_ = std::thread([this, robots] {
       for (std::uint64_t k = 0; !stop_; ++k) {
-        view_->onFrame(swarm(k), metrics(k), nullptr, Clock::now());
+        view_->onFrame(swarm(k, robots), metrics(k), nullptr, Clock::now());
         steps_fed_ = k + 1;
         std::this_thread::sleep_for(milliseconds(2));
       }
@@ -202,6 +204,34 @@ TEST_F(Served, AViewerThatReadsNothingDoesNotHoldUpFramesOrOtherViewers) {
   ASSERT_EQ(steps.size(), 20u);
   for (std::size_t i = 1; i < steps.size(); ++i) EXPECT_GT(steps[i], steps[i - 1]);
   EXPECT_GT(steps_fed_.load(), fed_before + 20);  // the producer kept going
+  ::close(fd);
+}
+
+TEST_F(Served, AViewerWhoseSocketIsFullLosesItsStreamAndNothingElseWaits) {
+  // 4000 robots: frames of ~200 KB every 5 ms fill any socket buffer within a second.
+  start(3, false, 4000, 1);
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  ASSERT_GE(fd, 0);
+  int small = 4096;
+  ::setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &small, sizeof(small));
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(server_->port());
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)), 0);
+  const std::string get = "GET /events HTTP/1.1\r\nHost: x\r\n\r\n";
+  ASSERT_EQ(::write(fd, get.data(), get.size()), static_cast<ssize_t>(get.size()));
+  // Its stream opens, its writes block once the buffers are full, and after the write timeout
+  // (1 s here) the server gives it up: the viewer count goes back to zero by itself.
+  const auto until = Clock::now() + std::chrono::seconds(30);
+  while (view_->viewers() == 0 && Clock::now() < until) std::this_thread::sleep_for(milliseconds(5));
+  ASSERT_EQ(view_->viewers(), 1u);
+  const std::uint64_t fed_before = steps_fed_;
+  const auto steps = readFrames(5);  // another viewer is served meanwhile
+  EXPECT_EQ(steps.size(), 5u);
+  while (view_->viewers() > 0 && Clock::now() < until) std::this_thread::sleep_for(milliseconds(10));
+  EXPECT_EQ(view_->viewers(), 0u) << "the stuck stream was never given up";
+  EXPECT_GT(steps_fed_.load(), fed_before + 50);  // the producer never waited for it
   ::close(fd);
 }
 

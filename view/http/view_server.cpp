@@ -33,7 +33,7 @@ struct ViewServer::Impl {
   int port = 0;
 };
 
-ViewServer::ViewServer(const HttpEndpoint& at, ViewHandlers handlers, unsigned max_viewers)
+ViewServer::ViewServer(const HttpEndpoint& at, ViewHandlers handlers, unsigned max_viewers, int write_timeout_s)
     : impl_(std::make_unique<Impl>()) {
   Impl& im = *impl_;
   im.at = at;
@@ -48,7 +48,7 @@ ViewServer::ViewServer(const HttpEndpoint& at, ViewHandlers handlers, unsigned m
     setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
   });
   svr.set_keep_alive_timeout(2);
-  svr.set_write_timeout(5, 0);  // a viewer that reads nothing for 5 s loses its stream, and its thread comes back
+  svr.set_write_timeout(write_timeout_s, 0);
 
   svr.Get("/", [](const httplib::Request&, httplib::Response& res) {
     res.set_header("Cache-Control", "no-store");

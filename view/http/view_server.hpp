@@ -40,7 +40,9 @@ class ViewServer {
  public:
   /// Binds to `at` now (throws std::runtime_error naming the address when it cannot) and serves
   /// from a thread of its own until stop() or destruction.
-  ViewServer(const HttpEndpoint& at, ViewHandlers handlers, unsigned max_viewers);
+  /// `write_timeout_s`: a viewer whose socket takes nothing for this long loses its stream (and
+  /// its thread comes back to the pool).
+  ViewServer(const HttpEndpoint& at, ViewHandlers handlers, unsigned max_viewers, int write_timeout_s = 5);
   ~ViewServer();
   ViewServer(const ViewServer&) = delete;
   ViewServer& operator=(const ViewServer&) = delete;
