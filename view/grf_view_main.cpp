@@ -53,7 +53,7 @@ int run(int argc, char** argv) {
                                                    grf::view::modeName(recorded.scenario().run.mode));
     const std::string state = replayState(recorded, scene);
     grf::view::ViewHandlers h;
-    h.state_json = [&] { return state; };
+    h.state_json = [&state] { return std::string(state); };
     h.metrics_csv = [&] { return recorded.metricsCsv(); };
     h.replay_frames = [&](std::uint64_t from, std::uint32_t count, std::uint64_t stride) {
       return recorded.framesJson(from, count, stride);

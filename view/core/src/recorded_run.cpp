@@ -142,9 +142,10 @@ void RecordedRun::appendFrame(std::string& out, std::size_t index) const {
   std::vector<bool> stale(with_stale_ ? robots_ : 0);
   const float* v = values_.data() + index * robots_ * 4;
   for (std::uint32_t i = 0; i < robots_; ++i) {
+    const std::size_t k = 4 * static_cast<std::size_t>(i);
     s.robots[i].id = i;
-    s.robots[i].position = {v[4 * i], v[4 * i + 1]};
-    s.robots[i].velocity = {v[4 * i + 2], v[4 * i + 3]};
+    s.robots[i].position = {v[k], v[k + 1]};
+    s.robots[i].velocity = {v[k + 2], v[k + 3]};
     if (with_stale_) stale[i] = stale_[index * robots_ + i] != 0;
   }
   appendFrameJson(out, s, with_stale_ ? &stale : nullptr);
