@@ -59,8 +59,8 @@ struct LaunchOptions {
   double timeout_s = 0;                          // the whole run; 0 = none
   std::string ready_regex = kDefaultReadyRegex;  // a line of the world's log: all agents are there
   std::string shm_dir = "/dev/shm";
-  std::string http;           // the monitor's live view, "[ADDR:]PORT" ("" = none)
-  bool http_control = false;  // ... with operator actions
+  std::string http;               // the monitor's live view, "[ADDR:]PORT" ("" = none)
+  bool http_control = false;      // ... with operator actions
   unsigned http_max_viewers = 0;  // ... its bound on open streams (0 = the monitor's default)
 };
 
