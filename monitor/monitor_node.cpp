@@ -222,6 +222,7 @@ class MonitorNode {
     }
     if (follower_ && follower_->info()) {
       c.paused = follower_->info()->paused();
+      c.paused_step = follower_->info()->paused_step();
       c.halted.assign(follower_->info()->halted().begin(), follower_->info()->halted().end());
     }
     live_view_->onControl(c, now);

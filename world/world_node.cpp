@@ -315,6 +315,7 @@ class WorldNode {
   std::unique_ptr<msg::WorldInfo> worldInfo() const {
     auto info = dds::makeWorldInfo(published_, run_id_);
     info->paused(control_->paused());
+    info->paused_step(control_->paused() ? state_.step : 0);
     const std::vector<std::uint32_t> halted = control_->haltedRobots();
     info->halted().assign(halted.begin(), halted.end());
     return info;
@@ -395,10 +396,15 @@ class WorldNode {
       if (!was_paused && control_->paused()) paused_at_ = Clock::now();
       if (was_paused && !control_->paused()) resumedAfterPause();
     }
-    if (control_->version() != published_control_) {
-      published_control_ = control_->version();
-      if (!world_w_->write(*worldInfo())) spdlog::warn("grf/world: cannot publish the operator's actions");
-    }
+    // Lock-step: a pause asked for during a step takes hold after it (holdWhilePaused), and is
+    // said then, with the step it holds at.
+    const bool pause_pending = lockstep_ && control_->paused() && !holding_;
+    if (control_->version() != published_control_ && !pause_pending) publishControl();
+  }
+
+  void publishControl() {
+    published_control_ = control_->version();
+    if (!world_w_->write(*worldInfo())) spdlog::warn("grf/world: cannot publish the operator's actions");
   }
 
   void resumedAfterPause() {
@@ -410,6 +416,14 @@ class WorldNode {
   // Lock-step, before a step's inputs go out: while paused, nothing is sent (the agents wait for
   // their next input). Returns false when the run is to stop or end.
   bool holdWhilePaused(std::unique_lock<std::mutex>& lock) {
+    if (control_->paused()) {
+      holding_ = true;
+      publishControl();  // paused at this step, now that it holds
+    }
+    struct Release {
+      bool& h;
+      ~Release() { h = false; }
+    } release{holding_};
     while (control_->paused() && !control_->endRequested()) {
       if (app::stopRequested()) return false;
       const auto seen = notifier_.generation();
@@ -952,6 +966,7 @@ class WorldNode {
   std::unique_ptr<OperatorControl> control_;
   std::unique_ptr<dds::Reader<msg::OperatorCommandPubSubType>> control_r_;
   std::uint64_t published_control_ = 0;  // the control_->version() grf/world last said
+  bool holding_ = false;                 // lock-step: holding before a step's inputs (paused)
   Clock::time_point paused_at_{};
   msg::OperatorCommand control_in_;
 

@@ -121,7 +121,19 @@ std::unique_ptr<msg::WorldInfo> makeWorldInfo() {
   w->mode(msg::RealTime);
   w->robot_count(std::numeric_limits<std::uint32_t>::max());
   w->group_count(msg::MAX_GROUPS);
+  w->paused(true);
+  for (std::uint32_t i = 0; i < msg::MAX_ROBOTS; ++i) w->halted().push_back(i);
   return w;
+}
+
+msg::OperatorCommand makeOperatorCommand() {
+  msg::OperatorCommand c;
+  c.request(std::numeric_limits<std::uint64_t>::max() - 2);
+  c.action(msg::ActionRelease);
+  c.robot_id(0xFFFFFFFDu);
+  c.run_id(text(msg::MAX_RUN_ID, "run-"));
+  c.issuer(text(msg::MAX_ISSUER, "monitor-"));
+  return c;
 }
 
 msg::Sensing makeSensing(std::uint32_t id) {
@@ -366,6 +378,18 @@ TEST(IdlRoundTrip, WorldInfo) {
   EXPECT_TRUE(*in == *out);
   // Everything at its bound fits the type's maximum size exactly.
   EXPECT_TRUE(serializeIntoMaxPayload<msg::WorldInfoPubSubType>(*in));
+}
+
+TEST(IdlRoundTrip, OperatorCommand) {
+  const msg::OperatorCommand in = makeOperatorCommand();
+  ASSERT_EQ(in.issuer().size(), msg::MAX_ISSUER);
+  msg::OperatorCommand out;
+  ASSERT_FALSE(in == out);
+  msg::OperatorCommand copy = in;
+  roundTrip<msg::OperatorCommandPubSubType>(copy, out);
+  EXPECT_TRUE(in == out);
+  EXPECT_EQ(out.action(), msg::ActionRelease);
+  EXPECT_TRUE(serializeIntoMaxPayload<msg::OperatorCommandPubSubType>(copy));
 }
 
 TEST(IdlRoundTrip, Sensing) {
@@ -620,6 +644,12 @@ TEST(IdlBounds, WorldInfoSequencesOneOverBound) {
     w->circles().push_back(circle(999));
     checkOversize<msg::WorldInfoPubSubType>(*w, msg::MAX_ARENA_CIRCLES + 1, "circles",
                                             [](const msg::WorldInfo& x) { return x.circles().size(); });
+  }
+  {
+    auto w = makeWorldInfo();
+    w->halted().push_back(0);
+    checkOversize<msg::WorldInfoPubSubType>(*w, msg::MAX_ROBOTS + 1, "halted",
+                                            [](const msg::WorldInfo& x) { return x.halted().size(); });
   }
 }
 

@@ -238,7 +238,18 @@ TEST_F(LiveEndpoints, OperatorActionsAsTheWorldAppliesThem) {
   post("/control/halt?robot=2", &status);
   ASSERT_EQ(status, 200);
   ASSERT_TRUE(waitFor([] { return (*state())["control"]["halted"] == json::array({2}); }));
-  const auto still = readFrames([](const std::vector<json>& f) { return f.size() >= 5; });
+  // The world said so at its step S, before it integrated S + 1 with the robot at zero; the
+  // monitor's frame F then was S or S - 1 (grf/world and grf/swarm are separate topics), so
+  // every frame from F + 2 on has the robot still.
+  const std::uint64_t seen = (*state())["frame"]["step"];
+  std::vector<json> still;
+  for (const json& f : readFrames([&](const std::vector<json>& f) {
+         std::size_t n = 0;
+         for (const json& x : f) n += x["frame"]["step"].get<std::uint64_t>() >= seen + 2 ? 1 : 0;
+         return n >= 5;
+       })) {
+    if (f["frame"]["step"].get<std::uint64_t>() >= seen + 2) still.push_back(f);
+  }
   ASSERT_EQ(still.size(), 5u);
   for (const json& f : still) {
     EXPECT_EQ(f["frame"]["vx"][2], 0.0);
@@ -257,8 +268,13 @@ TEST_F(LiveEndpoints, OperatorActionsAsTheWorldAppliesThem) {
   // Pause: the step stays where it is; resume: it goes on.
   post("/control/pause", &status);
   ASSERT_EQ(status, 200);
-  ASSERT_TRUE(waitFor([] { return (*state())["control"]["paused"].get<bool>(); }));
-  const std::uint64_t held = (*state())["frame"]["step"];
+  // The world says it holds, and at which step; the view then shows that step, and no other.
+  std::uint64_t held = 0;
+  ASSERT_TRUE(waitFor([&] {
+    const json s = *state();
+    held = s["control"]["paused_step"];
+    return s["control"]["paused"].get<bool>() && s["frame"]["step"].get<std::uint64_t>() == held;
+  }));
   const std::uint64_t recorded = (*state())["run"]["recorded"];
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // ten ticks of 20 Hz that must not come
   EXPECT_EQ((*state())["frame"]["step"].get<std::uint64_t>(), held);

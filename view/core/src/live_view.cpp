@@ -102,7 +102,8 @@ std::string LiveView::agentsJsonLocked(Clock::time_point now) const {
 }
 
 std::string LiveView::controlJsonLocked() const {
-  std::string out = fmt::format("{{\"enabled\":{},\"paused\":{},\"halted\":[", control_.enabled, control_.paused);
+  std::string out = fmt::format("{{\"enabled\":{},\"paused\":{},\"paused_step\":{},\"halted\":[", control_.enabled,
+                                control_.paused, control_.paused_step);
   for (std::size_t i = 0; i < control_.halted.size(); ++i) {
     fmt::format_to(std::back_inserter(out), "{}{}", i ? "," : "", control_.halted[i]);
   }

@@ -41,6 +41,7 @@ struct AgentHealth {
 struct ControlView {
   bool enabled = false;
   bool paused = false;
+  std::uint64_t paused_step = 0;  ///< paused: the step the run holds at
   std::vector<std::uint32_t> halted;
   std::vector<std::string> actions;  ///< allowed ([] when not enabled)
   bool operator==(const ControlView&) const = default;
