@@ -110,6 +110,26 @@ class Served : public ::testing::Test {
     return steps;
   }
 
+  // A raw connection with a 4 KiB receive buffer that asks for /events and never reads: its fd,
+  // or -1 when it cannot connect or send.
+  int stalledViewer() const {
+    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    if (fd < 0) return -1;
+    int small = 4096;
+    ::setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &small, sizeof(small));
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_port = htons(server_->port());
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    const std::string get = "GET /events HTTP/1.1\r\nHost: x\r\n\r\n";
+    if (::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) != 0 ||
+        ::write(fd, get.data(), get.size()) != static_cast<ssize_t>(get.size())) {
+      ::close(fd);
+      return -1;
+    }
+    return fd;
+  }
+
   std::unique_ptr<LiveView> view_;
   std::unique_ptr<ViewServer> server_;
   std::thread feeder_;
@@ -187,18 +207,8 @@ TEST_F(Served, ViewersBeyondTheBoundAreRefused) {
 
 TEST_F(Served, AViewerThatReadsNothingDoesNotHoldUpFramesOrOtherViewers) {
   start(3, false);
-  // A raw connection that asks for the stream and never reads a byte.
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  const int fd = stalledViewer();  // asks for the stream and never reads a byte
   ASSERT_GE(fd, 0);
-  int small = 4096;
-  ::setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &small, sizeof(small));
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_port = htons(server_->port());
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ASSERT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)), 0);
-  const std::string get = "GET /events HTTP/1.1\r\nHost: x\r\n\r\n";
-  ASSERT_EQ(::write(fd, get.data(), get.size()), static_cast<ssize_t>(get.size()));
   const std::uint64_t fed_before = steps_fed_;
   const auto steps = readFrames(20);  // another viewer meanwhile
   ASSERT_EQ(steps.size(), 20u);
@@ -210,17 +220,8 @@ TEST_F(Served, AViewerThatReadsNothingDoesNotHoldUpFramesOrOtherViewers) {
 TEST_F(Served, AViewerWhoseSocketIsFullLosesItsStreamAndNothingElseWaits) {
   // 4000 robots: frames of ~200 KB every 5 ms fill any socket buffer within a second.
   start(3, false, 4000, 1);
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  const int fd = stalledViewer();
   ASSERT_GE(fd, 0);
-  int small = 4096;
-  ::setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &small, sizeof(small));
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_port = htons(server_->port());
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ASSERT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)), 0);
-  const std::string get = "GET /events HTTP/1.1\r\nHost: x\r\n\r\n";
-  ASSERT_EQ(::write(fd, get.data(), get.size()), static_cast<ssize_t>(get.size()));
   // Its stream opens, its writes block once the buffers are full, and after the write timeout
   // (1 s here) the server gives it up: the viewer count goes back to zero by itself.
   const auto until = Clock::now() + std::chrono::seconds(30);
