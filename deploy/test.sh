@@ -64,8 +64,10 @@ if [ "${GRF_SANITIZERS:-1}" != 0 ]; then
     targets=$(for t in $tests; do basename "$t"; done | tr '\n' ' ')
     dir=$root/build-$san
     echo "== unit tests under GRF_SANITIZE=$san: $targets"
+    # -O1 -g1 (line tables only), as the sanitizers' own documentation suggests: a cold ASan build
+    # of these five executables took 8 min 42 s at RelWithDebInfo's -O2 -g and 5 min 28 s so, on 2 cores.
     BUILD_DIR=$dir BUILD_TYPE=RelWithDebInfo TARGETS="$targets" \
-      "$root/deploy/build.sh" -DGRF_SANITIZE=$san -DGRF_BUILD_BENCHMARKS=OFF
+      "$root/deploy/build.sh" -DGRF_SANITIZE=$san -DGRF_BUILD_BENCHMARKS=OFF "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
     for t in $tests; do
       (cd "$dir/$(dirname "$t")" && "./$(basename "$t")" --gtest_brief=1)
     done
