@@ -93,7 +93,6 @@ class MonitorNode {
     metrics_computer_ = std::make_unique<MetricsComputer>(scenario_.metrics, scenario_.groupCount());
     realtime_ = isRealTime(scenario_.run.mode) || o_.onboard;
     agents_.assign(n_, AgentState::Stopping);
-    agent_seen_.assign(n_, false);
     health_.assign(n_, view::AgentHealth{});
     for (std::uint32_t i = 0, g = 0, k = 0; i < n_; ++i, ++k) {
       while (k >= scenario_.group_sizes[g]) {
@@ -399,8 +398,6 @@ class MonitorNode {
       }
       status_instances_[info.instance_handle] = status_in_.id();
       agents_[status_in_.id()] = dds::fromMsg(status_in_.state());
-      agent_seen_[status_in_.id()] = true;
-      agent_rejected_[status_in_.id()] = status_in_.samples_rejected();
       view::AgentHealth& h = health_[status_in_.id()];
       h.heard = true;
       h.last_step = status_in_.last_step();
@@ -459,7 +456,7 @@ class MonitorNode {
     recorder_.reset();
     const RunSummary::Recording& rec = *s.recording;
     std::uint64_t agent_rejected = 0;
-    for (const auto& [id, v] : agent_rejected_) agent_rejected += v;
+    for (const view::AgentHealth& h : health_) agent_rejected += h.rejected;
     spdlog::info(
         "summary: steps {} recorded {} first_step {} missing_poses {} stale_steps {} republished {} "
         "min_clusters {} first_step_at_groups {} swarm samples: {}; agents reported {} rejected inputs{}",
@@ -525,15 +522,13 @@ class MonitorNode {
   std::unique_ptr<dds::HubReader<msg::AgentStatusPubSubType>> status_r_;
   std::map<eprosima::fastrtps::rtps::InstanceHandle_t, std::uint32_t> status_instances_;
   std::vector<AgentState> agents_;
-  std::vector<bool> agent_seen_;
-  std::vector<view::AgentHealth> health_;
+  std::vector<view::AgentHealth> health_;  // each agent as grf/status last told it (summary, live view)
   // The live view (--http): declared before the server, which is destroyed first.
   std::unique_ptr<view::LiveView> live_view_;
   std::unique_ptr<dds::Writer<msg::OperatorCommandPubSubType>> control_w_;
   std::string issuer_;
   std::atomic<std::uint64_t> control_sequence_{0};
   std::unique_ptr<view::ViewServer> view_server_;
-  std::map<std::uint32_t, std::uint64_t> agent_rejected_;
 
   std::unique_ptr<MetricsComputer> metrics_computer_;
   std::unique_ptr<RunRecorder> recorder_;
