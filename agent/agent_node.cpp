@@ -40,7 +40,8 @@ using dds::Reject;
 
 class AgentNode {
  public:
-  explicit AgentNode(const AgentOptions& o) : o_(o), id_(o.id) {}
+  /// `attempt`: how many times this agent's participant was made again before (rejoin()).
+  AgentNode(const AgentOptions& o, int attempt) : o_(o), id_(o.id), generation_(attempt) {}
 
   int run() {
     // Domain and transport first: from the file, or the defaults with --set on top.
@@ -81,8 +82,15 @@ class AgentNode {
                  scenario_.robotCount(), runModeLabel(scenario_.run.mode), neighbourSourceName(source_));
     if (follower_->info() && !sourceAgreesWithWorld()) return finish(exit_code_);
     loop();
+    if (rejoin_) {
+      leave();
+      return kRejoin;
+    }
     return finish(exit_code_);
   }
+
+  /// run()'s result when the agent is to start again with a new participant (rematch()).
+  static constexpr int kRejoin = -1;
 
  private:
   // ---- setup ------------------------------------------------------------------------------------
@@ -131,10 +139,12 @@ class AgentNode {
     auto qs = dds::QosSettings::of(scenario_);
     qs.status_lease_s = o_.status_lease_s;
     qs.state_reliable = o_.state_reliable;
+    // What this agent writes goes in its robot's partition (topics::agentPartition).
+    const std::string own = dds::topics::agentPartition(id_);
     status_w_ = std::make_unique<dds::Writer<msg::AgentStatusPubSubType>>(
-        p, dds::topics::kStatus, dds::writerQos(dds::TopicKind::Status, qs), &notifier_);
+        p, dds::topics::kStatus, dds::writerQos(dds::TopicKind::Status, qs), &notifier_, own);
     cmd_w_ = std::make_unique<dds::Writer<msg::VelocityCommandPubSubType>>(
-        p, dds::topics::kCmd, dds::writerQos(dds::TopicKind::Cmd, qs), &notifier_);
+        p, dds::topics::kCmd, dds::writerQos(dds::TopicKind::Cmd, qs), &notifier_, own);
     const std::string me = std::to_string(id_);
     if (source_ == NeighbourSource::Sensing) {
       // Only this robot's samples: its robot partition, and in it a content filter on the key
@@ -151,7 +161,7 @@ class AgentNode {
           p, pose_cft, dds::readerQos(dds::TopicKind::Pose, qs), &notifier_, [this] { onInput(); },
           dds::topics::robotPartition(id_));
       state_w_ = std::make_unique<dds::Writer<msg::RobotStatePubSubType>>(
-          p, dds::topics::kState, dds::writerQos(dds::TopicKind::State, qs), &notifier_);
+          p, dds::topics::kState, dds::writerQos(dds::TopicKind::State, qs), &notifier_, own);
       // The range-limited neighbourhood, filtered by the middleware: a box of half side
       // lambda + margin around the pose (first guess: the scenario's initial pose).
       peers_ = std::make_unique<PeerNeighbourhood>(scenario_.model, world_obstacles_,
@@ -161,7 +171,8 @@ class AgentNode {
       state_cft_ = p.filteredTopic(p.topic<msg::RobotStatePubSubType>(dds::topics::kState), "grf/state/near" + me,
                                    kBoxFilterExpression, boxFilterParameters(peers_->box()));
       state_r_ = std::make_unique<dds::Reader<msg::RobotStatePubSubType>>(
-          p, state_cft_, dds::readerQos(dds::TopicKind::State, qs), &notifier_, [this] { onInput(); });
+          p, state_cft_, dds::readerQos(dds::TopicKind::State, qs), &notifier_, [this] { onInput(); },
+          dds::topics::kAnyRobotPartition);
     }
     nb_.self_id = id_;
     nb_.self_group = group_;
@@ -205,7 +216,45 @@ class AgentNode {
     return pose_r_->matched() >= 1 && state_r_->matched() >= peers && state_w_->matched() >= peers;
   }
 
+  std::string matchReport() const {
+    std::string r = "grf/cmd writer " + std::to_string(cmd_w_->matched()) + " reader(s)";
+    if (source_ == NeighbourSource::Sensing) return r + ", grf/sensing reader " + std::to_string(sensing_r_->matched());
+    return r + ", grf/pose reader " + std::to_string(pose_r_->matched()) + ", grf/state reader " +
+           std::to_string(state_r_->matched()) + " writer " + std::to_string(state_w_->matched());
+  }
+
+  // Rematch. Fast DDS 2.9.1 with DDS-Security: in about one secure run of 6 agents in 6
+  // (measured here), one agent's endpoints made after its participant had authenticated
+  // (grf/cmd, grf/sensing, grf/status: made once the world is found) never matched the world's,
+  // while the same participants' grf/world endpoints had; nothing was logged, and the run waited
+  // for that agent until its discovery timeout. Endpoints made again on the same participant did
+  // not match either (3 times, measured); a new participant (a new GUID, a new authentication
+  // handshake) does. So in a secure run, an agent whose endpoints are not matched kRematchWaitS
+  // after the world was found leaves and joins again (rejoin_, runAgent), up to kRematches times,
+  // the wait doubling each time.
+  static constexpr int kRematches = 4;
+  static constexpr int kRematchWaitS = 5;
+  int rematchWait() const { return kRematchWaitS << generation_; }
+
+  // Before a rejoin: every endpoint, then the participant, with no summary (the run goes on).
+  void leave() {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      ready_.store(false);
+    }
+    sensing_r_.reset();
+    state_r_.reset();
+    pose_r_.reset();
+    state_w_.reset();
+    cmd_w_.reset();
+    status_w_.reset();
+    follower_.reset();
+    participant_.reset();
+  }
+
   void loop() {
+    next_match_report_ = Clock::now() + std::chrono::seconds(rematchWait());
+    bool rematch_due = false;
     auto next_status = Clock::now();
     ready_.store(true);
     while (!app::stopRequested() && !run_over_) {
@@ -217,6 +266,11 @@ class AgentNode {
       if (lifecycle_.state() == AgentState::Starting && endpointsMatched()) {
         lifecycle_.endpointsMatched();
         next_status = Clock::now();
+      } else if (lifecycle_.state() == AgentState::Starting && Clock::now() >= next_match_report_) {
+        rematch_due = scenario_.run.transport == transport::kSecure && generation_ < kRematches;
+        spdlog::warn("endpoints not matched {} s after the world was found: {}{}", rematchWait(), matchReport(),
+                     rematch_due ? "; joining again with a new participant (DDS-Security: see rematch)" : "");
+        next_match_report_ = Clock::now() + std::chrono::seconds(rematchWait());
       }
       // Inputs are taken in their callbacks only: Fast DDS runs a callback holding its reader's
       // lock, and the callback then takes mu_, so taking those readers here with mu_ held would
@@ -229,8 +283,14 @@ class AgentNode {
         next_status =
             now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o_.status_period_s));
       }
-      const auto wait = untilNextDuty(next_status);
+      auto wait = untilNextDuty(next_status);
+      if (lifecycle_.state() == AgentState::Starting)
+        wait = std::min<Clock::duration>(wait, std::max<Clock::duration>(next_match_report_ - now, {}));
       lock.unlock();
+      if (rematch_due) {
+        rejoin_ = true;
+        break;
+      }
       if (source_ == NeighbourSource::Peer) applyBox();
       notifier_.wait(seen, wait);
     }
@@ -388,7 +448,7 @@ class AgentNode {
     while (state_r_->take(state_in_, info)) {
       if (!info.valid_data) continue;
       if (state_in_.id() == id_) continue;  // our own state comes back through our own box
-      Reject r = dds::checkRobotState(state_in_, shape_);
+      Reject r = dds::checkWriter(dds::checkRobotState(state_in_, shape_), info.publication_handle, state_in_.id());
       if (r == Reject::None && !peers_->onPeer(state_in_.id(), state_in_.step(), dds::fromMsg(state_in_))) {
         r = Reject::StaleStep;
       }
@@ -573,6 +633,9 @@ class AgentNode {
   dds::InputGuard state_guard_{std::string(dds::topics::kState)};
   std::uint64_t commands_published_ = 0, states_published_ = 0;
   std::uint64_t box_updates_ = 0, repeats_ = 0;
+  Clock::time_point next_match_report_{};
+  int generation_ = 0;   // how many times this agent joined again before (rematch)
+  bool rejoin_ = false;  // leave and join again with a new participant (rematch)
   double sampler_total_us_ = 0.0, sampler_max_us_ = 0.0;
   std::uint64_t sampler_calls_ = 0;
 
@@ -589,8 +652,11 @@ thread_local bool AgentNode::t_in_inputs = false;
 }  // namespace
 
 int runAgent(const AgentOptions& options) {
-  AgentNode node(options);
-  return node.run();
+  for (int attempt = 0;; ++attempt) {
+    AgentNode node(options, attempt);
+    const int rc = node.run();
+    if (rc != AgentNode::kRejoin) return rc;
+  }
 }
 
 }  // namespace grf::agent

@@ -128,15 +128,18 @@ class OnboardNode {
     auto qs = dds::QosSettings::of(scenario_);
     qs.status_lease_s = o_.status_lease_s;
     qs.state_reliable = o_.state_reliable;
+    // What this agent writes goes in its robot's partition (topics::agentPartition).
+    const std::string own = dds::topics::agentPartition(id_);
     status_w_ = std::make_unique<dds::Writer<msg::AgentStatusPubSubType>>(
-        p, dds::topics::kStatus, dds::writerQos(dds::TopicKind::Status, qs), &notifier_);
+        p, dds::topics::kStatus, dds::writerQos(dds::TopicKind::Status, qs), &notifier_, own);
     state_w_ = std::make_unique<dds::Writer<msg::RobotStatePubSubType>>(
-        p, dds::topics::kState, dds::writerQos(dds::TopicKind::State, qs), &notifier_);
+        p, dds::topics::kState, dds::writerQos(dds::TopicKind::State, qs), &notifier_, own);
     const std::string me = std::to_string(id_);
     state_cft_ = p.filteredTopic(p.topic<msg::RobotStatePubSubType>(dds::topics::kState), "grf/state/near" + me,
                                  kBoxFilterExpression, boxFilterParameters(peers_->box()));
     state_r_ = std::make_unique<dds::Reader<msg::RobotStatePubSubType>>(
-        p, state_cft_, dds::readerQos(dds::TopicKind::State, qs), &notifier_, [this] { onPeerStates(); });
+        p, state_cft_, dds::readerQos(dds::TopicKind::State, qs), &notifier_, [this] { onPeerStates(); },
+        dds::topics::kAnyRobotPartition);
     const auto pose_qos = ros2::readerQos(ros2::Profile::SensorData);
     if (scenario_.robots.pose_type == PoseMessage::Odometry) {
       odom_r_ = std::make_unique<dds::Reader<nm::Odometry_PubSubType>>(p, pose_topic_.c_str(), pose_qos, &notifier_,
@@ -194,7 +197,7 @@ class OnboardNode {
     while (state_r_->take(state_in_, info)) {
       if (!info.valid_data) continue;
       if (state_in_.id() == id_) continue;  // our own state, through our own box
-      Reject r = dds::checkRobotState(state_in_, shape_);
+      Reject r = dds::checkWriter(dds::checkRobotState(state_in_, shape_), info.publication_handle, state_in_.id());
       if (r == Reject::None) checkClock(state_in_.id(), state_in_.step(), now_step);
       if (r == Reject::None && !peers_->onPeer(state_in_.id(), state_in_.step(), dds::fromMsg(state_in_))) {
         r = Reject::StaleStep;

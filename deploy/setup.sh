@@ -11,12 +11,14 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   cyclonedds-dev cyclonedds-tools
   python3 python3-matplotlib python3-numpy procps iproute2 nftables debootstrap
-  clang-format clang-tidy
+  clang-format clang-tidy openssl
 )
 # deploy/test.sh (setup.sh --tests): the browser tests of the view (tests/browser): Debian's
 # Chromium, driven headless through Selenium and ChromeDriver from Debian's Python.
+# The fuzz targets (fuzz/, a clang build with libFuzzer) and the security tests' capture
+# (tests/security: tcpdump in a network namespace).
 if [ "${1:-}" = --tests ]; then
-  PACKAGES+=(chromium chromium-driver python3-selenium)
+  PACKAGES+=(chromium chromium-driver python3-selenium clang libclang-rt-14-dev tcpdump)
 fi
 # The container test (tests/containers, GRF_CONTAINER_TESTS=1): an engine, compose v1 and git (the
 # image is built from the git tree; debootstrap, above, makes its debian:12 base).

@@ -81,6 +81,11 @@ int run(int argc, char** argv) {
          "else each program's own: an installed tree's share/grf-swarm/fastdds or the source tree's deploy/fastdds)")
       ->check(CLI::ExistingDirectory)
       ->group(adv);
+  app.add_option("--security", o.security_dir,
+                 "run.transport secure: the swarm's credentials, made by grf-security (GRF_SECURITY_DIR for every "
+                 "child; each process uses its identity's folder in it)")
+      ->check(CLI::ExistingDirectory)
+      ->group(adv);
   app.add_option("--source", o.source,
                  "Where agents take their neighbours from, for every process: --set run.source=... (default: the "
                  "scenario's)")

@@ -722,6 +722,42 @@ std::string freshRunId(const Scenario& scenario) {
   return scenario.name + "-" + utcStamp("%Y%m%dT%H%M%S") + "-" + std::to_string(getpid());
 }
 
+std::string checkCredentials(const LaunchOptions& o, const Scenario& sc, const std::vector<std::string>& base_env) {
+  const bool secure = sc.run.transport == transport::kSecure;
+  if (!secure) {
+    if (o.security_dir.empty()) return {};
+    return "--security " + o.security_dir + ": the credentials are for run.transport secure, and this run's is '" +
+           sc.run.transport + "' (add --set run.transport=secure)";
+  }
+  std::string dir = o.security_dir;
+  if (dir.empty())
+    for (const auto& e : base_env)
+      if (e.rfind("GRF_SECURITY_DIR=", 0) == 0) dir = e.substr(std::strlen("GRF_SECURITY_DIR="));
+  if (dir.empty()) {
+    return "run.transport secure needs the swarm's credentials: --security DIR (made by grf-security DIR --robots " +
+           std::to_string(sc.robotCount()) + ") or GRF_SECURITY_DIR";
+  }
+  std::error_code ec;
+  std::vector<std::string> identities;
+  if (o.start_world) identities.emplace_back("world");
+  if (o.start_monitor) identities.emplace_back("monitor");
+  if (o.start_agents) {
+    const std::uint32_t first = o.agent_range ? o.agent_range->first : 0;
+    const std::uint32_t last =
+        o.agent_range ? std::min(o.agent_range->second, sc.robotCount() - 1) : sc.robotCount() - 1;
+    for (std::uint32_t r = first; r <= last && sc.robotCount() > 0; ++r)
+      identities.push_back("agent-" + std::to_string(r));
+  }
+  for (const std::string& id : identities) {
+    const fs::path cert = fs::path(dir) / id / "cert.pem";
+    if (!fs::is_regular_file(cert, ec)) {
+      return "run.transport secure: no credentials for identity '" + id + "' (" + cert.string() +
+             " does not exist): make them with grf-security " + dir + " --robots " + std::to_string(sc.robotCount());
+    }
+  }
+  return {};
+}
+
 std::vector<PlannedChild> buildPlan(const LaunchOptions& o, const Scenario& sc, const Binaries& bins,
                                     const std::string& run_id, const std::vector<std::string>& base_env) {
   const std::string scenario = fs::absolute(o.scenario_path).lexically_normal().string();
@@ -733,6 +769,10 @@ std::vector<PlannedChild> buildPlan(const LaunchOptions& o, const Scenario& sc, 
   if (!o.profiles_dir.empty()) {
     std::erase_if(env, [](const std::string& e) { return e.rfind("GRF_FASTDDS_PROFILES=", 0) == 0; });
     env.push_back("GRF_FASTDDS_PROFILES=" + fs::absolute(o.profiles_dir).lexically_normal().string());
+  }
+  if (!o.security_dir.empty()) {
+    std::erase_if(env, [](const std::string& e) { return e.rfind("GRF_SECURITY_DIR=", 0) == 0; });
+    env.push_back("GRF_SECURITY_DIR=" + fs::absolute(o.security_dir).lexically_normal().string());
   }
   const std::string ds_port = std::to_string(discoveryServerPort(sc.run.domain));
   if (!bins.discovery_server.empty()) {
@@ -895,6 +935,10 @@ int runLaunch(const LaunchOptions& o, const std::string& self_exe) {
   if (!profiles.empty() && !fs::exists(fs::path(profiles) / (sc.run.transport + ".xml"), ec)) {
     spdlog::error("no Fast DDS profile {} for run.transport '{}'",
                   (fs::path(profiles) / (sc.run.transport + ".xml")).string(), sc.run.transport);
+    return 2;
+  }
+  if (const std::string why = checkCredentials(o, sc, base_env); !why.empty()) {
+    spdlog::error("{}", why);
     return 2;
   }
   auto plan = buildPlan(o, sc, bins, run_id, base_env);

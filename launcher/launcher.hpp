@@ -51,12 +51,13 @@ struct LaunchOptions {
   // run.mode bridge: "emulated" (the default) starts grf-robot-emu for the robots, "external"
   // expects real robots (or another emulator) on their ROS 2 topics.
   std::string robots;
-  std::string profiles_dir;                      // GRF_FASTDDS_PROFILES for the children; "" = inherited
-  double discovery_timeout_s = 120;              // the world gives up waiting for agents after this
-  double end_grace_s = 10;                       // after the world's end, for the others to end by themselves
-  double int_grace_s = 3;                        // after SIGINT, before SIGTERM
-  double term_grace_s = 2;                       // after SIGTERM, before SIGKILL
-  double timeout_s = 0;                          // the whole run; 0 = none
+  std::string profiles_dir;          // GRF_FASTDDS_PROFILES for the children; "" = inherited
+  std::string security_dir;          // GRF_SECURITY_DIR for the children (run.transport secure); "" = inherited
+  double discovery_timeout_s = 120;  // the world gives up waiting for agents after this
+  double end_grace_s = 10;           // after the world's end, for the others to end by themselves
+  double int_grace_s = 3;            // after SIGINT, before SIGTERM
+  double term_grace_s = 2;           // after SIGTERM, before SIGKILL
+  double timeout_s = 0;              // the whole run; 0 = none
   std::string ready_regex = kDefaultReadyRegex;  // a line of the world's log: all agents are there
   std::string shm_dir = "/dev/shm";
   std::string http;               // the monitor's live view, "[ADDR:]PORT" ("" = none)
@@ -112,6 +113,12 @@ struct PlannedChild {
   std::uint32_t robot_id = 0;  // agents only
   ChildSpec spec;
 };
+// run.transport secure: the reason the credentials cannot serve this launch (no --security and
+// no GRF_SECURITY_DIR, or an identity folder missing for a process to start), or "" when they
+// can; --security with another transport is an error too.
+std::string checkCredentials(const LaunchOptions& options, const Scenario& scenario,
+                             const std::vector<std::string>& base_env);
+
 std::vector<PlannedChild> buildPlan(const LaunchOptions& options, const Scenario& scenario, const Binaries& bins,
                                     const std::string& run_id, const std::vector<std::string>& base_env);
 

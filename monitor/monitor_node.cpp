@@ -115,11 +115,13 @@ class MonitorNode {
           std::make_unique<StateFrames>(StateFramesSettings{n_, kOnboardLag, kOnboardMaxGapS * rateSteps()});
       wall_steps_ = std::make_unique<WallSteps>(scenario_.run.rate_hz);
       state_r_ = std::make_unique<dds::Reader<msg::RobotStatePubSubType>>(
-          p, dds::topics::kState, dds::readerQos(dds::TopicKind::State, qs), &notifier_, [this] {
+          p, dds::topics::kState, dds::readerQos(dds::TopicKind::State, qs), &notifier_,
+          [this] {
             std::lock_guard<std::mutex> lock(mu_);
             if (!ready_.load()) return;  // checked under the lock: finish() clears it so before deleting the reader
             takeStates();
-          });
+          },
+          dds::topics::kAnyRobotPartition);
     } else {
       swarm_r_ = std::make_unique<dds::Reader<msg::SwarmStatePubSubType>>(
           p, dds::topics::kSwarm, dds::readerQos(dds::TopicKind::Swarm, qs), &notifier_, [this] {
@@ -131,7 +133,8 @@ class MonitorNode {
     metrics_w_ = std::make_unique<dds::Writer<msg::SwarmMetricsPubSubType>>(
         p, dds::topics::kMetrics, dds::writerQos(dds::TopicKind::Metrics, qs), &notifier_);
     status_r_ = std::make_unique<dds::HubReader<msg::AgentStatusPubSubType>>(
-        *hubs_, dds::topics::kStatus, dds::readerQos(dds::TopicKind::Status, qs), &notifier_);
+        *hubs_, dds::topics::kStatus, dds::readerQos(dds::TopicKind::Status, qs), &notifier_,
+        std::function<void(std::size_t)>{}, dds::topics::kAnyRobotPartition);
 
     RecorderOptions ro;
     ro.out_dir = o_.out_dir;
@@ -263,8 +266,9 @@ class MonitorNode {
     const std::uint64_t now_step = wall_steps_->stepAt(dds::nowNs());
     while (state_r_->take(state_in_, info)) {
       if (!info.valid_data) continue;
-      if (!state_guard_.check(dds::checkRobotState(state_in_, shape_),
-                              [&] { return "robot " + std::to_string(state_in_.id()); })) {
+      if (!state_guard_.check(
+              dds::checkWriter(dds::checkRobotState(state_in_, shape_), info.publication_handle, state_in_.id()),
+              [&] { return "robot " + std::to_string(state_in_.id()); })) {
         continue;
       }
       // Steps are the wall clock's: a robot far from this host's step has a clock out of sync.
@@ -392,8 +396,9 @@ class MonitorNode {
         if (it != status_instances_.end()) agents_[it->second] = AgentState::Stopping;
         continue;
       }
-      if (!status_guard_.check(dds::checkStatus(status_in_, shape_),
-                               [&] { return "agent " + std::to_string(status_in_.id()); })) {
+      if (!status_guard_.check(
+              dds::checkWriter(dds::checkStatus(status_in_, shape_), info.publication_handle, status_in_.id()),
+              [&] { return "agent " + std::to_string(status_in_.id()); })) {
         continue;
       }
       status_instances_[info.instance_handle] = status_in_.id();

@@ -124,9 +124,10 @@ class WorldNode {
     }
     cmd_r_ = std::make_unique<dds::HubReader<msg::VelocityCommandPubSubType>>(
         *hubs_, dds::topics::kCmd, dds::readerQos(dds::TopicKind::Cmd, qs), &notifier_,
-        [this](std::size_t hub) { onInput([&] { takeCommands(hub); }); });
+        [this](std::size_t hub) { onInput([&] { takeCommands(hub); }); }, dds::topics::kAnyRobotPartition);
     status_r_ = std::make_unique<dds::HubReader<msg::AgentStatusPubSubType>>(
-        *hubs_, dds::topics::kStatus, dds::readerQos(dds::TopicKind::Status, qs), &notifier_);
+        *hubs_, dds::topics::kStatus, dds::readerQos(dds::TopicKind::Status, qs), &notifier_,
+        std::function<void(std::size_t)>{}, dds::topics::kAnyRobotPartition);
     control_r_ = std::make_unique<dds::Reader<msg::OperatorCommandPubSubType>>(
         p, dds::topics::kControl, dds::readerQos(dds::TopicKind::Control, qs), &notifier_);
     if (options.monitor) {
@@ -368,7 +369,7 @@ class WorldNode {
         if (it != status_instances_.end()) roster_.onAgentGone(it->second, "its liveliness lapsed or it left");
         continue;
       }
-      const Reject r = dds::checkStatus(status_in_, shape_);
+      const Reject r = dds::checkWriter(dds::checkStatus(status_in_, shape_), info.publication_handle, status_in_.id());
       if (!status_guard_.check(r, [&] { return "agent " + std::to_string(status_in_.id()); })) continue;
       checkAgentSource(status_in_);
       status_instances_[info.instance_handle] = status_in_.id();
@@ -473,7 +474,7 @@ class WorldNode {
   }
 
   void handleCommand(const msg::VelocityCommand& c, const fdds::InstanceHandle_t& writer) {
-    const Reject r = dds::checkCommand(c, shape_);
+    const Reject r = dds::checkWriter(dds::checkCommand(c, shape_), writer, c.robot_id());
     if (r != Reject::None) {
       cmd_guard_.check(r,
                        [&] { return "robot " + std::to_string(c.robot_id()) + " step " + std::to_string(c.step()); });

@@ -1,12 +1,14 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!--
   grf-swarm participant profile "grf_secure": DDS-Security (authentication PKI-DH, access
-  control Permissions, encryption AES-GCM-GMAC) over UDPv4 with multicast discovery.
-  Selected by run.transport: secure. A TEMPLATE: it needs certificates and signed governance
-  and permissions documents, which are never committed. See README.md in this folder for how
-  to make them; by default they are looked for in deploy/fastdds/certs/ (relative to the
-  working directory, as file: URIs are). Every process of a secure run needs its own identity
-  certificate and key; the paths below are the defaults a single-host test can share.
+  control Permissions, encryption AES-GCM-GMAC) over UDPv4 with multicast discovery (every
+  participant meets every other, as with udp.xml). Selected by run.transport: secure.
+  This file names the plugins only. Each process's credentials (identity CA, its certificate
+  and key, permissions CA, signed governance and its signed permissions) are added by the
+  process itself from $GRF_SECURITY_DIR (grf-launch --security DIR), made by grf-security:
+  the folder <dir>/<identity> (world, monitor, agent-<robot>, and for tools
+  $GRF_SECURITY_IDENTITY or observer), or <dir> itself when it holds cert.pem (a robot).
+  See common/dds/src/participant.cpp (applySecurity) and deploy/README.md, "Security".
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -36,14 +38,8 @@
           <properties>
             <!-- Authentication -->
             <property><name>dds.sec.auth.plugin</name><value>builtin.PKI-DH</value></property>
-            <property><name>dds.sec.auth.builtin.PKI-DH.identity_ca</name><value>file:deploy/fastdds/certs/maincacert.pem</value></property>
-            <property><name>dds.sec.auth.builtin.PKI-DH.identity_certificate</name><value>file:deploy/fastdds/certs/grfcert.pem</value></property>
-            <property><name>dds.sec.auth.builtin.PKI-DH.private_key</name><value>file:deploy/fastdds/certs/grfkey.pem</value></property>
             <!-- Access control -->
             <property><name>dds.sec.access.plugin</name><value>builtin.Access-Permissions</value></property>
-            <property><name>dds.sec.access.builtin.Access-Permissions.permissions_ca</name><value>file:deploy/fastdds/certs/maincacert.pem</value></property>
-            <property><name>dds.sec.access.builtin.Access-Permissions.governance</name><value>file:deploy/fastdds/certs/governance.smime</value></property>
-            <property><name>dds.sec.access.builtin.Access-Permissions.permissions</name><value>file:deploy/fastdds/certs/permissions.smime</value></property>
             <!-- Encryption -->
             <property><name>dds.sec.crypto.plugin</name><value>builtin.AES-GCM-GMAC</value></property>
           </properties>

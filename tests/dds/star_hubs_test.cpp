@@ -106,7 +106,8 @@ TEST(ParticipantHubs, StarAgentsMeetOnlyTheirBlocksWorldParticipant) {
   ASSERT_EQ(world.size(), 3u);
   HubWriter<msg::WorldInfoPubSubType> info_w(world, topics::kWorld, writerQos(TopicKind::World, qs), &n);
   RobotWriter<msg::SensingPubSubType> sensing_w(world, topics::kSensing, writerQos(TopicKind::Sensing, qs), robots, &n);
-  HubReader<msg::VelocityCommandPubSubType> cmd_r(world, topics::kCmd, readerQos(TopicKind::Cmd, qs), &n);
+  HubReader<msg::VelocityCommandPubSubType> cmd_r(world, topics::kCmd, readerQos(TopicKind::Cmd, qs), &n, {},
+                                                  topics::kAnyRobotPartition);
 
   const std::uint32_t a = 5, b = kRobotsPerBlock + 7;  // blocks 0 and 1
   Participant pa = agentParticipant(a, domain);
@@ -117,10 +118,13 @@ TEST(ParticipantHubs, StarAgentsMeetOnlyTheirBlocksWorldParticipant) {
                                  "grf/sensing/robot" + std::to_string(b), "robot_id = %0", {std::to_string(b)});
   Reader<msg::SensingPubSubType> sensing_b(pb, cft_b, readerQos(TopicKind::Sensing, qs), &n, {},
                                            topics::robotPartition(b));
-  Writer<msg::VelocityCommandPubSubType> cmd_b(pb, topics::kCmd, writerQos(TopicKind::Cmd, qs), &n);
+  Writer<msg::VelocityCommandPubSubType> cmd_b(pb, topics::kCmd, writerQos(TopicKind::Cmd, qs), &n,
+                                               topics::agentPartition(b));
   // Would match if the agents discovered each other.
-  Writer<msg::RobotStatePubSubType> state_a(pa, topics::kState, writerQos(TopicKind::State, qs), &n);
-  Reader<msg::RobotStatePubSubType> state_b(pb, topics::kState, readerQos(TopicKind::State, qs), &n);
+  Writer<msg::RobotStatePubSubType> state_a(pa, topics::kState, writerQos(TopicKind::State, qs), &n,
+                                            topics::agentPartition(a));
+  Reader<msg::RobotStatePubSubType> state_b(pb, topics::kState, readerQos(TopicKind::State, qs), &n, {},
+                                            topics::kAnyRobotPartition);
 
   ASSERT_TRUE(waitFor(n,
                       [&] {

@@ -10,6 +10,12 @@
 //       Prints every AgentStatus sample as a JSON line until the world leaves or the timeout.
 //   grf-probe metrics [--timeout-s S] --set run.domain=D
 //       Prints grf/metrics as CSV lines "step,clusters" (what the browser test compares the page with).
+//   grf-probe eavesdrop [--cmd R] [--participant-id I] --set run.domain=D --set run.transport=T
+//       An outsider (it does not join): reads grf/pose, grf/swarm and grf/world, with --cmd writes
+//       robot R's commands, until SIGINT; then prints the counts as JSON (the security tests). In a
+//       secure run its identity is $GRF_SECURITY_IDENTITY (default observer) in $GRF_SECURITY_DIR.
+//   grf-probe try-write --topic T [--partition P] --set run.transport=secure ...
+//       Whether this identity may create a writer on T: exit 0 "created", 1 "refused: ...".
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -135,10 +141,12 @@ int inject(const Common& c, std::uint32_t id, const std::vector<std::string>& ki
   // In robot `id`'s partition (topics.hpp), where its agent's Sensing reader is.
   dds::Writer<msg::SensingPubSubType> sensing_w(p, dds::topics::kSensing, dds::writerQos(dds::TopicKind::Sensing, qs),
                                                 &n, dds::topics::robotPartition(id));
-  dds::Writer<msg::VelocityCommandPubSubType> cmd_w(p, dds::topics::kCmd, dds::writerQos(dds::TopicKind::Cmd, qs), &n);
+  // Commands in robot `id`'s agent partition, where the world's command reader hears them.
+  dds::Writer<msg::VelocityCommandPubSubType> cmd_w(p, dds::topics::kCmd, dds::writerQos(dds::TopicKind::Cmd, qs), &n,
+                                                    dds::topics::agentPartition(id));
   dds::Writer<msg::SwarmStatePubSubType> swarm_w(p, dds::topics::kSwarm, dds::writerQos(dds::TopicKind::Swarm, qs), &n);
   dds::Reader<msg::AgentStatusPubSubType> status_r(p, dds::topics::kStatus, dds::readerQos(dds::TopicKind::Status, qs),
-                                                   &n);
+                                                   &n, {}, dds::topics::kAnyRobotPartition);
 
   const auto deadline = Clock::now() + std::chrono::duration<double>(c.timeout_s);
   // Matched to every filtered Sensing reader of K's partition (agent K's among them: which one
@@ -241,7 +249,7 @@ std::string json(const msg::VelocityCommand& c) {
 // `until_world_gone` until the world is gone too.
 template <class PubSubType, class Format>
 int printSamples(const Common& c, const char* topic, dds::TopicKind kind, bool until_world_gone, Format format,
-                 const char* header = nullptr) {
+                 const char* header = nullptr, const std::string& partition = {}) {
   Session session;
   if (!session.join(c)) return 2;
   const grf::Scenario& sc = session.scenario;
@@ -250,7 +258,7 @@ int printSamples(const Common& c, const char* topic, dds::TopicKind kind, bool u
   qs.realtime = sc.run.mode == grf::RunMode::RealTime;
   qs.command_deadline_s = sc.run.command_deadline_s;
   dds::Notifier n;
-  dds::Reader<PubSubType> reader(*session.participant, topic, dds::readerQos(kind, qs), &n);
+  dds::Reader<PubSubType> reader(*session.participant, topic, dds::readerQos(kind, qs), &n, {}, partition);
   typename PubSubType::type sample;
   fdds::SampleInfo si;
   const auto deadline = Clock::now() + std::chrono::duration<double>(c.timeout_s);
@@ -264,6 +272,131 @@ int printSamples(const Common& c, const char* topic, dds::TopicKind kind, bool u
     n.wait(seen, std::chrono::milliseconds(100));
   }
   return 0;
+}
+
+// A participant of the domain that does not join the run (it needs no grf/world): what an
+// outsider on the network would make. run.transport and run.domain come from --set.
+std::unique_ptr<dds::Participant> outsider(const Common& c, std::int32_t participant_id) {
+  const grf::Scenario boot = grf::parseScenario("", "--set", c.overrides);
+  const std::int32_t id =
+      participant_id >= 0 ? participant_id : dds::participantIdFor(dds::Role::Tool, 0, boot.run.domain);
+  return std::make_unique<dds::Participant>(
+      dds::ParticipantOptions{boot.run.transport, boot.run.domain, "grf-probe", id, dds::Role::Tool});
+}
+
+// Reads grf/pose (every robot partition), grf/swarm and grf/world, and with `cmd_robot` >= 0
+// writes a command every 5 ms in that robot's agent partition (for robot `claim`, or for that
+// robot when claim < 0; steps counting up from 0), until a stop signal or --timeout-s. Says on
+// stdout "matched" once its pose or swarm reader has matched a writer, "cmd matched" once its
+// command writer has matched a reader, "unauthorized" once a participant failed
+// authentication, and at the end one JSON line of what it received and sent.
+int eavesdrop(const Common& c, std::int32_t participant_id, std::int64_t cmd_robot, std::int64_t claim) {
+  auto p = outsider(c, participant_id);
+  dds::QosSettings qs;
+  qs.robots = 256;
+  dds::Notifier n;
+  // A reader this identity may not have (DDS-Security) is left out, and said so on stderr.
+  auto reader = [&]<class PubSubType>(PubSubType*, const char* topic, dds::TopicKind kind, const char* partition) {
+    std::unique_ptr<dds::Reader<PubSubType>> r;
+    try {
+      r = std::make_unique<dds::Reader<PubSubType>>(*p, topic, dds::readerQos(kind, qs), &n, std::function<void()>{},
+                                                    partition);
+    } catch (const dds::DdsError& e) {
+      spdlog::warn("{}", e.what());
+    }
+    return r;
+  };
+  auto pose_r = reader(static_cast<msg::RobotStatePubSubType*>(nullptr), dds::topics::kPose, dds::TopicKind::Pose,
+                       "grf.robots.*");
+  auto swarm_r =
+      reader(static_cast<msg::SwarmStatePubSubType*>(nullptr), dds::topics::kSwarm, dds::TopicKind::Swarm, "");
+  auto world_r =
+      reader(static_cast<msg::WorldInfoPubSubType*>(nullptr), dds::topics::kWorld, dds::TopicKind::World, "");
+  std::unique_ptr<dds::Writer<msg::VelocityCommandPubSubType>> cmd_w;
+  if (cmd_robot >= 0) {
+    cmd_w = std::make_unique<dds::Writer<msg::VelocityCommandPubSubType>>(
+        *p, dds::topics::kCmd, dds::writerQos(dds::TopicKind::Cmd, qs), &n,
+        dds::topics::agentPartition(static_cast<std::uint32_t>(cmd_robot)));
+  }
+  std::printf("listening\n");
+  std::fflush(stdout);
+  std::uint64_t poses = 0, swarms = 0, worlds = 0, written = 0;
+  bool said_matched = false, said_cmd_matched = false, said_unauthorized = false;
+  msg::RobotState pose;
+  msg::SwarmState swarm;
+  msg::WorldInfo world;
+  msg::VelocityCommand cmd;
+  fdds::SampleInfo si;
+  const auto deadline = Clock::now() + std::chrono::duration<double>(c.timeout_s);
+  while (Clock::now() < deadline && !grf::app::stopRequested()) {
+    while (pose_r && pose_r->take(pose, si)) poses += si.valid_data ? 1 : 0;
+    while (swarm_r && swarm_r->take(swarm, si)) swarms += si.valid_data ? 1 : 0;
+    while (world_r && world_r->take(world, si)) worlds += si.valid_data ? 1 : 0;
+    if (!said_matched && ((pose_r && pose_r->everMatched() > 0) || (swarm_r && swarm_r->everMatched() > 0))) {
+      std::printf("matched\n");
+      std::fflush(stdout);
+      said_matched = true;
+    }
+    if (cmd_w && !said_cmd_matched && cmd_w->counters().ever_matched.load() > 0) {
+      std::printf("cmd matched\n");
+      std::fflush(stdout);
+      said_cmd_matched = true;
+    }
+    if (!said_unauthorized && dds::authenticationCounts().unauthorized > 0) {
+      std::printf("unauthorized\n");
+      std::fflush(stdout);
+      said_unauthorized = true;
+    }
+    if (cmd_w) {
+      cmd.robot_id(static_cast<std::uint32_t>(claim >= 0 ? claim : cmd_robot));
+      cmd.step(written);
+      cmd.vx(0.2);
+      cmd.vy(-0.2);
+      written += cmd_w->write(cmd) ? 1 : 0;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  const dds::AuthenticationCounts auth = dds::authenticationCounts();
+  std::printf(
+      "{\"pose_samples\": %llu, \"swarm_samples\": %llu, \"world_samples\": %llu, \"writers_matched_ever\": %d, "
+      "\"cmd_readers_matched_ever\": %d, \"commands_written\": %llu, \"authorized\": %llu, \"unauthorized\": %llu}\n",
+      static_cast<unsigned long long>(poses), static_cast<unsigned long long>(swarms),
+      static_cast<unsigned long long>(worlds),
+      (pose_r ? pose_r->everMatched() : 0) + (swarm_r ? swarm_r->everMatched() : 0) +
+          (world_r ? world_r->everMatched() : 0),
+      cmd_w ? cmd_w->counters().ever_matched.load() : 0, static_cast<unsigned long long>(written),
+      static_cast<unsigned long long>(auth.authorized), static_cast<unsigned long long>(auth.unauthorized));
+  std::fflush(stdout);
+  return 0;
+}
+
+template <class PubSubType>
+int tryWriter(dds::Participant& p, const std::string& topic, const std::string& partition) {
+  try {
+    dds::Writer<PubSubType> w(p, topic.c_str(), dds::writerQos(dds::TopicKind::World, {}), nullptr, partition);
+  } catch (const dds::DdsError& e) {
+    std::printf("refused: %s\n", e.what());
+    return 1;
+  }
+  std::printf("created\n");
+  return 0;
+}
+
+// Creates a writer on `topic` in `partition` and says whether DDS (its access control, in a
+// secure run) let it: exit 0 "created", exit 1 "refused: ...".
+int tryWrite(const Common& c, const std::string& topic, const std::string& partition) {
+  auto p = outsider(c, -1);
+  if (topic == dds::topics::kPose || topic == dds::topics::kState)
+    return tryWriter<msg::RobotStatePubSubType>(*p, topic, partition);
+  if (topic == dds::topics::kWorld) return tryWriter<msg::WorldInfoPubSubType>(*p, topic, partition);
+  if (topic == dds::topics::kCmd) return tryWriter<msg::VelocityCommandPubSubType>(*p, topic, partition);
+  if (topic == dds::topics::kSensing) return tryWriter<msg::SensingPubSubType>(*p, topic, partition);
+  if (topic == dds::topics::kSwarm) return tryWriter<msg::SwarmStatePubSubType>(*p, topic, partition);
+  if (topic == dds::topics::kMetrics) return tryWriter<msg::SwarmMetricsPubSubType>(*p, topic, partition);
+  if (topic == dds::topics::kStatus) return tryWriter<msg::AgentStatusPubSubType>(*p, topic, partition);
+  if (topic == dds::topics::kControl) return tryWriter<msg::OperatorCommandPubSubType>(*p, topic, partition);
+  spdlog::error("--topic {}: not a grf topic", topic);
+  return 2;
 }
 
 int run(int argc, char** argv) {
@@ -284,6 +417,20 @@ int run(int argc, char** argv) {
   auto* st = app.add_subcommand("status", "Print AgentStatus samples as JSON lines");
   auto* mt = app.add_subcommand("metrics", "Print grf/metrics as CSV lines step,clusters (header first)");
   auto* cm = app.add_subcommand("commands", "Print VelocityCommand samples as JSON lines (not over star)");
+  auto* ev =
+      app.add_subcommand("eavesdrop",
+                         "Without joining the run: read grf/pose, grf/swarm and grf/world (and with --cmd R write "
+                         "robot R's commands) until stopped; print what was received as JSON");
+  std::int32_t participant_id = -1;
+  std::int64_t cmd_robot = -1;
+  ev->add_option("--participant-id", participant_id, "RTPS participant id (default: the tool's, 2)");
+  std::int64_t claim = -1;
+  ev->add_option("--cmd", cmd_robot, "Also write commands in this robot's agent partition");
+  ev->add_option("--claim", claim, "The robot id those commands carry (default: --cmd's)");
+  auto* tw = app.add_subcommand("try-write", "Try to create a writer (exit 0 created, 1 refused)");
+  std::string topic, partition;
+  tw->add_option("--topic", topic, "grf topic")->required();
+  tw->add_option("--partition", partition, "DDS partition (default: the default one)");
   std::string log_level;
   grf::app::addLogLevelOption(app, log_level);
   if (const auto rc = grf::cli::parse(app, argc, argv, kProgram)) return *rc;
@@ -295,10 +442,12 @@ int run(int argc, char** argv) {
       for (std::string k; std::getline(ss, k, ',');) list.push_back(k);
       return grf::app::exitCode(inject(c, id, list, rounds));
     }
+    if (*ev) return grf::app::exitCode(eavesdrop(c, participant_id, cmd_robot, claim));
+    if (*tw) return grf::app::exitCode(tryWrite(c, topic, partition));
     if (*st)
-      return grf::app::exitCode(
-          printSamples<msg::AgentStatusPubSubType>(c, grf::dds::topics::kStatus, grf::dds::TopicKind::Status, true,
-                                                   [](const msg::AgentStatus& a) { return json(a); }));
+      return grf::app::exitCode(printSamples<msg::AgentStatusPubSubType>(
+          c, grf::dds::topics::kStatus, grf::dds::TopicKind::Status, true,
+          [](const msg::AgentStatus& a) { return json(a); }, nullptr, grf::dds::topics::kAnyRobotPartition));
     if (*mt) {
       return grf::app::exitCode(printSamples<msg::SwarmMetricsPubSubType>(
           c, grf::dds::topics::kMetrics, grf::dds::TopicKind::Metrics, true,
@@ -308,9 +457,9 @@ int run(int argc, char** argv) {
     // What agents command once their world is gone is the point: on past the world's end. The
     // run must let agents meet a tool (multicast discovery: run.transport=udp or shm), not star.
     if (*cm)
-      return grf::app::exitCode(
-          printSamples<msg::VelocityCommandPubSubType>(c, grf::dds::topics::kCmd, grf::dds::TopicKind::Cmd, false,
-                                                       [](const msg::VelocityCommand& v) { return json(v); }));
+      return grf::app::exitCode(printSamples<msg::VelocityCommandPubSubType>(
+          c, grf::dds::topics::kCmd, grf::dds::TopicKind::Cmd, false,
+          [](const msg::VelocityCommand& v) { return json(v); }, nullptr, grf::dds::topics::kAnyRobotPartition));
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 2;

@@ -10,8 +10,11 @@
 #include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
+#include <fmt/ostream.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <mutex>
 #include <set>
@@ -189,6 +192,141 @@ void loadProfileFile(const std::filesystem::path& file) {
 
 }  // namespace
 
+std::string securityIdentity(Role role, std::uint32_t index) {
+  switch (role) {
+    case Role::World: return "world";
+    case Role::Monitor: return "monitor";
+    case Role::Agent: return "agent-" + std::to_string(index);
+    case Role::Tool: break;
+  }
+  const char* env = std::getenv("GRF_SECURITY_IDENTITY");
+  return env != nullptr && *env != '\0' ? env : "observer";
+}
+
+SecurityFiles securityFiles(const std::filesystem::path& dir, const std::string& identity) {
+  std::error_code ec;
+  SecurityFiles f;
+  if (std::filesystem::is_directory(dir / identity, ec)) {
+    f.folder = dir / identity;
+  } else if (std::filesystem::is_regular_file(dir / "cert.pem", ec)) {
+    f.folder = dir;
+  } else {
+    throw DdsError("run.transport secure: no credentials for identity '" + identity + "': neither " +
+                   (dir / identity).string() + "/ nor " + (dir / "cert.pem").string() +
+                   " exists (make them with grf-security; GRF_SECURITY_DIR or grf-launch --security names the folder)");
+  }
+  auto need = [&](const char* name) {
+    const std::filesystem::path file = std::filesystem::absolute(f.folder / name, ec);
+    if (!std::filesystem::is_regular_file(file, ec)) {
+      throw DdsError("run.transport secure: identity '" + identity + "' lacks " + file.string() +
+                     " (grf-security makes identity_ca.pem, cert.pem, key.pem, permissions_ca.pem, governance.p7s "
+                     "and permissions.p7s in each identity's folder)");
+    }
+    return file;
+  };
+  f.identity_ca = need("identity_ca.pem");
+  f.cert = need("cert.pem");
+  f.key = need("key.pem");
+  f.permissions_ca = need("permissions_ca.pem");
+  f.governance = need("governance.p7s");
+  f.permissions = need("permissions.p7s");
+  return f;
+}
+
+namespace {
+
+std::atomic<std::uint64_t> g_authorized{0};
+std::atomic<std::uint64_t> g_unauthorized{0};
+
+// The credentials of this process into the secure profile's properties (which name the plugins).
+void applySecurity(fdds::DomainParticipantQos& qos, const ParticipantOptions& options) {
+  const char* env = std::getenv("GRF_SECURITY_DIR");
+  if (env == nullptr || *env == '\0') {
+    throw DdsError(
+        "run.transport secure needs credentials: set GRF_SECURITY_DIR (grf-launch --security DIR) to a folder made "
+        "by grf-security");
+  }
+  const std::string identity = securityIdentity(options.role, options.index);
+  const SecurityFiles f = securityFiles(env, identity);
+  auto& props = qos.properties().properties();
+  auto set = [&](const std::string& name, const std::filesystem::path& file) {
+    const std::string value = "file://" + file.string();  // Fast DDS 2.9 takes file:// URIs only
+    for (auto& p : props) {
+      if (p.name() == name) {
+        p.value() = value;
+        return;
+      }
+    }
+    props.emplace_back(name, value);
+  };
+  set("dds.sec.auth.builtin.PKI-DH.identity_ca", f.identity_ca);
+  set("dds.sec.auth.builtin.PKI-DH.identity_certificate", f.cert);
+  set("dds.sec.auth.builtin.PKI-DH.private_key", f.key);
+  set("dds.sec.access.builtin.Access-Permissions.permissions_ca", f.permissions_ca);
+  set("dds.sec.access.builtin.Access-Permissions.governance", f.governance);
+  set("dds.sec.access.builtin.Access-Permissions.permissions", f.permissions);
+  spdlog::debug("DDS-Security identity '{}' from {}", identity, f.folder.string());
+}
+
+std::array<std::uint8_t, 16> handleKey(const eprosima::fastrtps::rtps::InstanceHandle_t& h) {
+  std::array<std::uint8_t, 16> k{};
+  for (std::size_t i = 0; i < k.size(); ++i) k[i] = h.value[i];
+  return k;
+}
+
+}  // namespace
+
+AuthenticationCounts authenticationCounts() { return {g_authorized.load(), g_unauthorized.load()}; }
+
+WriterRobots& WriterRobots::instance() {
+  static WriterRobots registry;
+  return registry;
+}
+
+void WriterRobots::note(const eprosima::fastrtps::rtps::GUID_t& writer, const std::vector<std::string>& partitions) {
+  std::int64_t robot = -1;
+  for (const std::string& p : partitions) {
+    const std::int64_t r = topics::robotOfAgentPartition(p);
+    if (r < 0) continue;
+    robot = robot < 0 ? r : (robot == r ? r : -2);  // two robots' partitions: nobody's
+  }
+  const std::lock_guard<std::mutex> lock(mu_);
+  if (robot < 0) {
+    robots_.erase(handleKey(eprosima::fastrtps::rtps::InstanceHandle_t(writer)));
+  } else {
+    robots_[handleKey(eprosima::fastrtps::rtps::InstanceHandle_t(writer))] = robot;
+  }
+}
+
+std::int64_t WriterRobots::robotOf(const eprosima::fastrtps::rtps::InstanceHandle_t& writer) const {
+  const std::lock_guard<std::mutex> lock(mu_);
+  auto it = robots_.find(handleKey(writer));
+  return it == robots_.end() ? -1 : it->second;
+}
+
+void PeerRegistry::on_publisher_discovery(fdds::DomainParticipant*,
+                                          eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) {
+  using Status = eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERY_STATUS;
+  // A removed writer keeps its entry: samples it sent may still be waiting in a reader.
+  if (info.status == Status::REMOVED_WRITER) return;
+  WriterRobots::instance().note(info.info.guid(), info.info.m_qos.m_partition.getNames());
+}
+
+void PeerRegistry::onParticipantAuthentication(fdds::DomainParticipant*,
+                                               eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) {
+  using Status = eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::AUTHENTICATION_STATUS;
+  if (info.status == Status::AUTHORIZED_PARTICIPANT) {
+    ++g_authorized;
+    spdlog::debug("DDS-Security: participant {} authenticated", fmt::streamed(info.guid));
+  } else {
+    ++g_unauthorized;
+    spdlog::warn(
+        "DDS-Security: participant {} failed authentication (no valid certificate of this swarm's CA, or "
+        "no permissions): ignored",
+        fmt::streamed(info.guid));
+  }
+}
+
 Participant::Participant(const ParticipantOptions& options) : options_(options) {
   registerTypes();
   const std::filesystem::path file = profileFile(options.transport);
@@ -202,6 +340,7 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
   qos.name(options.name);
   if (options.participant_id >= 0) qos.wire_protocol().participant_id = options.participant_id;
   if (options.transport == transport::kStar) applyStarPeers(qos, options);
+  if (options.transport == transport::kSecure) applySecurity(qos, options);
   if (options.transport == transport::kDiscovery) {
     const char* env = std::getenv("ROS_DISCOVERY_SERVER");
     if (applyDiscoveryServerEnv(qos, env)) {

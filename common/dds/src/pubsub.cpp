@@ -5,6 +5,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include "grf/scenario.hpp"
+
 namespace grf::dds::detail {
 
 namespace fdds = eprosima::fastdds::dds;
@@ -69,17 +71,34 @@ void ReaderListener::on_liveliness_changed(fdds::DataReader*, const eprosima::fa
   if (notifier_ != nullptr) notifier_->notify();
 }
 
+namespace {
+
+// Why Fast DDS refused an endpoint, as far as can be told here.
+std::string endpointRefusal(const Participant& p, const std::string& partition) {
+  const std::string where = partition.empty() ? "" : " in partition '" + partition + "'";
+  if (p.options().transport == transport::kSecure) {
+    return where + ": refused by DDS-Security: the permissions of identity '" +
+           securityIdentity(p.options().role, p.options().index) +
+           "' do not allow it (see the Permissions error above; security/README.md lists each identity's grants)";
+  }
+  return where + " (inconsistent QoS?)";
+}
+
+}  // namespace
+
 fdds::DataWriter* createWriter(Participant& p, fdds::Topic* topic, const fdds::DataWriterQos& qos,
                                WriterListener* listener, const std::string& partition) {
   fdds::DataWriter* w = p.publisher(partition)->create_datawriter(topic, qos, listener, fdds::StatusMask::all());
-  if (w == nullptr) throw DdsError("cannot create a DataWriter on " + topic->get_name() + " (inconsistent QoS?)");
+  if (w == nullptr)
+    throw DdsError("cannot create a DataWriter on " + topic->get_name() + endpointRefusal(p, partition));
   return w;
 }
 
 fdds::DataReader* createReader(Participant& p, fdds::TopicDescription* topic, const fdds::DataReaderQos& qos,
                                ReaderListener* listener, const std::string& partition) {
   fdds::DataReader* r = p.subscriber(partition)->create_datareader(topic, qos, listener, fdds::StatusMask::all());
-  if (r == nullptr) throw DdsError("cannot create a DataReader on " + topic->get_name() + " (inconsistent QoS?)");
+  if (r == nullptr)
+    throw DdsError("cannot create a DataReader on " + topic->get_name() + endpointRefusal(p, partition));
   return r;
 }
 

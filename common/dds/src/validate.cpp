@@ -16,6 +16,7 @@ const char* rejectName(Reject r) {
     case Reject::StaleStep: return "step not going forward";
     case Reject::Duplicate: return "neighbours unsorted, duplicated or self";
     case Reject::Invalid: return "invalid value";
+    case Reject::ForeignWriter: return "robot id not its writer's robot";
   }
   return "?";
 }
@@ -32,6 +33,7 @@ void RejectCounters::add(Reject r) {
     case Reject::StaleStep: ++stale_step; break;
     case Reject::Duplicate: ++duplicate; break;
     case Reject::Invalid: ++invalid; break;
+    case Reject::ForeignWriter: ++foreign_writer; break;
     case Reject::None: break;
   }
 }
@@ -46,6 +48,7 @@ RejectCounters& RejectCounters::operator+=(const RejectCounters& o) {
   stale_step += o.stale_step;
   duplicate += o.duplicate;
   invalid += o.invalid;
+  foreign_writer += o.foreign_writer;
   return *this;
 }
 
@@ -64,6 +67,7 @@ std::string RejectCounters::summary() const {
   part("stale-step", stale_step);
   part("duplicate", duplicate);
   part("invalid", invalid);
+  part("foreign-writer", foreign_writer);
   if (!parts.empty()) s += " (" + parts + ")";
   return s;
 }

@@ -86,12 +86,15 @@ class HubReader {
   /// thread, holding that reader's lock: the callback must take from reader k only (take(k, ..)).
   /// Hubs receive in threads of their own, so taking another hub's reader there, under a lock
   /// that the other hub's callback also takes, would deadlock.
+  /// `partition`: see Reader (topics::kAnyRobotPartition for grf/cmd and grf/status).
   HubReader(ParticipantHubs& hubs, const char* topic_name, const eprosima::fastdds::dds::DataReaderQos& qos,
-            Notifier* notifier = nullptr, const std::function<void(std::size_t)>& on_data = {}) {
+            Notifier* notifier = nullptr, const std::function<void(std::size_t)>& on_data = {},
+            const std::string& partition = {}) {
     for (std::size_t k = 0; k < hubs.all().size(); ++k) {
       std::function<void()> cb;
       if (on_data) cb = [on_data, k] { on_data(k); };
-      readers_.push_back(std::make_unique<Reader<PubSubType>>(*hubs.all()[k], topic_name, qos, notifier, cb));
+      readers_.push_back(
+          std::make_unique<Reader<PubSubType>>(*hubs.all()[k], topic_name, qos, notifier, cb, partition));
     }
   }
   /// The next sample of any of the readers (valid data or an instance-state change). Only for

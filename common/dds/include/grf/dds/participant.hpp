@@ -22,6 +22,7 @@
 
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -119,11 +120,66 @@ std::uint32_t domainSpan(std::uint32_t robots);
 /// unset or empty; throws DdsError when it cannot be parsed.
 bool applyDiscoveryServerEnv(eprosima::fastdds::dds::DomainParticipantQos& qos, const char* value);
 
-/// The remote participants a participant knows, by name (its DomainParticipantListener).
+/// DDS-Security (run.transport "secure"): the files of one process's identity, as made by
+/// security/grf-security. The folder is $GRF_SECURITY_DIR/<identity> (a swarm's credential
+/// tree, as on one host or under grf-launch --security), or $GRF_SECURITY_DIR itself when it
+/// holds cert.pem (a robot's companion computer, which holds its own identity only).
+struct SecurityFiles {
+  std::filesystem::path folder;
+  std::filesystem::path identity_ca, cert, key, permissions_ca, governance, permissions;
+};
+/// A process's identity name: "world", "monitor", "agent-<robot>"; a tool (grf-probe) takes
+/// $GRF_SECURITY_IDENTITY, else "observer" (read-only).
+std::string securityIdentity(Role role, std::uint32_t index);
+/// The files of `identity` under `dir` (see SecurityFiles); throws DdsError naming the
+/// folder or file that is missing.
+SecurityFiles securityFiles(const std::filesystem::path& dir, const std::string& identity);
+
+/// How the remote participants this process met authenticated (DDS-Security), over all its
+/// participants: with authentication on, one that fails (no certificate, another CA's, an
+/// expired one) is counted here, logged, and never matched.
+struct AuthenticationCounts {
+  std::uint64_t authorized = 0;
+  std::uint64_t unauthorized = 0;
+};
+AuthenticationCounts authenticationCounts();
+
+/// Which robot each remote writer of an agent topic writes for: the robot of its agent
+/// partition (topics::agentPartition), learnt from discovery, process-wide (writer GUIDs are
+/// unique). Fast DDS announces a remote writer to the participant listener before it pairs it
+/// with any local reader (PDP::addWriterProxyData, 2.9.1), so a writer's robot is known before
+/// any of its samples can arrive. In a secure run the partition is what the writer's signed
+/// permissions allow, so a sample whose robot id is not its writer's robot comes from another
+/// robot's credentials, and is dropped (Reject::ForeignWriter).
+class WriterRobots {
+ public:
+  static WriterRobots& instance();
+  void note(const eprosima::fastrtps::rtps::GUID_t& writer, const std::vector<std::string>& partitions);
+  /// The robot of the writer with this publication handle; -1 when the writer is unknown or
+  /// writes in no single robot's partition.
+  std::int64_t robotOf(const eprosima::fastrtps::rtps::InstanceHandle_t& writer) const;
+
+ private:
+  mutable std::mutex mu_;
+  std::map<std::array<std::uint8_t, 16>, std::int64_t> robots_;
+};
+
+/// Whether the sample with this writer handle may carry robot `robot`'s id: its writer writes
+/// in that robot's agent partition (WriterRobots).
+inline bool writtenForRobot(const eprosima::fastrtps::rtps::InstanceHandle_t& writer, std::uint32_t robot) {
+  return WriterRobots::instance().robotOf(writer) == static_cast<std::int64_t>(robot);
+}
+
+/// The remote participants a participant knows, by name (its DomainParticipantListener); it
+/// also feeds WriterRobots and the authentication counts.
 class PeerRegistry final : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+  void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
+  void onParticipantAuthentication(eprosima::fastdds::dds::DomainParticipant*,
+                                   eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
   /// How many known remote participants have a name starting with `prefix`.
   std::size_t countNamed(const std::string& prefix) const;
 

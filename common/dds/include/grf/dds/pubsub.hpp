@@ -26,8 +26,18 @@
 #include <string>
 
 #include "grf/dds/participant.hpp"
+#include "grf/dds/validate.hpp"
 
 namespace grf::dds {
+
+/// A sample of an agent topic (grf/cmd, grf/state, grf/status) checked for its content
+/// (`content`, from check*) and then for its writer: Reject::ForeignWriter when the writer does
+/// not write in robot `robot`'s agent partition (WriterRobots).
+inline Reject checkWriter(Reject content, const eprosima::fastrtps::rtps::InstanceHandle_t& writer,
+                          std::uint32_t robot) {
+  if (content != Reject::None) return content;
+  return writtenForRobot(writer, robot) ? Reject::None : Reject::ForeignWriter;
+}
 
 /// Wakes a main loop when any of its readers or writers has news. Race-free use:
 ///   auto seen = n.generation(); ...take everything...; n.wait(seen, timeout);
@@ -183,11 +193,13 @@ class Reader {
  public:
   using Sample = typename PubSubType::type;
 
-  /// On the topic `topic_name`. With `on_data`, arriving data runs it in the DDS thread
-  /// instead of waking `notifier` (which still hears of matches and liveliness changes).
+  /// On the topic `topic_name`, in the DDS partition `partition` ("" the default one;
+  /// topics::kAnyRobotPartition for what agents write). With `on_data`, arriving data runs it in
+  /// the DDS thread instead of waking `notifier` (which still hears of matches and liveliness
+  /// changes).
   Reader(Participant& p, const char* topic_name, const eprosima::fastdds::dds::DataReaderQos& qos,
-         Notifier* notifier = nullptr, std::function<void()> on_data = {})
-      : participant_(p), listener_(topic_name, notifier, std::move(on_data)) {
+         Notifier* notifier = nullptr, std::function<void()> on_data = {}, std::string partition = {})
+      : participant_(p), partition_(std::move(partition)), listener_(topic_name, notifier, std::move(on_data)) {
     reader_ = detail::createReader(p, p.topic<PubSubType>(topic_name), qos, &listener_, partition_);
   }
   /// On a ContentFilteredTopic (made with Participant::filteredTopic), in the DDS partition

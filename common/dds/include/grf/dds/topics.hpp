@@ -54,6 +54,29 @@ inline std::uint32_t robotsInPartition(std::uint32_t index, std::uint32_t robots
   return robots - first < kRobotsPerPartition ? robots - first : kRobotsPerPartition;
 }
 
+/// What an agent writes (grf/cmd, grf/state, grf/status) goes in a partition of its own robot,
+/// `grf.robot.<id>`, and the readers of those topics sit in kAnyRobotPartition, which matches
+/// them all. Why: DDS-Security 1.1 grants topics and partitions, not keys, so a robot's
+/// permissions (security/grf-security) can name its own partition only, and the readers check
+/// that a sample's robot id is its writer's (WriterRobots, participant.hpp). In runs without
+/// security the same partitions are used, so a run behaves the same with and without it.
+inline constexpr const char* kAnyRobotPartition = "grf.robot.*";
+inline std::string agentPartition(std::uint32_t robot) { return "grf.robot." + std::to_string(robot); }
+/// The robot of an agent partition name ("grf.robot.7" -> 7), or -1 when `name` is none.
+inline std::int64_t robotOfAgentPartition(std::string_view name) {
+  constexpr std::string_view prefix = "grf.robot.";
+  if (name.size() <= prefix.size() || name.size() > prefix.size() + 9 || name.substr(0, prefix.size()) != prefix) {
+    return -1;
+  }
+  std::int64_t id = 0;
+  for (char c : name.substr(prefix.size())) {
+    if (c < '0' || c > '9') return -1;
+    id = id * 10 + (c - '0');
+  }
+  if (name.size() > prefix.size() + 1 && name[prefix.size()] == '0') return -1;  // one spelling per id
+  return id;
+}
+
 /// Every topic name, for checks and tooling.
 inline constexpr std::string_view kAll[] = {kWorld, kSensing, kCmd, kPose, kSwarm, kState, kMetrics, kStatus, kControl};
 

@@ -17,7 +17,19 @@
 
 namespace grf::dds {
 
-enum class Reject : std::uint8_t { None, NonFinite, UnknownId, UnknownGroup, Oversize, StaleStep, Duplicate, Invalid };
+/// ForeignWriter: a sample of an agent topic whose robot id is not the robot of the partition
+/// its writer writes in (WriterRobots, participant.hpp): another robot's agent, or a tool.
+enum class Reject : std::uint8_t {
+  None,
+  NonFinite,
+  UnknownId,
+  UnknownGroup,
+  Oversize,
+  StaleStep,
+  Duplicate,
+  Invalid,
+  ForeignWriter
+};
 
 const char* rejectName(Reject r);
 
@@ -31,7 +43,8 @@ struct RejectCounters {
   std::uint64_t oversize = 0;
   std::uint64_t stale_step = 0;
   std::uint64_t duplicate = 0;
-  std::uint64_t invalid = 0;  ///< anything else (a negative radius, an unparsable scenario...)
+  std::uint64_t invalid = 0;         ///< anything else (a negative radius, an unparsable scenario...)
+  std::uint64_t foreign_writer = 0;  ///< a robot id that is not its writer's robot
   void add(Reject r);
   RejectCounters& operator+=(const RejectCounters& o);
   std::string summary() const;  ///< "received 10, rejected 2 (non-finite 1, oversize 1)"
