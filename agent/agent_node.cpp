@@ -40,8 +40,7 @@ using dds::Reject;
 
 class AgentNode {
  public:
-  /// `attempt`: how many times this agent's participant was made again before (rejoin()).
-  AgentNode(const AgentOptions& o, int attempt) : o_(o), id_(o.id), generation_(attempt) {}
+  explicit AgentNode(const AgentOptions& o) : o_(o), id_(o.id) {}
 
   int run() {
     // Domain and transport first: from the file, or the defaults with --set on top.
@@ -68,10 +67,11 @@ class AgentNode {
     shape_ = dds::SwarmShape::of(scenario_);
     group_ = shape_.group_of[id_];
     source_ = o_.source.value_or(scenario_.run.source);
-    if (source_ == NeighbourSource::Peer && scenario_.run.transport == transport::kStar) {
+    if (source_ == NeighbourSource::Peer && transport::isStar(scenario_.run.transport)) {
       spdlog::error(
-          "--source peer needs agents to reach each other, and run.transport 'star' lets them discover only "
-          "the world and the monitor: run with --set run.transport=udp (or shm, discovery)");
+          "--source peer needs agents to reach each other, and run.transport '{}' lets them discover only "
+          "the world and the monitor: run with --set run.transport=udp (or shm, discovery)",
+          scenario_.run.transport);
       return finish(2);
     }
     realtime_ = isRealTime(scenario_.run.mode);
@@ -82,15 +82,8 @@ class AgentNode {
                  scenario_.robotCount(), runModeLabel(scenario_.run.mode), neighbourSourceName(source_));
     if (follower_->info() && !sourceAgreesWithWorld()) return finish(exit_code_);
     loop();
-    if (rejoin_) {
-      leave();
-      return kRejoin;
-    }
     return finish(exit_code_);
   }
-
-  /// run()'s result when the agent is to start again with a new participant (rematch()).
-  static constexpr int kRejoin = -1;
 
  private:
   // ---- setup ------------------------------------------------------------------------------------
@@ -223,38 +216,10 @@ class AgentNode {
            std::to_string(state_r_->matched()) + " writer " + std::to_string(state_w_->matched());
   }
 
-  // Rematch. Fast DDS 2.9.1 with DDS-Security: in about one secure run of 6 agents in 6
-  // (measured here), one agent's endpoints made after its participant had authenticated
-  // (grf/cmd, grf/sensing, grf/status: made once the world is found) never matched the world's,
-  // while the same participants' grf/world endpoints had; nothing was logged, and the run waited
-  // for that agent until its discovery timeout. Endpoints made again on the same participant did
-  // not match either (3 times, measured); a new participant (a new GUID, a new authentication
-  // handshake) does. So in a secure run, an agent whose endpoints are not matched kRematchWaitS
-  // after the world was found leaves and joins again (rejoin_, runAgent), up to kRematches times,
-  // the wait doubling each time.
-  static constexpr int kRematches = 4;
-  static constexpr int kRematchWaitS = 5;
-  int rematchWait() const { return kRematchWaitS << generation_; }
-
-  // Before a rejoin: every endpoint, then the participant, with no summary (the run goes on).
-  void leave() {
-    {
-      std::lock_guard<std::mutex> lock(mu_);
-      ready_.store(false);
-    }
-    sensing_r_.reset();
-    state_r_.reset();
-    pose_r_.reset();
-    state_w_.reset();
-    cmd_w_.reset();
-    status_w_.reset();
-    follower_.reset();
-    participant_.reset();
-  }
+  static constexpr std::chrono::seconds kMatchReportPeriod{10};
 
   void loop() {
-    next_match_report_ = Clock::now() + std::chrono::seconds(rematchWait());
-    bool rematch_due = false;
+    next_match_report_ = Clock::now() + kMatchReportPeriod;
     auto next_status = Clock::now();
     ready_.store(true);
     while (!app::stopRequested() && !run_over_) {
@@ -267,10 +232,9 @@ class AgentNode {
         lifecycle_.endpointsMatched();
         next_status = Clock::now();
       } else if (lifecycle_.state() == AgentState::Starting && Clock::now() >= next_match_report_) {
-        rematch_due = scenario_.run.transport == transport::kSecure && generation_ < kRematches;
-        spdlog::warn("endpoints not matched {} s after the world was found: {}{}", rematchWait(), matchReport(),
-                     rematch_due ? "; joining again with a new participant (DDS-Security: see rematch)" : "");
-        next_match_report_ = Clock::now() + std::chrono::seconds(rematchWait());
+        // What is still missing, for whoever reads this agent's log while the world waits.
+        spdlog::info("endpoints not all matched yet: {}", matchReport());
+        next_match_report_ = Clock::now() + kMatchReportPeriod;
       }
       // Inputs are taken in their callbacks only: Fast DDS runs a callback holding its reader's
       // lock, and the callback then takes mu_, so taking those readers here with mu_ held would
@@ -287,10 +251,6 @@ class AgentNode {
       if (lifecycle_.state() == AgentState::Starting)
         wait = std::min<Clock::duration>(wait, std::max<Clock::duration>(next_match_report_ - now, {}));
       lock.unlock();
-      if (rematch_due) {
-        rejoin_ = true;
-        break;
-      }
       if (source_ == NeighbourSource::Peer) applyBox();
       notifier_.wait(seen, wait);
     }
@@ -634,8 +594,6 @@ class AgentNode {
   std::uint64_t commands_published_ = 0, states_published_ = 0;
   std::uint64_t box_updates_ = 0, repeats_ = 0;
   Clock::time_point next_match_report_{};
-  int generation_ = 0;   // how many times this agent joined again before (rematch)
-  bool rejoin_ = false;  // leave and join again with a new participant (rematch)
   double sampler_total_us_ = 0.0, sampler_max_us_ = 0.0;
   std::uint64_t sampler_calls_ = 0;
 
@@ -652,11 +610,8 @@ thread_local bool AgentNode::t_in_inputs = false;
 }  // namespace
 
 int runAgent(const AgentOptions& options) {
-  for (int attempt = 0;; ++attempt) {
-    AgentNode node(options, attempt);
-    const int rc = node.run();
-    if (rc != AgentNode::kRejoin) return rc;
-  }
+  AgentNode node(options);
+  return node.run();
 }
 
 }  // namespace grf::agent

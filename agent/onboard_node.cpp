@@ -95,10 +95,11 @@ class OnboardNode {
                     scenario_.robotCount(), scenario_.robotCount() - 1);
       return false;
     }
-    if (scenario_.run.transport == transport::kStar) {
+    if (transport::isStar(scenario_.run.transport)) {
       spdlog::error(
-          "--onboard needs agents to reach each other, and run.transport 'star' lets them discover only a world and "
-          "a monitor: run with --set run.transport=udp (or discovery)");
+          "--onboard needs agents to reach each other, and run.transport '{}' lets them discover only a world and "
+          "a monitor: run with --set run.transport=udp (or discovery)",
+          scenario_.run.transport);
       return false;
     }
     shape_ = dds::SwarmShape::of(scenario_);

@@ -1,19 +1,19 @@
 #!/usr/bin/env bash
 # DDS-Security end to end (run.transport secure, credentials from security/grf-security): a
-# lock-step run of 6 agents with neighbours from peers (so grf/pose carries every robot's pose),
-# world and monitor started first (grf-launch --only world,monitor), the agents once four
-# outsiders are in place:
-#   plain     a participant without credentials (run.transport udp) reading grf/pose, grf/swarm
-#             and grf/world and writing robot 0's commands: receives nothing, matches nothing;
+# lock-step run of 6 agents, world and monitor started first (grf-launch --only world,monitor),
+# the agents once four outsiders are in place, each calling the world's and the monitor's
+# participants as a tool of the run would (unicast, at their ports):
+#   plain     a participant without credentials (run.transport star: the same discovery, no
+#             security) reading grf/pose, grf/swarm (every robot's pose) and grf/world and writing
+#             robot 0's commands: receives nothing, matches nothing;
 #   rogue     a participant whose certificate is signed by another CA (a second grf-security
 #             tree): fails authentication, receives nothing;
-#   observer  the swarm's read-only identity: receives poses (the control: the same reader works);
+#   observer  the swarm's read-only identity: receives grf/swarm and grf/world (the control: the
+#             same readers work);
 #   impostor  agent 1's identity writing, in its own partition, commands that claim robot 0: the
 #             world matches it (authenticated, allowed) and drops every such command
 #             (foreign-writer in its log).
-# (Peer mode is not bit-exact by design: an agent waits at most 50 ms (grf-agent --peer-wait-s) for its peers'
-# states. secure_capture_test.sh runs the byte-for-byte comparison with grf-sim, in sensing mode,
-# with the same outsiders writing commands.) Then, with no run: an agent identity may
+# The trajectory must still equal grf-sim's byte for byte. Then, with no run: an agent identity may
 # not create a writer on grf/pose, grf/world, or grf/cmd in another robot's partition (and may in
 # its own); the observer may write nothing; the world may write grf/world.
 # Nothing here waits a fixed time: each step waits for the state it needs.
@@ -72,14 +72,14 @@ said() { grep -qsx "$2" "$work/$1.out"; }
 result() { tail -n 1 "$work/$1.out"; }
 field() { python3 -c 'import json, sys; print(json.loads(sys.argv[1])[sys.argv[2]])' "$(result "$1")" "$2"; }
 
-start_probe plain udp -- --participant-id 100 --cmd 0
+start_probe plain star -- --participant-id 100 --cmd 0
 start_probe rogue secure "GRF_SECURITY_DIR=$work/rogue" GRF_SECURITY_IDENTITY=observer -- --participant-id 101
 start_probe observer secure "GRF_SECURITY_DIR=$work/creds" GRF_SECURITY_IDENTITY=observer -- --participant-id 102
 start_probe impostor secure "GRF_SECURITY_DIR=$work/creds" GRF_SECURITY_IDENTITY=agent-1 -- \
   --participant-id 103 --cmd 1 --claim 0
 
 seed=11
-run=("$scenario" --seed $seed --set run.transport=secure --set "run.domain=$domain" --source peer
+run=("$scenario" --seed $seed --set run.transport=secure --set "run.domain=$domain"
      --security "$work/creds" --bin-dir "$GRF_BUILD_DIR" --quiet --timeout 200)
 "$launch" "${run[@]}" --only world,monitor --out "$work/out" --trajectory >"$work/world-side.out" 2>&1 &
 world_side=$!
@@ -107,7 +107,7 @@ for k in pose_samples swarm_samples world_samples writers_matched_ever cmd_reade
 done
 [ "$(field plain commands_written)" -gt 0 ] || fail "the participant without credentials wrote no command"
 [ "$(field rogue authorized)" = 0 ] || fail "the other CA's participant authenticated $(field rogue authorized) participant(s)"
-[ "$(field observer pose_samples)" -gt 0 ] || fail "the observer read no pose: the negative results prove nothing"
+[ "$(field observer swarm_samples)" -gt 0 ] || fail "the observer read no grf/swarm: the negative results prove nothing"
 [ "$(field observer world_samples)" -gt 0 ] || fail "the observer read no grf/world sample"
 [ "$(field impostor cmd_readers_matched_ever)" -gt 0 ] || fail "the impostor's writer matched nothing"
 grep -q 'failed authentication' "$work/out/logs/world.log" || fail "the world did not log the rogue's failed authentication"
@@ -115,13 +115,18 @@ grep -Eq 'commands: .*foreign-writer [1-9]' "$work/out/logs/world.log" ||
   fail "the world did not drop the impostor's commands as foreign-writer: $(grep 'commands:' "$work/out/logs/world.log")"
 note "world: $(grep -o 'commands: .*' "$work/out/logs/world.log" | head -n 1)"
 
-[ "$(rows "$work/out/trajectory.csv")" -ge 1206 ] || fail "the secure run recorded $(rows "$work/out/trajectory.csv") trajectory rows, not 6 x 201"
+"$sim" "$scenario" --seed $seed --out "$work/sim" --trajectory --quiet >/dev/null
+cmp "$work/sim/trajectory.csv" "$work/out/trajectory.csv" || fail "trajectory.csv differs from grf-sim's"
+note "trajectory equals grf-sim's byte for byte"
 
 # Least privilege at endpoint creation (the local access-control check of Fast DDS).
 try_write() {  # IDENTITY TOPIC PARTITION EXPECTED(created|refused)
   local out rc=0
-  out=$(GRF_SECURITY_DIR="$work/creds" GRF_SECURITY_IDENTITY=$1 "$probe" "${common[@]}" --set run.transport=secure \
-    try-write --topic "$2" ${3:+--partition "$3"} 2>/dev/null) || rc=$?
+  # Fast DDS prints its own errors on stdout too, from its logging thread (in any order): the
+  # probe's verdict is its line that starts with "created" or "refused:".
+  GRF_SECURITY_DIR="$work/creds" GRF_SECURITY_IDENTITY=$1 "$probe" "${common[@]}" --set run.transport=secure \
+    try-write --topic "$2" ${3:+--partition "$3"} >"$work/try-write.out" 2>/dev/null || rc=$?
+  out=$(grep -E '^(created$|refused: )' "$work/try-write.out" | tail -n 1)
   case $4 in
     created) [ $rc -eq 0 ] && [ "$out" = created ] || fail "$1 could not create a writer on $2 ${3:+in $3}: $out" ;;
     refused) [ $rc -eq 1 ] && [[ $out == refused:* ]] || fail "$1 was let create a writer on $2 ${3:+in $3} (rc $rc: $out)" ;;

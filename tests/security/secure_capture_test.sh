@@ -6,7 +6,8 @@
 #      carries it), so the search below can find it;
 #   2. run.transport secure (credentials from security/grf-security): the capture holds RTPS
 #      messages but neither the run id nor its token. Meanwhile a participant without
-#      credentials writes robot 0's commands, and agent 1's identity writes commands claiming
+#      credentials (run.transport star, calling the world as a tool would) writes robot 0's
+#      commands, and agent 1's identity writes commands claiming
 #      robot 0; the trajectory must still equal grf-sim's byte for byte.
 # Needs root, ip netns and tcpdump: otherwise exits 77 (ctest SKIP_RETURN_CODE). The namespace is
 # removed on exit, whatever happens.
@@ -90,7 +91,7 @@ start_probe() {  # NAME TRANSPORT [ENV=VALUE...] -- EAVESDROP-ARGS...
   probe_pids+=($!)
   wait_until 30 grep -qsx listening "$work/$name.probe" || { cat "$work/$name.err" >&2; fail "probe $name did not start"; }
 }
-start_probe plain udp -- --participant-id 100 --cmd 0
+start_probe plain star -- --participant-id 100 --cmd 0
 start_probe impostor secure "GRF_SECURITY_DIR=$work/creds" GRF_SECURITY_IDENTITY=agent-1 -- \
   --participant-id 103 --cmd 1 --claim 0
 secret_token=$(od -An -N8 -tx1 /dev/urandom | tr -d ' \n')

@@ -385,6 +385,9 @@ TEST(ScenarioErrors, UnknownEnumValues) {
   expectError("run:\n  mode: fast\n", 2, "run.mode", "lockstep, realtime");
   expectError("run:\n  source: radio\n", 2, "run.source", "sensing, peer");
   expectError("run:\n  transport: tcp\n", 2, "run.transport", "shm, udp, star, discovery, secure");
+  // Agents of star and secure runs meet only the world and the monitor: no peer mode.
+  expectError("run:\n  source: peer\n  transport: secure\n", 3, "run.transport", "'secure' lets agents discover only");
+  expectError("run:\n  source: peer\n  transport: star\n", 3, "run.transport", "'star' lets agents discover only");
   expectError("controller: {a: 1}\n", 1, "controller", "expected one of");
 }
 

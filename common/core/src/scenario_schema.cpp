@@ -133,10 +133,10 @@ void readTransport(const yaml::Value& v, const yaml::Section&, Scenario& s) {
     v.error("unknown value '" + t + "' (allowed: " + yaml::joinNames(kTransports) + ")");
   }
   s.run.transport = t;
-  if (t == transport::kStar && s.run.source == NeighbourSource::Peer) {
-    v.error(
-        "'star' lets agents discover only the world and the monitor, and run.source: peer "
-        "needs agents to reach each other: use udp, shm or discovery");
+  if (transport::isStar(t) && s.run.source == NeighbourSource::Peer) {
+    v.error("'" + t +
+            "' lets agents discover only the world and the monitor, and run.source: peer "
+            "needs agents to reach each other: use udp, shm or discovery");
   }
 }
 

@@ -9,7 +9,7 @@ ParticipantHubs::ParticipantHubs(ParticipantOptions main, std::uint32_t robots) 
 }
 
 void ParticipantHubs::extendTo(std::uint32_t robots) {
-  const std::uint32_t blocks = main_.transport == transport::kStar ? blockCount(robots) : 1;
+  const std::uint32_t blocks = transport::isStar(main_.transport) ? blockCount(robots) : 1;
   for (std::uint32_t k = static_cast<std::uint32_t>(participants_.size()); k < blocks; ++k) {
     ParticipantOptions o = main_;
     o.index = k;

@@ -339,7 +339,7 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
   }
   qos.name(options.name);
   if (options.participant_id >= 0) qos.wire_protocol().participant_id = options.participant_id;
-  if (options.transport == transport::kStar) applyStarPeers(qos, options);
+  if (transport::isStar(options.transport)) applyStarPeers(qos, options);
   if (options.transport == transport::kSecure) applySecurity(qos, options);
   if (options.transport == transport::kDiscovery) {
     const char* env = std::getenv("ROS_DISCOVERY_SERVER");

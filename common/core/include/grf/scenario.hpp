@@ -31,6 +31,10 @@ inline constexpr std::string_view kUdp = "udp";
 inline constexpr std::string_view kStar = "star";
 inline constexpr std::string_view kDiscovery = "discovery";
 inline constexpr std::string_view kSecure = "secure";
+/// Transports whose discovery is the star's (unicast only: an agent announces itself to its
+/// block's world and monitor participants, agents never meet): star, and secure (why:
+/// deploy/fastdds/README.md, "DDS-Security").
+inline bool isStar(std::string_view t) { return t == kStar || t == kSecure; }
 }  // namespace transport
 
 struct InitParams {
