@@ -611,3 +611,49 @@ TEST(DdsParticipant, ShmProfileAndFilteredTopic) {
 
 }  // namespace
 }  // namespace grf::dds
+
+namespace grf::dds {
+namespace {
+
+// What an agent writes is in its robot's partition, and a sample's robot id must be its writer's.
+TEST(AgentPartitions, OneSpellingPerRobotAndNothingElse) {
+  EXPECT_EQ(topics::agentPartition(7), "grf.robot.7");
+  EXPECT_EQ(topics::robotOfAgentPartition("grf.robot.7"), 7);
+  EXPECT_EQ(topics::robotOfAgentPartition("grf.robot.0"), 0);
+  EXPECT_EQ(topics::robotOfAgentPartition("grf.robot.4294967295"), 4294967295LL);
+  for (const char* bad : {"grf.robot.", "grf.robot.07", "grf.robot.7a", "grf.robot.-1", "grf.robots.1", "grf.robot.*",
+                          "grf.robot.12345678901", "grf.robot.4294967296", "", "robot.7"}) {
+    EXPECT_EQ(topics::robotOfAgentPartition(bad), -1) << bad;
+  }
+}
+
+TEST(WriterRobots, ASampleMayCarryOnlyItsWritersRobot) {
+  eprosima::fastrtps::rtps::GUID_t a, b, c;
+  a.guidPrefix.value[0] = 0xa1;
+  a.entityId.value[3] = 0x03;
+  b.guidPrefix.value[0] = 0xb2;
+  c.guidPrefix.value[0] = 0xc3;
+  auto& registry = WriterRobots::instance();
+  registry.note(a, {topics::agentPartition(4)});
+  registry.note(b, {topics::agentPartition(4), topics::agentPartition(5)});  // two robots: nobody's
+  registry.note(c, {"grf.robots.0"});                                        // not an agent partition
+  const eprosima::fastrtps::rtps::InstanceHandle_t ha(a), hb(b), hc(c), unknown;
+  EXPECT_EQ(registry.robotOf(ha), 4);
+  EXPECT_EQ(registry.robotOf(hb), -1);
+  EXPECT_EQ(registry.robotOf(hc), -1);
+  EXPECT_EQ(registry.robotOf(unknown), -1);
+  EXPECT_EQ(checkWriter(Reject::None, ha, 4), Reject::None);
+  EXPECT_EQ(checkWriter(Reject::None, ha, 3), Reject::ForeignWriter);
+  EXPECT_EQ(checkWriter(Reject::NonFinite, ha, 3), Reject::NonFinite);  // the content's verdict first
+  EXPECT_EQ(checkWriter(Reject::None, unknown, 0), Reject::ForeignWriter);
+  RejectCounters counters;
+  counters.add(Reject::ForeignWriter);
+  EXPECT_EQ(counters.foreign_writer, 1u);
+  EXPECT_EQ(counters.summary(), "received 1, rejected 1 (foreign-writer 1)");
+  // A writer seen again in another partition follows it.
+  registry.note(a, {topics::agentPartition(6)});
+  EXPECT_EQ(registry.robotOf(ha), 6);
+}
+
+}  // namespace
+}  // namespace grf::dds

@@ -486,3 +486,41 @@ TEST(CountOptions, LimitOfTheOptionsType) {
   EXPECT_EQ(parse({"--rounds", "0"}), "--rounds: must be from 1 to 2147483647, got '0'");
   EXPECT_EQ(parse({"--rounds", "-1"}), "--rounds: must be a non-negative integer, got '-1'");
 }
+
+// run.transport secure: the launcher refuses to start what has no credentials, before starting
+// anything, naming what is missing; --security with another transport is an error too.
+TEST(Credentials, SecureRunsNeedEveryIdentityAndOnlySecureRunsTakeThem) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("grf-creds-test-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  for (const char* id : {"world", "monitor", "agent-0", "agent-1", "agent-2", "agent-3", "agent-4"}) {
+    fs::create_directories(dir / id);
+    std::ofstream(dir / id / "cert.pem") << "x";
+  }
+  LaunchOptions o;
+  const grf::Scenario secure = smallScenario("secure");  // 6 robots
+  EXPECT_NE(checkCredentials(o, secure, {}).find("--security DIR"), std::string::npos)
+      << checkCredentials(o, secure, {});
+  o.security_dir = dir.string();
+  const std::string missing = checkCredentials(o, secure, {});
+  EXPECT_NE(missing.find("'agent-5'"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("grf-security"), std::string::npos) << missing;
+  o.agent_range = std::make_pair(0u, 4u);  // --agents 0-4: agent-5 is another host's
+  EXPECT_EQ(checkCredentials(o, secure, {}), "");
+  o.security_dir.clear();
+  EXPECT_EQ(checkCredentials(o, secure, {"GRF_SECURITY_DIR=" + dir.string()}), "");  // inherited
+  o.security_dir = dir.string();
+  const std::string plain = checkCredentials(o, smallScenario("star"), {});
+  EXPECT_NE(plain.find("run.transport=secure"), std::string::npos) << plain;
+  EXPECT_EQ(checkCredentials(LaunchOptions{}, smallScenario("star"), {}), "");
+  // The children get the folder.
+  o.scenario_path = "/tmp/s.yaml";
+  o.out_dir = "/tmp/out";
+  const Binaries bins{"/b/grf-world", "/b/grf-agent", "/b/grf-monitor", ""};
+  const auto plan = buildPlan(o, secure, bins, "run-1", {"GRF_SECURITY_DIR=/elsewhere"});
+  for (const auto& c : plan) {
+    EXPECT_TRUE(has(c.spec.env, "GRF_SECURITY_DIR=" + fs::absolute(dir).lexically_normal().string())) << c.spec.name;
+    EXPECT_FALSE(has(c.spec.env, "GRF_SECURITY_DIR=/elsewhere")) << c.spec.name;
+  }
+  fs::remove_all(dir);
+}

@@ -9,6 +9,8 @@
 # Outputs in $GRF_SOAK_OUT (default soak-out/<kind>): samples.csv, soak.svg, soak.json, the run's
 # own outputs in run/. The binaries are copied first, so rebuilding the tree during a soak does not
 # touch it. Extra grf-launch/grf-sim options go in GRF_SOAK_ARGS (e.g. "--set run.transport=secure").
+# Each kind has a DDS domain of its own (realtime 146, distributed 147; GRF_SOAK_DOMAIN), so that two
+# soaks run side by side: two runs on one domain meet (a world took the other run's agents, measured).
 # Needs python3-matplotlib for the plot.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -22,12 +24,13 @@ for p in world/grf-world agent/grf-agent monitor/grf-monitor launcher/grf-launch
 done
 cp -r "$root/deploy/fastdds" "$out/fastdds"
 read -r -a extra <<<"${GRF_SOAK_ARGS:-}"
+case $kind in realtime) domain=${GRF_SOAK_DOMAIN:-146} ;; *) domain=${GRF_SOAK_DOMAIN:-147} ;; esac
 case $kind in
   realtime)
     hours=${2:-2}
     steps=$(/usr/bin/python3 -c "print(int(round($hours * 3600 * 10)))")
     period=60
-    cmd=("$out/bin/grf-launch" "$scenario" --mode realtime --set run.rate_hz=10 --steps "$steps"
+    cmd=("$out/bin/grf-launch" "$scenario" --mode realtime --set run.rate_hz=10 --steps "$steps" --set "run.domain=$domain"
          --bin-dir "$out/bin" --profiles "$out/fastdds" --out "$out/run" --run-id "soak-realtime-$$"
          --timeout $((steps / 10 + 600)) "${extra[@]}")
     title="real time 10 Hz, $hours h ($steps steps), $(basename "$scenario")" ;;
@@ -39,7 +42,7 @@ case $kind in
   distributed)
     steps=${2:-100000}
     period=10
-    cmd=("$out/bin/grf-launch" "$scenario" --mode lockstep --steps "$steps" --bin-dir "$out/bin"
+    cmd=("$out/bin/grf-launch" "$scenario" --mode lockstep --steps "$steps" --set "run.domain=$domain" --bin-dir "$out/bin"
          --profiles "$out/fastdds" --out "$out/run" --run-id "soak-lockstep-$$" --quiet "${extra[@]}")
     title="grf-launch lock-step, $steps steps, $(basename "$scenario")" ;;
   *) echo "soak.sh: unknown kind '$kind' (realtime, sim or distributed)" >&2; exit 2 ;;

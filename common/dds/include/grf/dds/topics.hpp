@@ -65,7 +65,7 @@ inline std::string agentPartition(std::uint32_t robot) { return "grf.robot." + s
 /// The robot of an agent partition name ("grf.robot.7" -> 7), or -1 when `name` is none.
 inline std::int64_t robotOfAgentPartition(std::string_view name) {
   constexpr std::string_view prefix = "grf.robot.";
-  if (name.size() <= prefix.size() || name.size() > prefix.size() + 9 || name.substr(0, prefix.size()) != prefix) {
+  if (name.size() <= prefix.size() || name.size() > prefix.size() + 10 || name.substr(0, prefix.size()) != prefix) {
     return -1;
   }
   std::int64_t id = 0;
@@ -74,7 +74,7 @@ inline std::int64_t robotOfAgentPartition(std::string_view name) {
     id = id * 10 + (c - '0');
   }
   if (name.size() > prefix.size() + 1 && name[prefix.size()] == '0') return -1;  // one spelling per id
-  return id;
+  return id <= 0xFFFFFFFFLL ? id : -1;  // a robot id is 32 bits
 }
 
 /// Every topic name, for checks and tooling.
