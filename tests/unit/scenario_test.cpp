@@ -661,7 +661,7 @@ TEST(ScenarioRoundTrip, EveryFieldChanged) {
   s.run.command_timeout_s = 2.5;
   s.run.command_deadline_s = 0.4;
   s.run.source = NeighbourSource::Peer;
-  s.run.transport = "secure";
+  s.run.transport = "udp";  // not the default; peer mode needs a transport where agents meet
   s.run.domain = 42;
   s.gradient = {GradientEnergy::Full, 0.004, 0.06, 2e-4};
   s.global_potential = {0.35, 1.25, 1.5, 0.25};
