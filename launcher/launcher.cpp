@@ -751,8 +751,12 @@ std::string checkCredentials(const LaunchOptions& o, const Scenario& sc, const s
   for (const std::string& id : identities) {
     const fs::path cert = fs::path(dir) / id / "cert.pem";
     if (!fs::is_regular_file(cert, ec)) {
-      return "run.transport secure: no credentials for identity '" + id + "' (" + cert.string() +
-             " does not exist): make them with grf-security " + dir + " --robots " + std::to_string(sc.robotCount());
+      std::string why = "run.transport secure: no credentials for identity '" + id + "' (";
+      why += cert.string();
+      why += " does not exist): make them with grf-security ";
+      why += dir;
+      why += " --robots " + std::to_string(sc.robotCount());
+      return why;
     }
   }
   return {};

@@ -216,7 +216,7 @@ SecurityFiles securityFiles(const std::filesystem::path& dir, const std::string&
                    " exists (make them with grf-security; GRF_SECURITY_DIR or grf-launch --security names the folder)");
   }
   auto need = [&](const char* name) {
-    const std::filesystem::path file = std::filesystem::absolute(f.folder / name, ec);
+    std::filesystem::path file = std::filesystem::absolute(f.folder / name, ec);
     if (!std::filesystem::is_regular_file(file, ec)) {
       throw DdsError("run.transport secure: identity '" + identity + "' lacks " + file.string() +
                      " (grf-security makes identity_ca.pem, cert.pem, key.pem, permissions_ca.pem, governance.p7s "

@@ -64,17 +64,17 @@ inline constexpr const char* kAnyRobotPartition = "grf.robot.*";
 inline std::string agentPartition(std::uint32_t robot) { return "grf.robot." + std::to_string(robot); }
 /// The robot of an agent partition name ("grf.robot.7" -> 7), or -1 when `name` is none.
 inline std::int64_t robotOfAgentPartition(std::string_view name) {
-  constexpr std::string_view prefix = "grf.robot.";
-  if (name.size() <= prefix.size() || name.size() > prefix.size() + 10 || name.substr(0, prefix.size()) != prefix) {
+  constexpr std::string_view kPrefix = "grf.robot.";
+  if (name.size() <= kPrefix.size() || name.size() > kPrefix.size() + 10 || name.substr(0, kPrefix.size()) != kPrefix) {
     return -1;
   }
   std::int64_t id = 0;
-  for (char c : name.substr(prefix.size())) {
+  for (char c : name.substr(kPrefix.size())) {
     if (c < '0' || c > '9') return -1;
     id = id * 10 + (c - '0');
   }
-  if (name.size() > prefix.size() + 1 && name[prefix.size()] == '0') return -1;  // one spelling per id
-  return id <= 0xFFFFFFFFLL ? id : -1;  // a robot id is 32 bits
+  if (name.size() > kPrefix.size() + 1 && name[kPrefix.size()] == '0') return -1;  // one spelling per id
+  return id <= 0xFFFFFFFFLL ? id : -1;                                             // a robot id is 32 bits
 }
 
 /// Every topic name, for checks and tooling.
