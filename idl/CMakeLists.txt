@@ -39,7 +39,9 @@ foreach(idl IN LISTS GRF_IDL_FILES)
     COMMAND ${FASTDDSGEN_EXECUTABLE} -replace -cs -typeobject -d ${GRF_IDL_OUT_DIR} ${idl_path}
     COMMAND ${CMAKE_COMMAND} -DFILE=${GRF_IDL_OUT_DIR}/${idl_name}TypeObject.cxx -DNAME=${idl_name}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/register_once.cmake
-    DEPENDS ${idl_path} ${CMAKE_CURRENT_SOURCE_DIR}/register_once.cmake
+    COMMAND ${CMAKE_COMMAND} -DFILE=${GRF_IDL_OUT_DIR}/${idl_name}PubSubTypes.cxx
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/catch_cdr_errors.cmake
+    DEPENDS ${idl_path} ${CMAKE_CURRENT_SOURCE_DIR}/register_once.cmake ${CMAKE_CURRENT_SOURCE_DIR}/catch_cdr_errors.cmake
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
     COMMENT "fastddsgen ${idl}"
     VERBATIM)
@@ -56,7 +58,9 @@ foreach(idl IN LISTS GRF_IDL_PLAIN_FILES)
     OUTPUT ${idl_sources} ${idl_headers}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${GRF_IDL_OUT_DIR}
     COMMAND ${FASTDDSGEN_EXECUTABLE} -replace -cs -d ${GRF_IDL_OUT_DIR} ${idl_path}
-    DEPENDS ${idl_path}
+    COMMAND ${CMAKE_COMMAND} -DFILE=${GRF_IDL_OUT_DIR}/${idl_name}PubSubTypes.cxx
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/catch_cdr_errors.cmake
+    DEPENDS ${idl_path} ${CMAKE_CURRENT_SOURCE_DIR}/catch_cdr_errors.cmake
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
     COMMENT "fastddsgen ${idl}"
     VERBATIM)

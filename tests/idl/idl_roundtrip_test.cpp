@@ -701,4 +701,56 @@ TEST(IdlTypeObject, RegisteredForEveryTopicType) {
   }
 }
 
+// A malformed payload from the network is refused (deserialize returns false, Fast DDS drops
+// the sample), never thrown through DataReader::take: fastddsgen 2.3.0's code caught only
+// NotEnoughMemoryException (idl/catch_cdr_errors.cmake; fuzz/README.md, F1).
+TEST(IdlMalformed, BadEncapsulationAndBadBooleanAreRefusedNotThrown) {
+  msg::WorldInfo in;
+  in.run_id("r");
+  in.ended(true);
+  msg::WorldInfoPubSubType ps;
+  const std::uint32_t size = ps.getSerializedSizeProvider(&in)();
+  SerializedPayload_t good(size);
+  ASSERT_TRUE(ps.serialize(&in, &good));
+  msg::WorldInfo out;
+  {
+    SerializedPayload_t bad(size);
+    bad.length = good.length;
+    std::memcpy(bad.data, good.data, good.length);
+    bad.data[0] = 0x7f;  // the encapsulation's first byte must be 0
+    bool ok = true;
+    EXPECT_NO_THROW(ok = ps.deserialize(&bad, &out));
+    EXPECT_FALSE(ok);
+  }
+  {
+    SerializedPayload_t bad(size);
+    bad.length = good.length;
+    std::memcpy(bad.data, good.data, good.length);
+    bad.data[1] = 0x55;  // no such encapsulation kind
+    bool ok = true;
+    EXPECT_NO_THROW(ok = ps.deserialize(&bad, &out));
+    EXPECT_FALSE(ok);
+  }
+  {
+    // A boolean byte other than 0 or 1: find the byte that changes with `ended`.
+    msg::WorldInfo other = in;
+    other.ended(false);
+    SerializedPayload_t flipped(size);
+    ASSERT_TRUE(ps.serialize(&other, &flipped));
+    ASSERT_EQ(flipped.length, good.length);
+    std::uint32_t at = good.length;
+    for (std::uint32_t k = 0; k < good.length; ++k) {
+      if (good.data[k] != flipped.data[k]) at = k;
+    }
+    ASSERT_LT(at, good.length);
+    SerializedPayload_t bad(size);
+    bad.length = good.length;
+    std::memcpy(bad.data, good.data, good.length);
+    bad.data[at] = 2;
+    bool ok = true;
+    EXPECT_NO_THROW(ok = ps.deserialize(&bad, &out));
+    EXPECT_FALSE(ok);
+  }
+}
+
 }  // namespace
