@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Every test: install what is missing, build, check the style, run the whole suite with ctest; then the unit
-# tests again under AddressSanitizer + UndefinedBehaviorSanitizer and under ThreadSanitizer.
-# GRF_SANITIZERS=0 skips the sanitizer passes (for a quick local run).
+# tests again under AddressSanitizer + UndefinedBehaviorSanitizer and under ThreadSanitizer; then the
+# libFuzzer targets (fuzz/), built with clang, for a short run each and over their regression inputs.
+# GRF_SANITIZERS=0 skips the sanitizer passes, GRF_FUZZ_TESTS=0 the fuzz tests (for a quick local run).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/deploy/setup.sh" --tests
@@ -73,4 +74,16 @@ if [ "${GRF_SANITIZERS:-1}" != 0 ]; then
     done
   done
   echo "sanitizer passes: all test executables passed"
+fi
+
+if [ "${GRF_FUZZ_TESTS:-1}" != 0 ]; then
+  # The fuzz targets of the parsers (fuzz/README.md), in their own clang build: every library they
+  # use compiled with libFuzzer's coverage and ASan + UBSan (GRF_FUZZ=ON), at -O1 -g1 with assertions on
+  # (a cold build took 3 min 7 s so, 6 min 15 s at RelWithDebInfo's -O2 -g, on 2 cores). Label fuzz:
+  # fuzz.<target>.short fuzzes each target 15 s from its committed corpus, fuzz.<target>.regressions
+  # replays fuzz/regressions/<target>/ and the corpus.
+  echo "== fuzz tests (GRF_FUZZ_TESTS=1; label fuzz in build-fuzz)"
+  CC=clang CXX=clang++ BUILD_DIR=$root/build-fuzz BUILD_TYPE=RelWithDebInfo TARGETS=fuzz "$root/deploy/build.sh" \
+    -DGRF_FUZZ=ON -DGRF_BUILD_TESTS=OFF -DGRF_BUILD_BENCHMARKS=OFF "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
+  (cd "$root/build-fuzz" && ctest -L fuzz --output-on-failure -j "$(nproc)")
 fi

@@ -7,7 +7,7 @@
 #             security) reading grf/pose, grf/swarm (every robot's pose) and grf/world and writing
 #             robot 0's commands: receives nothing, matches nothing;
 #   rogue     a participant whose certificate is signed by another CA (a second grf-security
-#             tree): fails authentication, receives nothing;
+#             tree): its authentication fails, it receives nothing and matches nothing;
 #   observer  the swarm's read-only identity: receives grf/swarm and grf/world (the control: the
 #             same readers work);
 #   impostor  agent 1's identity writing, in its own partition, commands that claim robot 0: the
@@ -110,7 +110,9 @@ done
 [ "$(field observer swarm_samples)" -gt 0 ] || fail "the observer read no grf/swarm: the negative results prove nothing"
 [ "$(field observer world_samples)" -gt 0 ] || fail "the observer read no grf/world sample"
 [ "$(field impostor cmd_readers_matched_ever)" -gt 0 ] || fail "the impostor's writer matched nothing"
-grep -q 'failed authentication' "$work/out/logs/world.log" || fail "the world did not log the rogue's failed authentication"
+# (Whether the world's own listener hears of the refusal depends on which side starts the
+# handshake, i.e. on the GUIDs: Fast DDS 2.9.1 reports a certificate refused at discovery to the
+# side that starts it only. The rogue's own report above is the deterministic one.)
 grep -Eq 'commands: .*foreign-writer [1-9]' "$work/out/logs/world.log" ||
   fail "the world did not drop the impostor's commands as foreign-writer: $(grep 'commands:' "$work/out/logs/world.log")"
 note "world: $(grep -o 'commands: .*' "$work/out/logs/world.log" | head -n 1)"

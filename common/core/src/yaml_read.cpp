@@ -1,5 +1,7 @@
 #include "grf/yaml_read.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -224,10 +226,44 @@ std::string lineOf(const YAML::Mark& mark) {
   return mark.is_null() ? std::string() : ":" + std::to_string(mark.line + 1);
 }
 
+// Where each document starts; nothing is built.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// yaml-cpp 0.7's LoadAll() never returns on some invalid input, e.g. a lone ',' (yaml-cpp issue
+// 1040, found by fuzz/fuzz_scenario): its parser hands out the same null document again and again
+// without consuming the token, and LoadAll() collects them until memory runs out. The documents
+// are parsed here first, without building them: one that starts where the one before it started
+// is that loop. Parse errors are the ones LoadAll() would throw (the same parser).
+void checkDocumentsEnd(const std::string& text, const std::string& origin) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts docs;
+  while (parser.HandleNextDocument(docs)) {
+    const auto n = docs.starts.size();
+    if (n >= 2 && docs.starts[n - 1].pos == docs.starts[n - 2].pos) {
+      throw ScenarioError(origin + lineOf(docs.starts[n - 1]) +
+                          ": invalid YAML: no value can start here (a ',' outside [...] or {...}?)");
+    }
+  }
+}
+
 }  // namespace
 
 YAML::Node loadDocument(const std::string& text, const std::string& origin, const std::string& kind) {
   try {
+    checkDocumentsEnd(text, origin);
     std::vector<YAML::Node> docs = YAML::LoadAll(text);
     if (docs.size() > 1) {
       throw ScenarioError(origin + lineOf(docs[1].Mark()) + ": " + withArticle(kind) +

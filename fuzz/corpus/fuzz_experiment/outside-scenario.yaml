@@ -1,0 +1,4 @@
+name: outside
+configurations:
+  - {name: default, scenario: /etc/os-release}
+  - {name: dir, scenario: ..}

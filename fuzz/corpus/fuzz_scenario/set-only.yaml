@@ -1,0 +1,5 @@
+--set seed=18446744073709551615
+--set steps=1
+--set controller=global-potential
+--set model.profile=paper
+--set robots.namespace=/robot_{id}
