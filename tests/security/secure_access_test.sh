@@ -110,9 +110,9 @@ done
 [ "$(field observer swarm_samples)" -gt 0 ] || fail "the observer read no grf/swarm: the negative results prove nothing"
 [ "$(field observer world_samples)" -gt 0 ] || fail "the observer read no grf/world sample"
 [ "$(field impostor cmd_readers_matched_ever)" -gt 0 ] || fail "the impostor's writer matched nothing"
-# (Whether the world's own listener hears of the refusal depends on which side starts the
-# handshake, i.e. on the GUIDs: Fast DDS 2.9.1 reports a certificate refused at discovery to the
-# side that starts it only. The rogue's own report above is the deterministic one.)
+# (The world's own listener is not asserted on: in one run of several it heard nothing of the
+# refusal, which seems to depend on which side starts the handshake, i.e. on the GUIDs; not
+# confirmed in Fast DDS's sources. The rogue's own report above came in every run.)
 grep -Eq 'commands: .*foreign-writer [1-9]' "$work/out/logs/world.log" ||
   fail "the world did not drop the impostor's commands as foreign-writer: $(grep 'commands:' "$work/out/logs/world.log")"
 note "world: $(grep -o 'commands: .*' "$work/out/logs/world.log" | head -n 1)"
