@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "grf/params.hpp"
-#include "grf/random.hpp"
+#include "grf/random_lanes.hpp"
 #include "grf/scenario.hpp"
 #include "grf/simulation.hpp"
 #include "grf/types.hpp"
@@ -137,24 +137,25 @@ double energy(const SwarmState& s, std::size_t i, const std::vector<std::size_t>
 }
 
 // "Sampling": Metropolis over K proposals centred on v_i(t); mean of x_b .. x_K.
-// Accepting when dE <= T xi, xi ~ Exp(1), has probability min(1, exp(-dE / T)); the draws
-// come from the run's keyed streams, as in the sampler.
+// Accepting when E(u) - T xi <= E(x), xi ~ Exp(1), has probability min(1, exp(-dE / T)); the
+// draws are the step's keyed batches, as in the sampler.
 Vec2 nextVelocity(const SwarmState& s, std::size_t i, std::uint64_t seed, double W, Branches& n) {
   const RobotState& me = s.robots[i];
   const std::vector<std::size_t> nbrs = neighbourSet(s, i);
-  RandomStream proposals(seed, me.id, s.step, Purpose::Proposal);
-  RandomStream accepts(seed, me.id, s.step, Purpose::Accept);
+  std::vector<double> normals(2 * static_cast<std::size_t>(kSpec.K)), xis(static_cast<std::size_t>(kSpec.K));
+  drawNormals({seed, me.id, s.step, Purpose::Proposal}, normals.data(), normals.size());
+  drawExponentials({seed, me.id, s.step, Purpose::Accept}, xis.data(), xis.size());
   const int b = static_cast<int>(std::floor(kSpec.burn_in * (kSpec.K + 1)));
   Vec2 x = me.velocity;
   double e_x = energy(s, i, nbrs, x, W, n);
   Vec2 sum{0.0, 0.0};
   int count = 0;  // b = 60 > 0: x_0 is never part of the mean
   for (int k = 1; k <= kSpec.K; ++k) {
-    const double nx = proposals.normal();
-    const double ny = proposals.normal();
+    const double nx = normals[2 * k - 2];
+    const double ny = normals[2 * k - 1];
     const Vec2 u = boxLimit({me.velocity.x + kSpec.sigma * nx, me.velocity.y + kSpec.sigma * ny}, kSpec.vmax);
     const double e_u = energy(s, i, nbrs, u, W, n);
-    if (e_u - e_x <= kSpec.T * accepts.exponential()) {
+    if (e_u - kSpec.T * xis[k - 1] <= e_x) {
       x = u;
       e_x = e_u;
     }

@@ -90,13 +90,17 @@ std::size_t EnergyModel::load(const double* ux, const double* uy, std::size_t n)
     for (auto* v : {&pair_, &gx_, &gy_, &mass_, &broken_, &ox_, &oy_, &cux_, &cuy_}) v->resize(padded);
   }
   const double dt = params_.dt;
+  double reach2 = 0.0;
   for (std::size_t k = 0; k < padded; ++k) {
     const std::size_t src = k < n ? k : n - 1;
     cux_[k] = ux[src];
     cuy_[k] = uy[src];
     ox_[k] = ux[src] * dt;
     oy_[k] = uy[src] * dt;
+    const double r2 = ox_[k] * ox_[k] + oy_[k] * oy_[k];
+    reach2 = r2 > reach2 ? r2 : reach2;
   }
+  reach_ = std::sqrt(reach2);
   return padded;
 }
 
@@ -212,6 +216,9 @@ void EnergyModel::pairAndKineticReference(std::size_t n, std::size_t padded, dou
                params_.break_energy, out);
 }
 
+// A robot of another group adds only within r_safe of a candidate's position, so one farther
+// than r_safe plus the largest candidate offset from every candidate would add exactly 0 (a
+// mask of 0 times a finite potential) and is left out: the same bits, fewer evaluations.
 void EnergyModel::pairTermsReference(std::size_t padded) {
   const double lambda = params_.sensing_range, r_safe = params_.safe_range;
   const double k_pair = params_.pair_scale, m = params_.mass;
@@ -231,9 +238,12 @@ void EnergyModel::pairTermsReference(std::size_t padded) {
     mass[k] = m;
     broken[k] = 0.0;
   }
+  // The relative margin covers the roundings of both distances.
+  const double cutoff = (r_safe + reach_) * (1.0 + 1e-9) + 1e-12;
   const Potential phi = phi_;
   for (std::size_t j = 0; j < px_.size(); ++j) {
     const double qx = px_[j], qy = py_[j], wx = vx_[j], wy = vy_[j];
+    if (!same_[j] && qx * qx + qy * qy > cutoff * cutoff) continue;
     if (same_[j]) {
       const double c = params_.charge_same;
       sameGroupTerms(phi, padded, ox, oy, ux, uy, qx, qy, wx, wy, lambda, r_safe, k_pair, c, m, broken, pair, gx, gy,

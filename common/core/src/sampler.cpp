@@ -9,7 +9,7 @@
 #endif
 
 #include "grf/potential.hpp"
-#include "grf/random.hpp"
+#include "grf/random_lanes.hpp"
 
 namespace grf {
 namespace {
@@ -38,7 +38,8 @@ Vec2 runChain(Vec2 x0, double e0, const double* ux, const double* uy, const doub
   }
   // Metropolis: accept with probability min(1, exp(-(E(u) - E_{k-1}) / T)). With xi a standard
   // exponential draw, P(xi >= dE / T) is exactly that, and downhill moves (dE <= 0 <= xi)
-  // always pass: no exp, no branch.
+  // always pass: no exp, no branch. The test is written E(u) - T xi <= E_{k-1}: its left side
+  // does not depend on the chain, so the chain's critical path is one compare and a select.
 #if defined(__SSE2__)
   // The same selects in SSE2 registers: the chain's critical path (E_{k-1} -> compare ->
   // select) then never leaves the floating-point unit.
@@ -47,8 +48,8 @@ Vec2 runChain(Vec2 x0, double e0, const double* ux, const double* uy, const doub
   const __m128d t = _mm_set_sd(temperature);
   auto step = [&](int k) {
     const __m128d e = _mm_set_sd(energies[k - 1]);
-    const __m128d threshold = _mm_mul_sd(t, _mm_set_sd(exp_draws[k - 1]));
-    const __m128d accept_sd = _mm_cmple_sd(_mm_sub_sd(e, e_cur), threshold);
+    const __m128d bar = _mm_sub_sd(e, _mm_mul_sd(t, _mm_set_sd(exp_draws[k - 1])));
+    const __m128d accept_sd = _mm_cmple_sd(bar, e_cur);
     const __m128d accept = _mm_unpacklo_pd(accept_sd, accept_sd);  // both lanes
     const __m128d u = _mm_set_pd(uy[k - 1], ux[k - 1]);
     cur = _mm_or_pd(_mm_and_pd(accept, u), _mm_andnot_pd(accept, cur));
@@ -72,7 +73,7 @@ Vec2 runChain(Vec2 x0, double e0, const double* ux, const double* uy, const doub
 #else
   auto step = [&](int k) {
     const double e = energies[k - 1];
-    const bool accept = e - e_current <= temperature * exp_draws[k - 1];
+    const bool accept = e - temperature * exp_draws[k - 1] <= e_current;
     cx = select(accept, ux[k - 1], cx);
     cy = select(accept, uy[k - 1], cy);
     e_current = select(accept, e, e_current);
@@ -97,6 +98,7 @@ GrfSampler::GrfSampler(const ModelParams& model, const SamplerParams& sampler, s
   uy_.resize(n);
   e_.resize(n);
   exp_draws_.resize(n);
+  normals_.resize(2 * n);
 }
 
 double GrfSampler::temperatureAt(std::uint64_t step) const {
@@ -112,17 +114,16 @@ Vec2 GrfSampler::nextVelocity(const Neighbourhood& nb) {
   // Slot 0 is the chain start x_0 = v_i(t); slots 1..K are the proposals, all centred on v.
   ux_[0] = v.x;
   uy_[0] = v.y;
-  RandomStream proposals(seed_, nb.self_id, nb.step, Purpose::Proposal);
-  for (int k = 1; k <= k_max; ++k) {
-    const double nx = proposals.normal();
-    const double ny = proposals.normal();
-    ux_[k] = v.x + sp_.sigma * nx;
-    uy_[k] = v.y + sp_.sigma * ny;
+  // Proposal k's offsets are normals 2(k-1) and 2(k-1)+1 of the step's batch.
+  const auto k_count = static_cast<std::size_t>(k_max);
+  drawNormals({seed_, nb.self_id, nb.step, Purpose::Proposal}, normals_.data(), 2 * k_count);
+  for (std::size_t k = 1; k <= k_count; ++k) {
+    ux_[k] = v.x + sp_.sigma * normals_[2 * k - 2];
+    uy_[k] = v.y + sp_.sigma * normals_[2 * k - 1];
   }
-  limitSpeeds(ux_.data() + 1, uy_.data() + 1, static_cast<std::size_t>(k_max), mp.max_speed, mp.speed_limit);
-  energy_.energies(ux_.data(), uy_.data(), static_cast<std::size_t>(k_max) + 1, e_.data());
-  RandomStream accept(seed_, nb.self_id, nb.step, Purpose::Accept);
-  for (int k = 0; k < k_max; ++k) exp_draws_[k] = accept.exponential();
+  limitSpeeds(ux_.data() + 1, uy_.data() + 1, k_count, mp.max_speed, mp.speed_limit);
+  energy_.energies(ux_.data(), uy_.data(), k_count + 1, e_.data());
+  drawExponentials({seed_, nb.self_id, nb.step, Purpose::Accept}, exp_draws_.data(), k_count);
   const Vec2 x = runChain(v, e_[0], ux_.data() + 1, uy_.data() + 1, e_.data() + 1, exp_draws_.data(), k_max,
                           temperatureAt(nb.step), sp_.burn_in, sp_.output);
   return limitSpeed(x, mp.max_speed, mp.speed_limit);

@@ -58,6 +58,7 @@ class EnergyModel {
 
   // Per-candidate scratch.
   std::vector<double> pair_, gx_, gy_, mass_, broken_, ox_, oy_, cux_, cuy_;
+  double reach_ = 0.0;  // the largest candidate offset |u dt| of the batch loaded
   std::vector<double> point_dx_, point_dy_, point_phi_;
   std::vector<std::size_t> point_end_;
 };

@@ -39,6 +39,15 @@ enum class Purpose : std::uint32_t {
 class RandomStream {
  public:
   RandomStream(std::uint64_t seed, std::uint64_t robot, std::uint64_t step, Purpose purpose, std::uint64_t extra = 0);
+  // A stream from a state already mixed from a key (the batch draws' fallback stream).
+  static RandomStream fromState(std::uint64_t s0, std::uint64_t s1, std::uint64_t s2, std::uint64_t s3) {
+    RandomStream r;
+    r.s_[0] = s0;
+    r.s_[1] = s1;
+    r.s_[2] = s2;
+    r.s_[3] = s3;
+    return r;
+  }
 
   std::uint64_t nextU64() {
     const std::uint64_t result = rotl(s_[0] + s_[3], 23) + s_[0];
@@ -78,6 +87,7 @@ class RandomStream {
   }
 
  private:
+  RandomStream() = default;
   double normalSlow(unsigned layer, bool negative, double u);
   double exponentialSlow(unsigned layer, double u);
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }

@@ -31,7 +31,7 @@ class GrfSampler final : public VelocityController {
   SamplerParams sp_;
   std::uint64_t seed_;
   EnergyModel energy_;
-  std::vector<double> ux_, uy_, e_, exp_draws_;
+  std::vector<double> ux_, uy_, e_, exp_draws_, normals_;
 };
 
 }  // namespace grf
