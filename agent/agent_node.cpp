@@ -74,6 +74,28 @@ class AgentNode {
           scenario_.run.transport);
       return finish(2);
     }
+    if (source_ == NeighbourSource::Peer && needsGlobalView(scenario_)) {
+      // Peer mode's neighbourhood is the range-limited box around the robot.
+      spdlog::error(
+          "controller {} needs every robot in its neighbourhood, and --source peer gives only those in sensing "
+          "range: run with --source sensing",
+          controllerName(scenario_.controller));
+      return finish(2);
+    }
+    if (source_ == NeighbourSource::Peer && controllerSendsMessages(scenario_)) {
+      // Peers' grf/state carries no messages and no own position.
+      spdlog::error(
+          "controller {} needs its own position and its neighbours' messages, which only the world's grf/sensing "
+          "carries: run with --source sensing",
+          controllerName(scenario_.controller));
+      return finish(2);
+    }
+    try {
+      checkDistributedController(scenario_);
+    } catch (const ScenarioError& e) {
+      spdlog::error("{}", e.what());
+      return finish(2);
+    }
     realtime_ = isRealTime(scenario_.run.mode);
     controller_ = makeController(scenario_);
     lifecycle_ = Lifecycle(realtime_ ? scenario_.run.command_deadline_s : scenario_.run.command_timeout_s);
@@ -367,6 +389,9 @@ class AgentNode {
     cmd_out_.transmission(transmission);
     cmd_out_.vx(v.x);
     cmd_out_.vy(v.y);
+    // The controller's message for its neighbours (gossip), relayed by the world.
+    const std::span<const double> message = controller_ ? controller_->message() : std::span<const double>();
+    cmd_out_.message().assign(message.begin(), message.end());
     if (cmd_w_->write(cmd_out_)) {
       ++commands_published_;
     } else {

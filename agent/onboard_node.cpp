@@ -102,6 +102,12 @@ class OnboardNode {
           scenario_.run.transport);
       return false;
     }
+    if (controllerSendsMessages(scenario_)) {
+      // The peers' grf/state carries no controller messages.
+      spdlog::error("--onboard takes neighbours from the peers' grf/state, and controller {} needs their messages",
+                    controllerName(scenario_.controller));
+      return false;
+    }
     shape_ = dds::SwarmShape::of(scenario_);
     group_ = shape_.group_of[id_];
     const RobotParams& robot = scenario_.robots;

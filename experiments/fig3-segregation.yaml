@@ -17,6 +17,12 @@ methods:
   - gradient
   - {name: gradient-energy, controller: gradient, set: [gradient.energy=full]}
   - global-potential
+  # Mitrano et al.'s ternary-sensor controller as published (baselines.md section 1): the
+  # published arena clamps centres 2r = 0.14 m inside the walls and pushes overlapping robots out.
+  - {name: minimal, controller: minimal, set: [world.wall_margin=0.14, world.contact=push-out]}
+  # Inacio et al.'s PSO behind ORCA as published (baselines.md section 2): no walls, and the
+  # published launch file's sensing range, 1.5 m (the PSO's neighbour range and ORCA's).
+  - {name: pso-orca, controller: pso-orca, set: [world.walls=open, model.sensing_range=1.5]}
 configurations:
   - {name: 5x10, scenario: ../deploy/scenarios/segregation-5x10.yaml}
   - {name: 5x30, scenario: ../deploy/scenarios/segregation-5x30.yaml}

@@ -1,6 +1,7 @@
 #include "launcher.hpp"
 
 #include "grf/app/status_line.hpp"
+#include "grf/controller.hpp"
 #include "grf/install_paths.hpp"
 #include "grf/run_recorder.hpp"
 #include "grf/scenario.hpp"
@@ -881,6 +882,7 @@ int runLaunch(const LaunchOptions& o, const std::string& self_exe) {
   Scenario sc;
   try {
     sc = loadScenario(o.scenario_path, runOverrides(o));
+    checkDistributedController(sc);  // what only grf-sim can run
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 2;

@@ -10,6 +10,7 @@
 
 #include "grf/app/app.hpp"
 #include "grf/cli_counts.hpp"
+#include "grf/controller.hpp"
 #include "grf/install_paths.hpp"
 #include "grf/scenario.hpp"
 #include "world_node.hpp"
@@ -57,6 +58,7 @@ int run(int argc, char** argv) {
     if (*seed_opt) overrides.push_back("seed=" + std::to_string(seed));
     if (*steps_opt) overrides.push_back("steps=" + std::to_string(steps));
     const grf::Scenario scenario = grf::loadScenario(scenario_path, overrides);
+    grf::checkDistributedController(scenario);  // what only grf-sim can run
     grf::world::runWorld(scenario, options);
     return grf::app::exitCode();  // 130 after SIGINT, 143 after SIGTERM
   } catch (const std::exception& e) {

@@ -21,6 +21,7 @@
 #include "GrfTypesPubSubTypes.h"
 #include "grf/app/signals.hpp"
 #include "grf/checkpoint.hpp"
+#include "grf/controller.hpp"
 #include "grf/copy_policy.hpp"
 #include "grf/dds/convert.hpp"
 #include "grf/dds/hubs.hpp"
@@ -87,7 +88,9 @@ class WorldNode {
         sensing_source_(scenario.run.source == NeighbourSource::Sensing),
         monitor_sync_(options.monitor && lockstep_),
         state_(initialState(scenario)),
-        sensing_model_(scenario.model, scenario.noise, scenario.worldObstacles(), scenario.seed),
+        // The controllers that need every robot get every robot, as in grf-sim.
+        sensing_model_(scenario.model, scenario.noise, scenario.worldObstacles(), scenario.seed,
+                       needsGlobalView(scenario)),
         roster_(RosterSettings{n_, lockstep_, scenario.run.command_timeout_s, scenario.run.command_deadline_s}),
         commands_(n_),
         resends_(resendSettings(scenario)),
@@ -102,6 +105,13 @@ class WorldNode {
                   ? scenario.name + "-" + std::to_string(scenario.seed) + "-" + std::to_string(::getpid())
                   : options.run_id;
     control_ = std::make_unique<OperatorControl>(n_, run_id_, scenario.run.mode);
+    if (controllerSendsMessages(scenario)) {
+      // Gossip: each agent's message comes with its command and goes to its neighbours with
+      // their next grf/sensing, as grf-sim hands it over.
+      messages_.resize(n_);
+      pending_messages_.resize(n_);
+      sensing_model_.setMessages(&messages_);
+    }
     auto qs = dds::QosSettings::of(scenario);
     qs.status_lease_s = options.status_lease_s;
     hubs_ = std::make_unique<dds::ParticipantHubs>(
@@ -492,6 +502,7 @@ class WorldNode {
       return;
     }
     cmd_guard_.accept(Reject::None);
+    if (!pending_messages_.empty()) pending_messages_[c.robot_id()].assign(c.message().begin(), c.message().end());
     if (v.awaited) resends_.noteAnswer(now, v.first_transmission);
     if (bridge_) forwardNow(c.robot_id(), {c.vx(), c.vy()}, c.step());
   }
@@ -580,6 +591,9 @@ class WorldNode {
       sensed_step_ = state_.step;
     }
     if (!sensing_source_) return;
+    // The messages that came with the commands of the step just integrated (a resend of this
+    // step's sensing keeps them: they change only here).
+    for (std::size_t i = 0; i < messages_.size(); ++i) messages_[i] = pending_messages_[i];
     sensing_model_.update(state_);
     const int copies = inputCopies();
     for (std::uint32_t i = 0; i < n_; ++i) {
@@ -940,6 +954,9 @@ class WorldNode {
   Scenario published_;  // the scenario as grf/world carries it
   SwarmState state_;
   SensingModel sensing_model_;
+  // Controllers that gossip: each robot's message as its neighbours' sensing carries it, and as
+  // its latest accepted command brought it (taken over when the next step's sensing goes out).
+  std::vector<std::vector<double>> messages_, pending_messages_;
   Roster roster_;
   std::vector<Vec2> commands_;
   WorldReport report_;

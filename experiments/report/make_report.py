@@ -4,8 +4,10 @@
     make_report.py --out REPORT_DIR [--segregation RESULTS_DIR]... [--noise RESULTS_DIR]
                    [--snapshots RESULTS_DIR] [--discussion FILE]
 
-Each RESULTS_DIR is a grf-experiment output folder (aggregate.json, <config>/<method>/curve.csv,
-<config>/<method>/seed-N/). Writes REPORT_DIR/README.md and REPORT_DIR/figures/*.svg.
+Each RESULTS_DIR is a grf-experiment output folder (aggregate.json, timing.json,
+<config>/<method>/curve.csv, <config>/<method>/seed-N/); results from before timing.json existed
+keep their times in aggregate.json, which is read instead. Writes REPORT_DIR/README.md and
+REPORT_DIR/figures/*.svg.
 Runs with Debian's python3 and python3-matplotlib (deploy/setup.sh installs them).
 """
 import argparse
@@ -42,6 +44,23 @@ def load_aggregate(folder):
         sys.exit(f"make_report: {path}:{e.lineno}: invalid JSON: {e.msg}")
 
 
+def load_timing(folder, agg):
+    """The batch's measured times: timing.json (batch wall time, invocations, hosts, and per
+    (configuration, method) run time and us per robot-step), or, in results from before it
+    existed, the same fields of aggregate.json."""
+    path = os.path.join(folder, "timing.json")
+    if not os.path.exists(path):
+        return {"batch_wall_s": agg["batch_wall_s"], "invocations": agg.get("invocations") or [], "hosts": [],
+                "methods": {(c["name"], m["method"]): m for c in agg["configurations"] for m in c["methods"]}}
+    try:
+        with open(path) as f:
+            t = json.load(f)
+    except json.JSONDecodeError as e:
+        sys.exit(f"make_report: {path}:{e.lineno}: invalid JSON: {e.msg}")
+    return {"batch_wall_s": t["batch_wall_s"], "invocations": t["invocations"], "hosts": t.get("hosts", []),
+            "methods": {(c["name"], m["method"]): m for c in t["configurations"] for m in c["methods"]}}
+
+
 def read_curve(folder, config, method):
     path = os.path.join(folder, config, method, "curve.csv")
     with open(path) as f:
@@ -71,14 +90,23 @@ def plot_band(ax, curve, quantity, level, label, colour):
                     color=colour, alpha=0.25, linewidth=0)
 
 
-def batch_time(agg):
-    """The batch's wall time, with its invocations when it was resumed."""
-    inv = agg.get("invocations") or []
-    text = f"**{fmt_duration(agg['batch_wall_s'])}**"
-    if len(inv) > 1:
+def batch_time(timing):
+    """The batch's wall time, with its invocations when it was resumed or run as shards."""
+    inv = timing["invocations"]
+    hosts = len(timing["hosts"])
+    text = f"**{fmt_duration(timing['batch_wall_s'])}**"
+    if hosts > 1:
+        text += f" (the sum of {len(inv)} invocations on {hosts} hosts)"
+    elif len(inv) > 1:
         parts = ", ".join(f"{fmt_duration(i['wall_s'])} ({i['runs_executed']} runs, {i['utc'][:10]})" for i in inv)
         text += f" over {len(inv)} invocations: {parts}"
     return text
+
+
+def where_timed(timing):
+    """Where the batch ran, for the sentence giving its wall time."""
+    hosts = len(timing["hosts"])
+    return f"on {hosts} hosts" if hosts > 1 else "on this machine (2 cores, 2 runs at a time)"
 
 
 def parameters_section(agg, lines):
@@ -115,11 +143,12 @@ def rerun_line(folder, agg):
 
 def segregation_section(folder, figures, lines):
     agg = load_aggregate(folder)
+    timing = load_timing(folder, agg)
     seeds = agg["seeds"]
     lines.append(f"## Segregation: {agg['experiment']}\n")
     lines.append(f"Seeds {seeds[0]} to {seeds[1]} for every method and configuration (the same initial state "
                  f"for every method of a seed); `stop_at_groups: {str(agg['stop_at_groups']).lower()}`. "
-                 f"Batch wall time on this machine (2 cores, 2 runs at a time): {batch_time(agg)}.\n")
+                 f"Batch wall time {where_timed(timing)}: {batch_time(timing)}.\n")
     lines.append(rerun_line(folder, agg))
     parameters_section(agg, lines)
     total_robot_steps = 0.0
@@ -138,8 +167,9 @@ def segregation_section(folder, figures, lines):
             lines.append(f"| {METHOD_LABELS.get(m['method'], m['method'])} | {m['runs']} | {m['reached_groups']} "
                          f"({100.0 * m['reached_groups'] / max(1, m['runs']):.0f} %) | "
                          f"{fmt_interval(m['min_clusters'], 'mean', 2)} | {fmt_interval(m['steps_to_min'], 'median', 0)} | "
-                         f"{fmt_interval(m['steps_to_groups'], 'median', 0)} | {m['us_per_robot_step']:.2f} |")
-        cpu = sum(m["run_wall_s_sum"] for m in methods)
+                         f"{fmt_interval(m['steps_to_groups'], 'median', 0)} | "
+                         f"{timing['methods'][(name, m['method'])]['us_per_robot_step']:.2f} |")
+        cpu = sum(timing["methods"][(name, m["method"])]["run_wall_s_sum"] for m in methods)
         lines.append(f"\nSeeds {seeds[0]} to {seeds[1]} for each method. The runs of this table took "
                      f"{fmt_duration(cpu)} of run time in all (one thread each, two at a time: about "
                      f"{fmt_duration(cpu / 2)} of the batch's wall time); `us per robot-step` is run time over "
@@ -179,10 +209,12 @@ def segregation_section(folder, figures, lines):
 
 def noise_section(folder, figures, lines):
     agg = load_aggregate(folder)
+    timing = load_timing(folder, agg)
     seeds = agg["seeds"]
+    where = f"on {len(timing['hosts'])} hosts" if len(timing["hosts"]) > 1 else "(2 cores, 2 runs at a time)"
     lines.append(f"## Flocking under noise: {agg['experiment']}\n")
     lines.append(f"Seeds {seeds[0]} to {seeds[1]} per noise level; mean and 95 % CI over runs. Batch wall time "
-                 f"(2 cores, 2 runs at a time): {batch_time(agg)}.\n")
+                 f"{where}: {batch_time(timing)}.\n")
     lines.append(rerun_line(folder, agg))
     total_robot_steps = sum(c["methods"][0]["robot_steps"] for c in agg["configurations"])
     quantities = [("clusters", "clusters"), ("cohesion", "cohesion: mean same-group distance (m)"),

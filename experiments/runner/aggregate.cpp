@@ -1,7 +1,4 @@
 // Aggregation of an experiment's finished runs into aggregate.json and per-method curves.
-#include <chrono>
-#include <cstdio>
-#include <ctime>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -47,27 +44,23 @@ nlohmann::json intervalJson(const Interval& i, const char* centre, bool empty) {
   return {{centre, i.centre}, {"ci_low", i.low}, {"ci_high", i.high}};
 }
 
-}  // namespace
-
-namespace {
-
-nlohmann::json readInvocations(const fs::path& out) {
-  const fs::path path = out / "batches.json";
-  std::ifstream in(path);
-  if (!in) return nlohmann::json::array();
-  try {
-    return nlohmann::json::parse(in).at("invocations");
-  } catch (const std::exception& ex) {
-    throw std::runtime_error(path.string() + ": not a batch log (" + ex.what() + ")");
+// The scenario section holding the parameters of a controller (a switch over every one, so that
+// a new controller cannot be forgotten here).
+const char* parameterSection(Controller c) {
+  switch (c) {
+    case Controller::Grf: return "sampler";
+    case Controller::Gradient: return "gradient";
+    case Controller::GlobalPotential: return "global_potential";
+    case Controller::Minimal: return "minimal";
+    case Controller::PsoOrca: return "pso";
   }
+  return "";
 }
 
-// The scenario section holding the parameters of the scenario's controller (the method's: its
-// controller= override is applied), as "key: value" strings in the scenario file's order.
+// The parameters of the scenario's controller (the method's: its controller= override is
+// applied), as "key: value" strings in the scenario file's order.
 nlohmann::json controllerParameters(const Scenario& s) {
-  const std::string section = s.controller == Controller::Grf        ? "sampler"
-                              : s.controller == Controller::Gradient ? "gradient"
-                                                                     : "global_potential";
+  const std::string section = parameterSection(s.controller);
   std::istringstream yaml(scenarioToYaml(s));
   nlohmann::json out = nlohmann::json::array();
   bool inside = false;
@@ -88,31 +81,17 @@ nlohmann::json controllerParameters(const Scenario& s) {
 
 }  // namespace
 
-void recordInvocation(const fs::path& out, double wall_s, std::size_t runs_executed, unsigned jobs) {
-  nlohmann::json list = readInvocations(out);
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  char utc[32];
-  std::strftime(utc, sizeof utc, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  list.push_back({{"utc", utc}, {"wall_s", wall_s}, {"runs_executed", runs_executed}, {"jobs", jobs}});
-  fs::create_directories(out);
-  const fs::path tmp = out / "batches.json.tmp";
-  std::ofstream(tmp) << nlohmann::json{{"invocations", list}}.dump(1) << "\n";
-  fs::rename(tmp, out / "batches.json");
-}
-
-void aggregate(const Experiment& e, const std::vector<RunSpec>& runs, const fs::path& out, double batch_wall_s) {
-  const nlohmann::json invocations = readInvocations(out);
-  if (!invocations.empty()) {
-    batch_wall_s = 0.0;
-    for (const auto& i : invocations) batch_wall_s += i.at("wall_s").get<double>();
-  }
+std::vector<std::size_t> aggregate(const Experiment& e, const std::vector<RunSpec>& runs, const fs::path& out) {
+  std::vector<std::size_t> missing;
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    if (!runFinished(runs[i].dir)) missing.push_back(i);
   nlohmann::json doc;
   doc["experiment"] = e.name;
   doc["runs_per_method"] = e.runs;
   doc["seeds"] = {e.first_seed, e.first_seed + e.runs - 1};
   doc["stop_at_groups"] = e.stop_at_groups;
-  doc["batch_wall_s"] = batch_wall_s;
-  doc["invocations"] = invocations;
+  doc["runs_planned"] = runs.size();
+  doc["runs_missing"] = missing.size();
   nlohmann::json configs = nlohmann::json::array();
   for (const Configuration& c : e.configurations) {
     nlohmann::json cj;
@@ -124,7 +103,7 @@ void aggregate(const Experiment& e, const std::vector<RunSpec>& runs, const fs::
       const std::string& m = method.name;
       std::vector<double> min_clusters, steps_to_min, steps_to_groups;
       std::vector<RunCurve> curves;
-      double wall = 0.0, robot_steps = 0.0;
+      double robot_steps = 0.0;
       std::uint32_t robots = 0, groups = 0, finished = 0, reached = 0;
       for (const RunSpec& r : runs) {
         if (r.configuration != c.name || r.method != m || !runFinished(r.dir)) continue;
@@ -139,7 +118,6 @@ void aggregate(const Experiment& e, const std::vector<RunSpec>& runs, const fs::
           ++reached;
           steps_to_groups.push_back(s.at("first_step_at_groups").get<double>());
         }
-        wall += s.at("wall_s").get<double>();
         robot_steps += s.at("steps").get<double>() * robots;
         curves.push_back(readCurve(r.dir / "metrics.csv"));
       }
@@ -160,9 +138,7 @@ void aggregate(const Experiment& e, const std::vector<RunSpec>& runs, const fs::
       mj["min_clusters"] = intervalJson(meanInterval(min_clusters, 0.99), "mean", min_clusters.empty());
       mj["steps_to_min"] = intervalJson(medianInterval(steps_to_min, 0.99), "median", steps_to_min.empty());
       mj["steps_to_groups"] = intervalJson(medianInterval(steps_to_groups, 0.99), "median", steps_to_groups.empty());
-      mj["run_wall_s_sum"] = wall;
       mj["robot_steps"] = robot_steps;
-      mj["us_per_robot_step"] = robot_steps > 0 ? wall * 1e6 / robot_steps : 0.0;
       methods.push_back(mj);
 
       // Curves over steps: the union of sampled steps; a run that ended keeps its last values.
@@ -201,6 +177,7 @@ void aggregate(const Experiment& e, const std::vector<RunSpec>& runs, const fs::
   }
   doc["configurations"] = configs;
   std::ofstream(out / "aggregate.json") << doc.dump(2) << '\n';
+  return missing;
 }
 
 }  // namespace grf::experiments

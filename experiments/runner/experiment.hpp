@@ -83,17 +83,15 @@ struct BatchProgress {
 std::size_t runBatch(const std::vector<RunSpec>& runs, unsigned jobs, const std::atomic<bool>* stop,
                      const std::function<void(const BatchProgress&)>& progress);
 
-// Appends one invocation of the batch to OUT/batches.json ({"invocations": [{utc, wall_s,
-// runs_executed, jobs}]}): a batch resumed over several sessions adds up its wall time there.
-void recordInvocation(const std::filesystem::path& out, double wall_s, std::size_t runs_executed, unsigned jobs);
-
-// Reads every finished run and writes OUT/aggregate.json (per configuration and method: runs,
-// runs reaching the number of groups, min clusters mean and 99 % CI, steps to minimum median
-// and 99 % CI, wall time, robot-steps) and OUT/<configuration>/<method>/curve.csv (per step:
-// mean, 95 % and 99 % CI of clusters, cohesion and velocity error over runs; a run that
-// stopped early keeps its last values). batch_wall_s in it is the sum of the invocations in
-// OUT/batches.json, or the given value when there is none.
-void aggregate(const Experiment& e, const std::vector<RunSpec>& runs, const std::filesystem::path& out,
-               double batch_wall_s);
+// Reads every finished run of `runs` (the plan) and writes OUT/aggregate.json (per configuration
+// and method: runs, runs reaching the number of groups, min clusters mean and 99 % CI, steps to
+// minimum median and 99 % CI, robot-steps; runs_planned and runs_missing) and
+// OUT/<configuration>/<method>/curve.csv (per step: mean, 95 % and 99 % CI of clusters,
+// cohesion and velocity error over runs; a run that stopped early keeps its last values).
+// Both are functions of the runs' results only, so the same runs give the same bytes whichever
+// hosts or shards ran them; the measured times are writeTiming's (timing.hpp). Returns the
+// indices in `runs` of the planned runs not finished.
+std::vector<std::size_t> aggregate(const Experiment& e, const std::vector<RunSpec>& runs,
+                                   const std::filesystem::path& out);
 
 }  // namespace grf::experiments

@@ -24,6 +24,7 @@
 #include "grf/dds/qos.hpp"
 #include "grf/dds/topics.hpp"
 #include "grf/dds/validate.hpp"
+#include "grf/pso_controller.hpp"
 #include "grf/scenario.hpp"
 #include "grf/sensing.hpp"
 #include "grf/world.hpp"
@@ -82,6 +83,8 @@ void expectSame(const Neighbourhood& a, const Neighbourhood& b) {
   EXPECT_EQ(a.step, b.step);
   EXPECT_BITS(a.own_velocity.x, b.own_velocity.x);
   EXPECT_BITS(a.own_velocity.y, b.own_velocity.y);
+  EXPECT_BITS(a.own_position.x, b.own_position.x);
+  EXPECT_BITS(a.own_position.y, b.own_position.y);
   ASSERT_EQ(a.neighbours.size(), b.neighbours.size());
   for (std::size_t k = 0; k < a.neighbours.size(); ++k) {
     EXPECT_EQ(a.neighbours[k].id, b.neighbours[k].id);
@@ -90,6 +93,9 @@ void expectSame(const Neighbourhood& a, const Neighbourhood& b) {
     EXPECT_BITS(a.neighbours[k].rel_position.y, b.neighbours[k].rel_position.y);
     EXPECT_BITS(a.neighbours[k].rel_velocity.x, b.neighbours[k].rel_velocity.x);
     EXPECT_BITS(a.neighbours[k].rel_velocity.y, b.neighbours[k].rel_velocity.y);
+    const auto ma = a.messageOf(a.neighbours[k]), mb = b.messageOf(b.neighbours[k]);
+    ASSERT_EQ(ma.size(), mb.size());
+    for (std::size_t m = 0; m < ma.size(); ++m) EXPECT_BITS(ma[m], mb[m]);
   }
   ASSERT_EQ(a.obstacles.segments.size(), b.obstacles.segments.size());
   for (std::size_t k = 0; k < a.obstacles.segments.size(); ++k) {
@@ -143,6 +149,39 @@ TEST(DdsConvert, SensingOverItsBoundIsRefusedNotTruncated) {
   nb.neighbours.assign(msg::MAX_NEIGHBOURS + 1, Neighbour{});
   msg::Sensing s;
   EXPECT_THROW(toMsg(nb, s), DdsError);
+  Neighbourhood long_message = awkwardNeighbourhood();
+  long_message.messages.assign(msg::MAX_CONTROLLER_MESSAGE + 1, 0.5);
+  long_message.neighbours[0].message_size = msg::MAX_CONTROLLER_MESSAGE + 1;
+  EXPECT_THROW(toMsg(long_message, s), DdsError);
+}
+
+// pso-orca's inputs: the robot's own position and its neighbours' messages (the last one empty:
+// that neighbour has sent nothing yet), as the world's sensing emulation gives them.
+TEST(DdsConvert, OwnPositionAndMessagesSurviveTheWire) {
+  Scenario sc = parseScenario(
+      "controller: pso-orca\ngroups: {count: 2, size: 3}\narena: {half_width: 1.0}\nmodel: {sensing_range: 1.5}\n",
+      "<t>");
+  SwarmState st = initialState(sc);
+  std::vector<std::vector<double>> messages(sc.robotCount());
+  for (std::uint32_t i = 0; i + 1 < sc.robotCount(); ++i) {
+    for (std::size_t k = 0; k < psoMessageSize(sc.groupCount()); ++k) messages[i].push_back(1.0 / (3.0 + i + k));
+  }
+  SensingModel sm(sc.model, sc.noise, sc.worldObstacles(), sc.seed);
+  sm.setMessages(&messages);
+  sm.update(st);
+  for (std::uint32_t i = 0; i < sc.robotCount(); ++i) {
+    Neighbourhood nb, back;
+    sm.sense(i, nb);
+    EXPECT_EQ(nb.own_position, st.robots[i].position);
+    ASSERT_FALSE(nb.neighbours.empty());
+    for (const Neighbour& n : nb.neighbours) EXPECT_EQ(n.message_size, messages[n.id].size());
+    msg::Sensing s, r;
+    toMsg(nb, s);
+    wire<msg::SensingPubSubType>(s, r);
+    EXPECT_EQ(checkSensing(r, SwarmShape::of(sc), i), Reject::None);
+    fromMsg(r, sc.groupOfRobots()[i], back);
+    expectSame(nb, back);
+  }
 }
 
 TEST(DdsConvert, SwarmStateAndRobotStates) {
@@ -356,6 +395,48 @@ TEST_F(DdsValidate, SensingOversize) {
   wire<msg::SensingPubSubType>(s, r);
   EXPECT_EQ(r.neighbours().size(), msg::MAX_NEIGHBOURS + 5);
   EXPECT_EQ(checkSensing(r, shape, 1), Reject::Oversize);
+}
+
+// Controller messages (pso-orca's gossip): of the controller's size or empty, finite, within
+// their bound; any other is a bad sample, dropped and counted.
+TEST_F(DdsValidate, ControllerMessages) {
+  const Scenario pso = parseScenario("controller: pso-orca\ngroups: {sizes: [3, 3]}", "<t>");
+  const SwarmShape pso_shape = SwarmShape::of(pso);
+  ASSERT_EQ(pso_shape.message_size, 7u);  // n, then (count, x, y) for 2 groups
+  EXPECT_EQ(shape.message_size, 0u) << "the GRF sends none";
+  auto s = good;
+  s.x(0.5);
+  s.y(-1.5);
+  s.neighbours()[0].message().assign(7, 0.25);
+  EXPECT_EQ(checkSensing(s, pso_shape, 1), Reject::None);
+  EXPECT_EQ(checkSensing(s, shape, 1), Reject::Invalid) << "a message where the controller sends none";
+  s.neighbours()[0].message().assign(6, 0.25);
+  EXPECT_EQ(checkSensing(s, pso_shape, 1), Reject::Invalid) << "a message of the wrong length";
+  s.neighbours()[0].message().assign(msg::MAX_CONTROLLER_MESSAGE + 1, 0.25);
+  EXPECT_EQ(checkSensing(s, pso_shape, 1), Reject::Oversize);
+  s.neighbours()[0].message().assign(7, 0.25);
+  s.neighbours()[0].message()[3] = std::nan("");
+  EXPECT_EQ(checkSensing(s, pso_shape, 1), Reject::NonFinite);
+  s = good;
+  s.x(std::numeric_limits<double>::infinity());
+  EXPECT_EQ(checkSensing(s, pso_shape, 1), Reject::NonFinite) << "own position";
+
+  msg::VelocityCommand c;
+  c.robot_id(5);
+  EXPECT_EQ(checkCommand(c, pso_shape), Reject::None) << "no message yet";
+  c.message().assign(7, 1.0);
+  EXPECT_EQ(checkCommand(c, pso_shape), Reject::None);
+  c.message().assign(8, 1.0);
+  EXPECT_EQ(checkCommand(c, pso_shape), Reject::Invalid);
+  c.message().assign(msg::MAX_CONTROLLER_MESSAGE + 1, 1.0);
+  EXPECT_EQ(checkCommand(c, pso_shape), Reject::Oversize);
+  c.message().assign(7, 1.0);
+  c.message()[0] = -std::numeric_limits<double>::infinity();
+  EXPECT_EQ(checkCommand(c, pso_shape), Reject::NonFinite);
+  InputGuard guard("grf/cmd");
+  EXPECT_FALSE(guard.accept(checkCommand(c, pso_shape)));
+  EXPECT_EQ(guard.counters().rejected, 1u);
+  EXPECT_EQ(guard.counters().non_finite, 1u);
 }
 
 TEST_F(DdsValidate, OtherTopics) {

@@ -7,3 +7,7 @@ gtest_discover_tests(grf_experiment_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS
 add_test(NAME report.tiny_experiment
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_test.sh $<TARGET_FILE:grf-experiment> ${PROJECT_SOURCE_DIR})
 set_tests_properties(report.tiny_experiment PROPERTIES LABELS report TIMEOUT 300)
+
+add_test(NAME experiments.shards
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shard_test.sh $<TARGET_FILE:grf-experiment> ${PROJECT_SOURCE_DIR})
+set_tests_properties(experiments.shards PROPERTIES LABELS experiments TIMEOUT 300)

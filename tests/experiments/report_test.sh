@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The report generator on a tiny experiment: runs it, generates the report, checks the table,
-# the figures and the snapshots are there, and that a missing results folder is an error.
+# the figures and the snapshots are there, that the wall times come from timing.json (and from
+# aggregate.json in results from before timing.json), and that a missing results folder is an error.
 set -euo pipefail
 runner=$1
 root=$2
@@ -32,6 +33,17 @@ grep -q "^| GRF | 3 |" "$report" || { echo "no GRF row with 3 runs"; cat "$repor
 grep -q "^| global potential | 3 |" "$report" || { echo "no global potential row"; exit 1; }
 grep -q "^| gradient descent (whole energy) | 3 |" "$report" || { echo "no row for the method variant"; exit 1; }
 grep -q "Batch wall time" "$report" || { echo "no wall time"; exit 1; }
+test -s "$work/results/timing.json" || { echo "no timing.json"; exit 1; }
+if grep -q "wall_s" "$work/results/aggregate.json"; then echo "measured times in aggregate.json"; exit 1; fi
+# The us per robot-step column is timing.json's.
+us=$(/usr/bin/python3 -c "import json,sys; t=json.load(open(sys.argv[1])); print(f\"{t['configurations'][0]['methods'][0]['us_per_robot_step']:.2f}\")" "$work/results/timing.json")
+grep -q "^| GRF | 3 |.* | $us |\$" "$report" || { echo "no GRF row with timing.json's $us us per robot-step"; grep "^| GRF" "$report"; exit 1; }
+# Committed results keep their times in aggregate.json: they still render.
+/usr/bin/python3 "$root/experiments/report/make_report.py" --out "$work/old" --noise "$root/experiments/results/fig5-noise" >/dev/null
+old_min=$(/usr/bin/python3 -c "import json,sys; print(f\"{json.load(open(sys.argv[1]))['batch_wall_s'] / 60:.1f}\")" \
+  "$root/experiments/results/fig5-noise/aggregate.json")
+grep -q "Batch wall time (2 cores, 2 runs at a time): \*\*$old_min min\*\*" "$work/old/README.md" \
+  || { echo "committed results lost their wall time"; grep -n "wall time" "$work/old/README.md"; exit 1; }
 grep -q '^| gradient descent (whole energy) | gradient descent | `gradient.energy=full` | `energy: full`' "$report" \
   || { echo "no parameters of the variant"; grep -n "parameters" -A6 "$report"; exit 1; }
 grep -q '^| global potential | global potential | - | `same_distance: 0.3`' "$report" || { echo "no global potential parameters"; exit 1; }

@@ -90,6 +90,7 @@ msg::Neighbour neighbour(std::size_t i) {
   n.ry(value(i, 8));
   n.rvx(value(i, 9));
   n.rvy(value(i, 10));
+  for (std::size_t k = 0; k < msg::MAX_CONTROLLER_MESSAGE; ++k) n.message().push_back(value(i + k, 20));
   return n;
 }
 
@@ -142,6 +143,8 @@ msg::Sensing makeSensing(std::uint32_t id) {
   s.step(std::numeric_limits<std::uint64_t>::max() - 1);
   s.vx(value(30, 12));
   s.vy(value(31, 13));
+  s.x(value(32, 17));
+  s.y(value(33, 18));
   for (std::size_t i = 0; i < msg::MAX_NEIGHBOURS; ++i) {
     s.neighbours().push_back(neighbour(i));
   }
@@ -160,6 +163,7 @@ msg::VelocityCommand makeCommand(std::uint32_t id) {
   c.step(0x0123456789ABCDEFULL);
   c.vx(value(40, 14));
   c.vy(value(2, 15));
+  for (std::size_t k = 0; k < msg::MAX_CONTROLLER_MESSAGE; ++k) c.message().push_back(value(k, 19));
   return c;
 }
 
@@ -239,6 +243,8 @@ void expectEqual(const msg::Neighbour& a, const msg::Neighbour& b) {
   EXPECT_SAME_DOUBLE(a.ry(), b.ry());
   EXPECT_SAME_DOUBLE(a.rvx(), b.rvx());
   EXPECT_SAME_DOUBLE(a.rvy(), b.rvy());
+  ASSERT_EQ(a.message().size(), b.message().size());
+  for (std::size_t k = 0; k < a.message().size(); ++k) EXPECT_SAME_DOUBLE(a.message()[k], b.message()[k]);
 }
 
 template <class T>
@@ -277,6 +283,8 @@ void expectEqual(const msg::Sensing& a, const msg::Sensing& b) {
   EXPECT_EQ(a.step(), b.step());
   EXPECT_SAME_DOUBLE(a.vx(), b.vx());
   EXPECT_SAME_DOUBLE(a.vy(), b.vy());
+  EXPECT_SAME_DOUBLE(a.x(), b.x());
+  EXPECT_SAME_DOUBLE(a.y(), b.y());
   expectEqualSeq(a.neighbours(), b.neighbours(), "neighbours");
   expectEqualSeq(a.segments(), b.segments(), "segments");
   expectEqualSeq(a.circles(), b.circles(), "circles");
@@ -287,6 +295,7 @@ void expectEqual(const msg::VelocityCommand& a, const msg::VelocityCommand& b) {
   EXPECT_EQ(a.step(), b.step());
   EXPECT_SAME_DOUBLE(a.vx(), b.vx());
   EXPECT_SAME_DOUBLE(a.vy(), b.vy());
+  expectEqualDoubles(a.message(), b.message(), "message");
 }
 
 void expectEqual(const msg::RobotState& a, const msg::RobotState& b) {

@@ -9,6 +9,11 @@
 #                  end, the launcher exits non-zero, no process or shared memory left;
 #   kill-launcher  kill -9 of the launcher: every child dies (PR_SET_PDEATHSIG) and removes its
 #                  shared memory;
+#   parity-minimal the same with the minimal baseline (deploy/scenarios/minimal-demo.yaml, 400
+#                  steps): agents keep their robot's heading, the world gives them every robot;
+#   parity-pso     the same with pso-orca (tests/launch/pso-3x3.yaml): each agent's message
+#                  (its PSO fitness and memory) reaches its neighbours' agents through the world;
+#                  pso.update sequential (grf-sim only) is refused with an error naming the key;
 #   discovery      run.transport discovery: the launcher starts a fast-discovery-server, every
 #                  process is its client, the run exits 0 with grf-sim's trajectory, and nothing
 #                  (server included) is left;
@@ -22,7 +27,7 @@
 #                  the discovery timeout.
 # Environment (set by ctest): GRF_BUILD_DIR, GRF_SOURCE_DIR, GRF_TEST_WORK, GRF_TEST_DOMAIN.
 set -euo pipefail
-mode=${1:?usage: $0 parity|sigint|kill-agent|kill-launcher|discovery|source-peer|source-mismatch}
+mode=${1:?usage: $0 parity|parity-minimal|parity-pso|sigint|kill-agent|kill-launcher|discovery|source-peer|source-mismatch}
 domain=${GRF_TEST_DOMAIN:-171}
 work=${GRF_TEST_WORK:-/tmp/grf-launch-tests}/$mode
 # shellcheck source=lib.sh
@@ -56,6 +61,50 @@ EOF
   pgid=$(launch_json "$out" process_group)
   check_no_run_processes
   check_no_shm_left
+  ;;
+
+parity-minimal)
+  # The minimal baseline: each agent keeps its robot's heading (one controller per process, as
+  # grf-sim keeps one per robot), and the world gives every agent every robot (a global view).
+  scenario=$GRF_SOURCE_DIR/deploy/scenarios/minimal-demo.yaml
+  rc=0
+  "$launch" "$scenario" --steps 400 "${common[@]}" --timeout 150 >"$work/launch.out" 2>&1 || rc=$?
+  note "grf-launch exit $rc"
+  [ $rc -eq 0 ] || { cat "$work/launch.out" >&2; fail "grf-launch exited $rc"; }
+  check_csv "$out/trajectory.csv"
+  "$sim" "$scenario" --steps 400 --out "$work/sim" --trajectory --quiet >/dev/null
+  cmp "$work/sim/trajectory.csv" "$out/trajectory.csv" || fail "trajectory.csv differs from grf-sim's"
+  # The check can tell: with the range limited to sensing, this run goes otherwise.
+  "$sim" "$scenario" --steps 400 --set minimal.range=sensing --out "$work/sim-range" --trajectory --quiet >/dev/null
+  ! cmp -s "$work/sim/trajectory.csv" "$work/sim-range/trajectory.csv" ||
+    fail "minimal.range makes no difference here: a world without a global view would pass"
+  pgid=$(launch_json "$out" process_group)
+  check_no_run_processes
+  check_no_shm_left
+  ;;
+
+parity-pso)
+  scenario=$GRF_SOURCE_DIR/tests/launch/pso-3x3.yaml
+  rc=0
+  "$launch" "$scenario" "${common[@]}" --timeout 150 >"$work/launch.out" 2>&1 || rc=$?
+  note "grf-launch exit $rc"
+  [ $rc -eq 0 ] || { cat "$work/launch.out" >&2; fail "grf-launch exited $rc"; }
+  check_csv "$out/trajectory.csv"
+  "$sim" "$scenario" --out "$work/sim" --trajectory --quiet >/dev/null
+  cmp "$work/sim/trajectory.csv" "$out/trajectory.csv" || fail "trajectory.csv differs from grf-sim's"
+  # The check can tell: the order in which messages are seen changes this run.
+  "$sim" "$scenario" --set pso.update=sequential --out "$work/sim-seq" --trajectory --quiet >/dev/null
+  ! cmp -s "$work/sim/trajectory.csv" "$work/sim-seq/trajectory.csv" ||
+    fail "pso.update makes no difference here: messages do not matter in this run"
+  pgid=$(launch_json "$out" process_group)
+  check_no_run_processes
+  check_no_shm_left
+  rc=0
+  "$launch" "$scenario" --out "$work/out-seq" --quiet --bin-dir "$GRF_BUILD_DIR" --set "run.domain=$domain" \
+    --set pso.update=sequential --timeout 30 >"$work/launch-seq.out" 2>&1 || rc=$?
+  [ $rc -eq 2 ] || fail "grf-launch with pso.update=sequential exited $rc, not 2"
+  grep -q "pso.update=sequential: pso.update: sequential runs only in grf-sim" "$work/launch-seq.out" ||
+    { cat "$work/launch-seq.out" >&2; fail "no error naming pso.update"; }
   ;;
 
 discovery)

@@ -27,6 +27,7 @@ const std::vector<Sample>& samples() {
       {"seed", "7", "seed: 7\n", {}},
       {"steps", "123", "steps: 123\n", {}},
       {"controller", "gradient", "controller: gradient\n", {}},
+      {"safety", "orca", "safety: orca\n", {}},
       {"arena.half_width", "3.5", "  half_width: 3.5\n", {}},
       {"arena.obstacles",
        "[{circle: {x: 1, y: 2, radius: 0.5}}]",
@@ -35,6 +36,10 @@ const std::vector<Sample>& samples() {
       {"groups.count", "3", "  count: 3\n", {}},
       {"groups.size", "4", "  size: 4\n", {}},
       {"groups.sizes", "[2, 3]", "  sizes: [2, 3]\n", {}},
+      {"world.walls", "open", "  walls: open\n", {}},
+      {"world.wall_margin", "0.14", "  wall_margin: 0.14\n", {}},
+      {"world.contact", "push-out", "  contact: push-out\n", {}},
+      {"world.contact_distance", "0.1", "  contact_distance: 0.1\n", {}},
       {"model.profile", "paper", "  profile: paper\n", {}},
       {"model.dt", "0.03", "  dt: 0.03\n", {}},
       {"model.max_speed", "0.7", "  max_speed: 0.7\n", {}},
@@ -65,6 +70,9 @@ const std::vector<Sample>& samples() {
       {"sampler.temperature_min", "0.01", "  temperature_min: 0.01\n", {}},
       {"sampler.burn_in", "0.5", "  burn_in: 0.5\n", {}},
       {"sampler.output", "sample", "  output: sample\n", {}},
+      {"sampler.proposal", "published", "  proposal: published\n", {}},
+      {"sampler.wide_sigma", "0.8", "  wide_sigma: 0.8\n", {}},
+      {"sampler.wide_every", "5", "  wide_every: 5\n", {}},
       {"noise.level", "0.06", "  level: 0.06\n", {}},
       {"noise.mode", "per_robot", "  mode: per_robot\n", {}},
       {"init.spread", "0.5", "  spread: 0.5\n", {}},
@@ -85,6 +93,16 @@ const std::vector<Sample>& samples() {
       {"global_potential.other_distance", "1.5", "  other_distance: 1.5\n", {}},
       {"global_potential.gain", "2", "  gain: 2\n", {}},
       {"global_potential.damping", "0", "  damping: 0\n", {}},
+      {"orca.radius", "0.1", "  radius: 0.1\n", {}},
+      {"orca.time_horizon", "2", "  time_horizon: 2\n", {}},
+      {"orca.max_neighbours", "4", "  max_neighbours: 4\n", {}},
+      {"orca.neighbour_distance", "0.8", "  neighbour_distance: 0.8\n", {}},
+      {"minimal.initial_heading", "velocity", "  initial_heading: velocity\n", {}},
+      {"minimal.range", "sensing", "  range: sensing\n", {}},
+      {"minimal.wrap", "true", "  wrap: true\n", {}},
+      {"pso.update", "sequential", "  update: sequential\n", {}},
+      {"pso.clock", "double-step", "  clock: double-step\n", {}},
+      {"pso.initial_memory", "uninitialised", "  initial_memory: uninitialised\n", {}},
       {"robots.namespace", "epuck_{id}/base", "  namespace: \"epuck_{id}/base\"\n", {}},
       {"robots.pose_topic", "odom", "  pose_topic: \"odom\"\n", {}},
       {"robots.pose_type", "odometry", "  pose_type: odometry\n", {}},
@@ -172,7 +190,7 @@ TEST(ScenarioSchema, AllowedKeysOfEverySectionAreTheTables) {
       if (std::find(sections.begin(), sections.end(), s) == sections.end()) sections.push_back(s);
     }
   }
-  EXPECT_EQ(sections.size(), 14u);
+  EXPECT_EQ(sections.size(), 18u);
   for (const std::string& s : sections) {
     SCOPED_TRACE(s);
     const std::string key = s.empty() ? "zzz" : s + ".zzz";

@@ -376,7 +376,7 @@ TEST(ScenarioErrors, UnknownKeys) {
 
 TEST(ScenarioErrors, UnknownEnumValues) {
   expectError("controller: magic\n", 1, "controller",
-              "unknown value 'magic' (allowed: grf, gradient, global-potential)");
+              "unknown value 'magic' (allowed: grf, gradient, global-potential, minimal, pso-orca)");
   expectError("model:\n  profile: fancy\n", 2, "model.profile", "allowed: reference, paper");
   expectError("model:\n  speed_limit: circle\n", 2, "model.speed_limit", "box, euclidean");
   expectError("sampler:\n  schedule: linear\n", 2, "sampler.schedule", "constant, geometric");
@@ -770,7 +770,8 @@ TEST(ScenarioEnumNames, CommandLineNamesAreTheFileNames) {
 // Controllers and transports: the names the reader accepts, from its own tables; the labels the
 // logs use for run modes (tests read "steps (lock-step)" in the world's log).
 TEST(ScenarioEnumNames, ControllersTransportsAndModeLabels) {
-  EXPECT_EQ(controllerNames(), (std::vector<std::string>{"grf", "gradient", "global-potential"}));
+  EXPECT_EQ(controllerNames(),
+            (std::vector<std::string>{"grf", "gradient", "global-potential", "minimal", "pso-orca"}));
   for (const std::string& c : controllerNames()) {
     const Scenario s = parseScenario("controller: " + c + "\n", "<test>", {});
     EXPECT_EQ(controllerName(s.controller), c);

@@ -18,6 +18,7 @@ void NeighbourhoodBuilder::begin(Neighbourhood& out, std::uint32_t self_id, std:
   out.step = step;
   out.own_velocity = own_velocity;
   out.neighbours.clear();
+  out.messages.clear();
 }
 
 void NeighbourhoodBuilder::end(Neighbourhood& out, Vec2 self_position) const {

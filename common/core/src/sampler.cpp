@@ -9,6 +9,7 @@
 #endif
 
 #include "grf/potential.hpp"
+#include "grf/published_draws.hpp"
 #include "grf/random_lanes.hpp"
 
 namespace grf {
@@ -114,12 +115,29 @@ Vec2 GrfSampler::nextVelocity(const Neighbourhood& nb) {
   // Slot 0 is the chain start x_0 = v_i(t); slots 1..K are the proposals, all centred on v.
   ux_[0] = v.x;
   uy_[0] = v.y;
-  // Proposal k's offsets are normals 2(k-1) and 2(k-1)+1 of the step's batch.
   const auto k_count = static_cast<std::size_t>(k_max);
-  drawNormals({seed_, nb.self_id, nb.step, Purpose::Proposal}, normals_.data(), 2 * k_count);
-  for (std::size_t k = 1; k <= k_count; ++k) {
-    ux_[k] = v.x + sp_.sigma * normals_[2 * k - 2];
-    uy_[k] = v.y + sp_.sigma * normals_[2 * k - 1];
+  if (sp_.proposal == ProposalDraws::Published) {
+    // x from one engine, y from the other, each through a fresh distribution (published_draws.hpp).
+    PublishedEngines engines = publishedEngines(seed_, nb.self_id, nb.step);
+    for (std::size_t k = 1; k <= k_count; ++k) {
+      ux_[k] = freshNormal(engines.x, v.x, sp_.sigma);
+      uy_[k] = freshNormal(engines.y, v.y, sp_.sigma);
+    }
+  } else {
+    // Proposal k's offsets are normals 2(k-1) and 2(k-1)+1 of the step's batch.
+    drawNormals({seed_, nb.self_id, nb.step, Purpose::Proposal}, normals_.data(), 2 * k_count);
+    for (std::size_t k = 1; k <= k_count; ++k) {
+      ux_[k] = v.x + sp_.sigma * normals_[2 * k - 2];
+      uy_[k] = v.y + sp_.sigma * normals_[2 * k - 1];
+    }
+    if (sp_.proposal == ProposalDraws::Mixture) {
+      // Stratified, not drawn: exactly one proposal in wide_every is wide, at fixed places.
+      const auto every = static_cast<std::size_t>(sp_.wide_every);
+      for (std::size_t k = every; k <= k_count; k += every) {
+        ux_[k] = v.x + sp_.wide_sigma * normals_[2 * k - 2];
+        uy_[k] = v.y + sp_.wide_sigma * normals_[2 * k - 1];
+      }
+    }
   }
   limitSpeeds(ux_.data() + 1, uy_.data() + 1, k_count, mp.max_speed, mp.speed_limit);
   energy_.energies(ux_.data(), uy_.data(), k_count + 1, e_.data());

@@ -55,6 +55,15 @@ Key choice(const char* path, Get get, const yaml::EnumTable<E, N>& table) {
           {}};
 }
 
+template <typename Get>
+Key flag(const char* path, Get get) {
+  return {path,
+          [get](const yaml::Value& v, const yaml::Section&, Scenario& s) { get(s) = v.boolean(); },
+          [get](const Scenario& s) { return std::string(get(s) ? "true" : "false"); },
+          {},
+          {}};
+}
+
 // The key's name is the field's path in Scenario, so the two cannot drift apart.
 #define GRF_FIELD(path) \
 #path, [](auto& s) -> auto& { return s.path; }
@@ -116,10 +125,25 @@ void checkGroupTotal(const yaml::Section& sec, const Scenario& s) {
                        formatInt(count * size) + ") must be <= " + formatInt(kMaxRobots));
 }
 
+// world.wall_margin: after arena.half_width (the table's order), so that the clamp it leaves,
+// [-(W - margin), W - margin], is checked against the final width.
+void readWallMargin(const yaml::Value& v, const yaml::Section&, Scenario& s) {
+  const double margin = v.number(yaml::kNonNegative);
+  if (margin >= s.arena_half_width) {
+    v.error("must be below arena.half_width (" + formatDouble(s.arena_half_width) + "), got " + formatDouble(margin));
+  }
+  s.world.wall_margin = margin;
+}
+
 // run.source: peer and run.transport: star cannot work together; the error names whichever the
 // file gave.
 void readSource(const yaml::Value& v, const yaml::Section& sec, Scenario& s) {
   s.run.source = v.enumeration(kSources);
+  if (s.run.source == NeighbourSource::Peer && s.controller == Controller::PsoOrca) {
+    v.error(
+        "peer is not available for controller pso-orca: it needs its own position and its neighbours' messages, "
+        "which only the world's grf/sensing carries; use run.source: sensing");
+  }
   if (s.run.source == NeighbourSource::Peer && !sec.has("transport") && s.run.transport == transport::kStar) {
     v.error(
         "peer needs agents to reach each other, and the default run.transport 'star' lets them "
@@ -167,6 +191,7 @@ std::vector<Key> makeKeys() {
       integer(GRF_FIELD(seed), 0, kMaxU64),
       integer(GRF_FIELD(steps), 1, kMaxU64),
       choice(GRF_FIELD(controller), kControllers),
+      choice(GRF_FIELD(safety), kSafeties),
 
       number(
           "arena.half_width", [](auto& s) -> auto& { return s.arena_half_width; }, yaml::kPositive),
@@ -212,6 +237,15 @@ std::vector<Key> makeKeys() {
        {},
        {"groups.count", "groups.size"}},
 
+      choice(GRF_FIELD(world.walls), kWallModes),
+      {"world.wall_margin",
+       readWallMargin,
+       [](const Scenario& s) { return formatDouble(s.world.wall_margin); },
+       {},
+       {}},
+      choice(GRF_FIELD(world.contact), kContactModes),
+      number(GRF_FIELD(world.contact_distance), yaml::kPositive),
+
       choice(GRF_FIELD(model.profile), kProfiles),
       number(GRF_FIELD(model.dt), yaml::kPositive),
       number(GRF_FIELD(model.max_speed), yaml::kPositive),
@@ -243,6 +277,9 @@ std::vector<Key> makeKeys() {
       number(GRF_FIELD(sampler.temperature_min), yaml::kPositive),
       number(GRF_FIELD(sampler.burn_in), yaml::kUnitHalfOpen),
       choice(GRF_FIELD(sampler.output), kOutputs),
+      choice(GRF_FIELD(sampler.proposal), kProposalDraws),
+      number(GRF_FIELD(sampler.wide_sigma), yaml::kPositive),
+      integer(GRF_FIELD(sampler.wide_every), 1, kMaxProposals),
 
       number(GRF_FIELD(noise.level), yaml::kUnit),
       choice(GRF_FIELD(noise.mode), kNoiseModes),
@@ -271,6 +308,34 @@ std::vector<Key> makeKeys() {
       number(GRF_FIELD(global_potential.other_distance), yaml::kPositive),
       number(GRF_FIELD(global_potential.gain), yaml::kPositive),
       number(GRF_FIELD(global_potential.damping), yaml::kNonNegative),
+
+      number(GRF_FIELD(orca.radius), yaml::kPositive),
+      number(GRF_FIELD(orca.time_horizon), yaml::kPositive),
+      integer(GRF_FIELD(orca.max_neighbours), 1, kMaxRobots),
+      // Unset follows model.sensing_range; written as the value in effect.
+      {"orca.neighbour_distance",
+       [](const yaml::Value& v, const yaml::Section&, Scenario& s) {
+         s.orca.neighbour_distance = v.number(yaml::kPositive);
+       },
+       [](const Scenario& s) { return formatDouble(s.orca.neighbourDistance(s.model)); },
+       {},
+       {}},
+
+      choice(GRF_FIELD(minimal.initial_heading), kMinimalHeadings),
+      choice(GRF_FIELD(minimal.range), kMinimalRanges),
+      flag(GRF_FIELD(minimal.wrap)),
+
+      {"pso.update",
+       [](const yaml::Value& v, const yaml::Section&, Scenario& s) {
+         s.pso.update = v.enumeration(kPsoUpdates);
+         // checkDistributedController names it when a distributed run is asked for.
+         s.pso.update_location = yaml::location(v.source(), v.key(), v.mark());
+       },
+       [](const Scenario& s) { return std::string(yaml::enumName(kPsoUpdates, s.pso.update)); },
+       {},
+       {}},
+      choice(GRF_FIELD(pso.clock), kPsoClocks),
+      choice(GRF_FIELD(pso.initial_memory), kPsoInitialMemories),
 
       rosName("robots.namespace", &RobotParams::ros_namespace, true),
       rosName("robots.pose_topic", &RobotParams::pose_topic, false),

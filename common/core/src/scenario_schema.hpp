@@ -57,8 +57,11 @@ const Key* findKey(const std::string& path);
 // ---------------------------------------------------------------------------------------------
 // The file's names of enum values
 
-inline constexpr yaml::EnumTable<Controller, 3> kControllers{
-    {{"grf", Controller::Grf}, {"gradient", Controller::Gradient}, {"global-potential", Controller::GlobalPotential}}};
+inline constexpr yaml::EnumTable<Controller, 5> kControllers{{{"grf", Controller::Grf},
+                                                              {"gradient", Controller::Gradient},
+                                                              {"global-potential", Controller::GlobalPotential},
+                                                              {"minimal", Controller::Minimal},
+                                                              {"pso-orca", Controller::PsoOrca}}};
 inline constexpr yaml::EnumTable<Profile, 2> kProfiles{{{"reference", Profile::Reference}, {"paper", Profile::Paper}}};
 inline constexpr yaml::EnumTable<SpeedLimit, 2> kSpeedLimits{
     {{"box", SpeedLimit::Box}, {"euclidean", SpeedLimit::Euclidean}}};
@@ -66,8 +69,24 @@ inline constexpr yaml::EnumTable<TemperatureSchedule, 2> kSchedules{
     {{"constant", TemperatureSchedule::Constant}, {"geometric", TemperatureSchedule::Geometric}}};
 inline constexpr yaml::EnumTable<SamplerOutput, 2> kOutputs{
     {{"mean", SamplerOutput::Mean}, {"sample", SamplerOutput::Sample}}};
+inline constexpr yaml::EnumTable<ProposalDraws, 3> kProposalDraws{
+    {{"normal", ProposalDraws::Normal}, {"published", ProposalDraws::Published}, {"mixture", ProposalDraws::Mixture}}};
 inline constexpr yaml::EnumTable<GradientEnergy, 2> kGradientEnergies{
     {{"potential", GradientEnergy::Potential}, {"full", GradientEnergy::Full}}};
+inline constexpr yaml::EnumTable<WallMode, 2> kWallModes{{{"solid", WallMode::Solid}, {"open", WallMode::Open}}};
+inline constexpr yaml::EnumTable<ContactMode, 2> kContactModes{
+    {{"none", ContactMode::None}, {"push-out", ContactMode::PushOut}}};
+inline constexpr yaml::EnumTable<MinimalHeading, 2> kMinimalHeadings{
+    {{"zero", MinimalHeading::Zero}, {"velocity", MinimalHeading::Velocity}}};
+inline constexpr yaml::EnumTable<MinimalRange, 2> kMinimalRanges{
+    {{"unlimited", MinimalRange::Unlimited}, {"sensing", MinimalRange::Sensing}}};
+inline constexpr yaml::EnumTable<PsoUpdate, 2> kPsoUpdates{
+    {{"synchronous", PsoUpdate::Synchronous}, {"sequential", PsoUpdate::Sequential}}};
+inline constexpr yaml::EnumTable<PsoClock, 2> kPsoClocks{
+    {{"step", PsoClock::Step}, {"double-step", PsoClock::DoubleStep}}};
+inline constexpr yaml::EnumTable<PsoInitialMemory, 2> kPsoInitialMemories{
+    {{"empty", PsoInitialMemory::Empty}, {"uninitialised", PsoInitialMemory::Uninitialised}}};
+inline constexpr yaml::EnumTable<Safety, 2> kSafeties{{{"none", Safety::None}, {"orca", Safety::Orca}}};
 inline constexpr yaml::EnumTable<NoiseMode, 2> kNoiseModes{
     {{"per_observation", NoiseMode::PerObservation}, {"per_robot", NoiseMode::PerRobot}}};
 inline constexpr yaml::EnumTable<RunMode, 3> kRunModes{

@@ -61,8 +61,9 @@ void SensingModel::sense(std::uint32_t index, Neighbourhood& out) const {
       if (j != index) ids.push_back(j);
     });
   }
-  std::sort(ids.begin(), ids.end());
+  if (!global_view_) std::sort(ids.begin(), ids.end());  // a global view is gathered in id order
   builder_.begin(out, self.id, self.group, state_->step, self.velocity);
+  out.own_position = self.position;
   for (const std::uint32_t j : ids) {
     const RobotState& other = state_->robots[j];
     Vec2 rel_position, rel_velocity;
@@ -78,7 +79,9 @@ void SensingModel::sense(std::uint32_t index, Neighbourhood& out) const {
       rel_position = noisy_pos_[j] - self.position;
       rel_velocity = noisy_vel_[j] - self.velocity;
     }
-    builder_.offer(out, other.id, other.group, rel_position, rel_velocity);
+    const std::span<const double> message =
+        messages_ ? std::span<const double>((*messages_)[j]) : std::span<const double>();
+    builder_.offer(out, other.id, other.group, rel_position, rel_velocity, message);
   }
   builder_.end(out, self.position);
 }

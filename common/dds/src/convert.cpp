@@ -1,8 +1,10 @@
 #include "grf/dds/convert.hpp"
 
 #include <chrono>
+#include <span>
 #include <string>
 
+#include "grf/controller.hpp"
 #include "grf/dds/participant.hpp"
 
 namespace grf::dds {
@@ -57,6 +59,8 @@ void toMsg(const Neighbourhood& in, grf_msgs::Sensing& out) {
   out.step(in.step);
   out.vx(in.own_velocity.x);
   out.vy(in.own_velocity.y);
+  out.x(in.own_position.x);
+  out.y(in.own_position.y);
   auto& ns = out.neighbours();
   ns.resize(in.neighbours.size());
   for (std::size_t k = 0; k < in.neighbours.size(); ++k) {
@@ -68,6 +72,10 @@ void toMsg(const Neighbourhood& in, grf_msgs::Sensing& out) {
     m.ry(n.rel_position.y);
     m.rvx(n.rel_velocity.x);
     m.rvy(n.rel_velocity.y);
+    const std::span<const double> message = in.messageOf(n);
+    checkBound(message.size(), grf_msgs::MAX_CONTROLLER_MESSAGE, "a neighbour's controller message",
+               "MAX_CONTROLLER_MESSAGE");
+    m.message().assign(message.begin(), message.end());
   }
   copySeq(in.obstacles.segments, out.segments());
   copySeq(in.obstacles.circles, out.circles());
@@ -78,11 +86,19 @@ void fromMsg(const grf_msgs::Sensing& in, std::uint32_t self_group, Neighbourhoo
   out.self_group = self_group;
   out.step = in.step();
   out.own_velocity = {in.vx(), in.vy()};
+  out.own_position = {in.x(), in.y()};
   const auto& ns = in.neighbours();
   out.neighbours.resize(ns.size());
+  out.messages.clear();
   for (std::size_t k = 0; k < ns.size(); ++k) {
     const grf_msgs::Neighbour& m = ns[k];
-    out.neighbours[k] = {m.id(), m.group(), {m.rx(), m.ry()}, {m.rvx(), m.rvy()}};
+    out.neighbours[k] = {m.id(),
+                         m.group(),
+                         {m.rx(), m.ry()},
+                         {m.rvx(), m.rvy()},
+                         static_cast<std::uint32_t>(out.messages.size()),
+                         static_cast<std::uint32_t>(m.message().size())};
+    out.messages.insert(out.messages.end(), m.message().begin(), m.message().end());
   }
   copySeqBack(in.segments(), out.obstacles.segments);
   copySeqBack(in.circles(), out.obstacles.circles);
@@ -182,6 +198,11 @@ std::unique_ptr<grf_msgs::WorldInfo> makeWorldInfo(const Scenario& s, const std:
   checkBound(world.segments.size(), grf_msgs::MAX_ARENA_SEGMENTS, "arena segments", "MAX_ARENA_SEGMENTS");
   checkBound(world.circles.size(), grf_msgs::MAX_ARENA_CIRCLES, "arena circles", "MAX_ARENA_CIRCLES");
   checkBound(s.groupCount(), grf_msgs::MAX_GROUPS, "groups", "MAX_GROUPS");
+  // A controller with a global view senses every other robot in one grf/sensing sample.
+  if (needsGlobalView(s)) {
+    checkBound(s.robotCount() - 1, grf_msgs::MAX_NEIGHBOURS, "neighbours of a global view (every other robot)",
+               "MAX_NEIGHBOURS");
+  }
   const std::string yaml = scenarioToYaml(s);
   checkBound(yaml.size(), grf_msgs::MAX_SCENARIO_YAML, "scenario YAML characters", "MAX_SCENARIO_YAML");
   checkBound(run_id.size(), grf_msgs::MAX_RUN_ID, "run id characters", "MAX_RUN_ID");

@@ -4,6 +4,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include "grf/controller.hpp"
+
 namespace grf::dds {
 
 const char* rejectName(Reject r) {
@@ -77,6 +79,7 @@ SwarmShape SwarmShape::of(const Scenario& s) {
   shape.robots = s.robotCount();
   shape.groups = s.groupCount();
   shape.group_of = s.groupOfRobots();
+  shape.message_size = maxControllerMessage(s);
   return shape;
 }
 
@@ -91,6 +94,16 @@ bool groupOk(const SwarmShape& shape, std::uint32_t id, std::uint32_t group) {
 Reject checkSegments(const std::vector<grf_msgs::Segment>& segs) {
   for (const auto& g : segs) {
     if (!finite(g.ax()) || !finite(g.ay()) || !finite(g.bx()) || !finite(g.by())) return Reject::NonFinite;
+  }
+  return Reject::None;
+}
+
+// A controller message: within its bound, of the controller's size or empty, finite.
+Reject checkMessage(const std::vector<double>& m, const SwarmShape& shape) {
+  if (m.size() > grf_msgs::MAX_CONTROLLER_MESSAGE) return Reject::Oversize;
+  if (!m.empty() && m.size() != shape.message_size) return Reject::Invalid;
+  for (const double v : m) {
+    if (!finite(v)) return Reject::NonFinite;
   }
   return Reject::None;
 }
@@ -112,7 +125,7 @@ Reject checkSensing(const grf_msgs::Sensing& s, const SwarmShape& shape, std::ui
   }
   if (s.robot_id() != self_id || !shape.knownId(s.robot_id())) return Reject::UnknownId;
   if (s.extra_copies() > grf_msgs::MAX_EXTRA_COPIES) return Reject::Invalid;
-  if (!finite(s.vx()) || !finite(s.vy())) return Reject::NonFinite;
+  if (!finite(s.vx()) || !finite(s.vy()) || !finite(s.x()) || !finite(s.y())) return Reject::NonFinite;
   std::int64_t previous = -1;
   for (const auto& n : s.neighbours()) {
     if (!shape.knownId(n.id())) return Reject::UnknownId;
@@ -120,6 +133,7 @@ Reject checkSensing(const grf_msgs::Sensing& s, const SwarmShape& shape, std::ui
     previous = n.id();
     if (!groupOk(shape, n.id(), n.group())) return Reject::UnknownGroup;
     if (!finite(n.rx()) || !finite(n.ry()) || !finite(n.rvx()) || !finite(n.rvy())) return Reject::NonFinite;
+    if (Reject r = checkMessage(n.message(), shape); r != Reject::None) return r;
   }
   if (Reject r = checkSegments(s.segments()); r != Reject::None) return r;
   return checkCircles(s.circles());
@@ -128,7 +142,7 @@ Reject checkSensing(const grf_msgs::Sensing& s, const SwarmShape& shape, std::ui
 Reject checkCommand(const grf_msgs::VelocityCommand& c, const SwarmShape& shape) {
   if (!shape.knownId(c.robot_id())) return Reject::UnknownId;
   if (!finite(c.vx()) || !finite(c.vy())) return Reject::NonFinite;
-  return Reject::None;
+  return checkMessage(c.message(), shape);
 }
 
 Reject checkRobotState(const grf_msgs::RobotState& r, const SwarmShape& shape) {

@@ -5,6 +5,7 @@
 // neighbours within lambda by increasing id, relative to the robot, and the obstacles near it.
 
 #include <cstdint>
+#include <span>
 
 #include "grf/neighbourhood.hpp"
 #include "grf/obstacles.hpp"
@@ -21,11 +22,15 @@ class NeighbourhoodBuilder {
   /// Starts robot `self_id`'s neighbourhood of `step`, with no neighbours yet.
   void begin(Neighbourhood& out, std::uint32_t self_id, std::uint32_t self_group, std::uint64_t step,
              Vec2 own_velocity) const;
-  /// Robot `id` as observed (relative position and velocity, noise included): kept when within
-  /// the sensing range. Offer robots by increasing id.
-  void offer(Neighbourhood& out, std::uint32_t id, std::uint32_t group, Vec2 rel_position, Vec2 rel_velocity) const {
+  /// Robot `id` as observed (relative position and velocity, noise included) with the message
+  /// its controller last published: kept when within the sensing range. Offer robots by
+  /// increasing id.
+  void offer(Neighbourhood& out, std::uint32_t id, std::uint32_t group, Vec2 rel_position, Vec2 rel_velocity,
+             std::span<const double> message = {}) const {
     if (global_view_ || rel_position.x * rel_position.x + rel_position.y * rel_position.y <= range2_) {
-      out.neighbours.push_back({id, group, rel_position, rel_velocity});
+      out.neighbours.push_back({id, group, rel_position, rel_velocity, static_cast<std::uint32_t>(out.messages.size()),
+                                static_cast<std::uint32_t>(message.size())});
+      out.messages.insert(out.messages.end(), message.begin(), message.end());
     }
   }
   /// The obstacles near the robot at `self_position`.

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,9 +12,13 @@ namespace grf {
 enum class Profile { Reference, Paper };
 enum class SpeedLimit { Box, Euclidean };
 enum class SamplerOutput { Mean, Sample };
+// Where the proposals' offsets come from: the run's keyed normal batches; an emulation of the
+// published code's draws (two clock-seeded minstd_rand0 engines per chain; published_draws.hpp);
+// or, beyond the paper, a stratified mixture: every wide_every-th proposal with wide_sigma.
+enum class ProposalDraws { Normal, Published, Mixture };
 enum class TemperatureSchedule { Constant, Geometric };
 enum class NoiseMode { PerObservation, PerRobot };
-enum class Controller { Grf, Gradient, GlobalPotential };
+enum class Controller { Grf, Gradient, GlobalPotential, Minimal, PsoOrca };
 // What the gradient baseline descends: the potential field of positions (pair and obstacle
 // potentials, the classic potential-field method) or the whole energy E(u) of the velocity.
 enum class GradientEnergy { Potential, Full };
@@ -57,6 +62,9 @@ struct SamplerParams {
   double temperature_min = 1e-3;
   double burn_in = 0.6;  // b = floor(burn_in * (K + 1))
   SamplerOutput output = SamplerOutput::Mean;
+  ProposalDraws proposal = ProposalDraws::Normal;
+  double wide_sigma = 0.5;  // mixture: the wide component's standard deviation
+  int wide_every = 10;      // mixture: proposals k = wide_every, 2 wide_every, ... are wide
 };
 
 struct NoiseParams {
@@ -81,6 +89,44 @@ struct GlobalPotentialParams {
   double other_distance = 1.2;  // equilibrium distance to other groups (m)
   double gain = 1.0;
   double damping = 0.5;
+};
+
+// The minimal baseline (Mitrano et al.'s ternary sensor; baselines.md section 1). Each field
+// defaults to the published code's behaviour; the other value is the paper's reading.
+enum class MinimalHeading { Zero, Velocity };    // initial heading: 0, or atan2 of the initial velocity
+enum class MinimalRange { Unlimited, Sensing };  // the cone sees the whole arena, or model.sensing_range
+struct MinimalParams {
+  MinimalHeading initial_heading = MinimalHeading::Zero;
+  MinimalRange range = MinimalRange::Unlimited;
+  bool wrap = false;  // wrap the bearing difference to [-pi, pi) (the code does not)
+};
+
+// safety: a filter on whatever velocity the controller chose (none, or ORCA's collision
+// avoidance: orca.hpp, orca_safety.hpp).
+enum class Safety { None, Orca };
+struct OrcaParams {
+  // Each robot's radius: the model's 0.07 m body plus 0.02 m, the distance it covers in one step
+  // at full speed (1 m/s x 0.02 s), so that a command applied one step late (real time) or
+  // positions sensed with noise still leave the bodies apart. Also the published PSO's value.
+  double radius = 0.09;
+  double time_horizon = 3.0;  // tau (s)
+  std::uint32_t max_neighbours = 10;
+  // Neighbours nearer than this (strictly) are avoided; unset: model.sensing_range. A robot
+  // avoids only what it senses, so a larger value acts as the sensing range.
+  std::optional<double> neighbour_distance;
+  double neighbourDistance(const ModelParams& m) const { return neighbour_distance.value_or(m.sensing_range); }
+};
+
+// pso-orca (Inacio et al.'s PSO behind ORCA; pso_controller.hpp, baselines.md section 2). Each
+// field defaults to what the published code means to do; the other value is what it does.
+enum class PsoUpdate { Synchronous, Sequential };      // neighbours' n and memory: last step's, or this step's
+enum class PsoClock { Step, DoubleStep };              // t = step dt, or the code's float clock at 2 dt a step
+enum class PsoInitialMemory { Empty, Uninitialised };  // emptyMem = 1 at start, or 0 (the garbage)
+struct PsoParams {
+  PsoUpdate update = PsoUpdate::Synchronous;
+  std::string update_location;  // where a sequential update was asked for (file:line), for errors
+  PsoClock clock = PsoClock::Step;
+  PsoInitialMemory initial_memory = PsoInitialMemory::Empty;
 };
 
 // Switch every profile-dependent default to the paper profile's values.

@@ -32,7 +32,10 @@ enum class Purpose : std::uint32_t {
   Accept = 3,
   NoiseObservation = 4,  // extra = observed robot id
   NoiseRobot = 5,
-  Emulator = 6,  // grf-robot-emu: extra unused; the step is the capture number
+  Emulator = 6,          // grf-robot-emu: extra unused; the step is the capture number
+  PsoInitialMemory = 7,  // pso-orca: the random initial otherMem (step 0)
+  PsoStep = 8,           // pso-orca: a step's lattice draws (glibc rand() in the published code)
+  PublishedSeeds = 20,   // sampler.proposal published: the chain's two engine seeds
 };
 
 // xoshiro256++ seeded by mixing the key through SplitMix64.

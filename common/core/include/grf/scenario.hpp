@@ -37,6 +37,17 @@ inline constexpr std::string_view kSecure = "secure";
 inline bool isStar(std::string_view t) { return t == kStar || t == kSecure; }
 }  // namespace transport
 
+// The arena's physics (integrate): what the walls and the robots' bodies do to a position.
+// Any controller may use them; the defaults are the GRF runs' (solid walls at W, no contact).
+enum class WallMode { Solid, Open };       // solid: positions clamped to the arena; open: no clamp at all
+enum class ContactMode { None, PushOut };  // push-out: an overlapping robot is put back at contact distance
+struct WorldParams {
+  WallMode walls = WallMode::Solid;
+  double wall_margin = 0.0;  // solid walls clamp positions to [-(W - margin), W - margin]
+  ContactMode contact = ContactMode::None;
+  double contact_distance = 0.14;  // centre distance at which two bodies touch (2 x 0.07 m)
+};
+
 struct InitParams {
   double spread = 0.9;  // positions and velocities uniform in [-spread W, spread W]^2
 };
@@ -63,14 +74,19 @@ struct Scenario {
   ObstacleSet obstacles;          // scenario obstacles (the walls are added by worldObstacles())
   std::vector<std::uint32_t> group_sizes = std::vector<std::uint32_t>(5, 10);
   Controller controller = Controller::Grf;
+  Safety safety = Safety::None;
   ModelParams model;
   SamplerParams sampler;
   NoiseParams noise;
+  WorldParams world;
   InitParams init;
   MetricsParams metrics;
   RunParams run;
   GradientParams gradient;
   GlobalPotentialParams global_potential;
+  OrcaParams orca;
+  PsoParams pso;
+  MinimalParams minimal;
   RobotParams robots;       // run.mode bridge, grf-robot-emu and onboard agents
   EmulatorParams emulator;  // grf-robot-emu
 

@@ -27,6 +27,11 @@ class SensingModel {
   // What robot `index` senses this step. Const and thread-safe after update().
   void sense(std::uint32_t index, Neighbourhood& out) const;
 
+  // The robots' last messages, by index (VelocityController::message), handed to the robots
+  // that sense them; null (the default): no messages. Read by sense(), not copied: keep them
+  // alive and unchanged while robots sense.
+  void setMessages(const std::vector<std::vector<double>>* messages) { messages_ = messages; }
+
   double positionSigma() const { return pos_sigma_; }
   double velocitySigma() const { return vel_sigma_; }
 
@@ -37,6 +42,7 @@ class SensingModel {
   bool global_view_;
   double pos_sigma_, vel_sigma_, search_range_;
   const SwarmState* state_ = nullptr;
+  const std::vector<std::vector<double>>* messages_ = nullptr;
   std::vector<Vec2> positions_;
   std::vector<Vec2> noisy_pos_, noisy_vel_;  // per-robot noise mode
   SpatialGrid grid_;

@@ -1,7 +1,7 @@
 // The whole swarm in one process (grf-sim): sensing emulation, one controller per robot and
 // the kinematics, with robots updated in parallel. Every robot's update depends only on the
-// step-t state and its own keyed random streams, so the result is the same bit for bit for
-// any number of threads.
+// step-t state, its own keyed random streams and its own controller's state (if it keeps any),
+// so the result is the same bit for bit for any number of threads.
 #pragma once
 
 #include <atomic>
@@ -44,8 +44,15 @@ class Simulation {
   SwarmMetrics metrics_;
   std::vector<Vec2> commands_;
 
-  // Per worker: its controller and its neighbourhood buffer (controllers keep scratch space).
+  // Per worker: its controller and its neighbourhood buffer (controllers keep scratch space);
+  // per robot instead when the controller keeps state of its robot (controllerKeepsState).
   std::vector<std::unique_ptr<VelocityController>> controllers_;
+  bool controller_per_robot_ = false;
+  // Controllers that gossip (controllerSendsMessages): each robot's last message, by index,
+  // read by the sensing; sequential_: robots updated one by one, reading this step's messages.
+  std::vector<std::vector<double>> messages_;
+  bool sequential_ = false;
+  void collectMessages();
   // One cache line apart at least: workers write their own neighbourhood buffer constantly.
   struct alignas(64) WorkerBuffer {
     Neighbourhood nb;

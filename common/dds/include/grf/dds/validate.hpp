@@ -55,13 +55,17 @@ struct SwarmShape {
   std::uint32_t robots = 0;
   std::uint32_t groups = 0;
   std::vector<std::uint32_t> group_of;  ///< group of each robot id
+  /// Doubles of a controller message (grf::maxControllerMessage): a message holds this many or
+  /// none (not yet sent); 0: the controller sends none.
+  std::size_t message_size = 0;
   static SwarmShape of(const Scenario& s);
   bool knownId(std::uint64_t id) const { return id < robots; }
 };
 
-/// A Sensing sample meant for robot `self_id` (neighbours, obstacles, own velocity).
+/// A Sensing sample meant for robot `self_id` (neighbours and their messages, obstacles, own
+/// velocity and position).
 Reject checkSensing(const grf_msgs::Sensing& s, const SwarmShape& shape, std::uint32_t self_id);
-/// A VelocityCommand (the caller checks its step against the step it waits for).
+/// A VelocityCommand with its message (the caller checks its step against the step it waits for).
 Reject checkCommand(const grf_msgs::VelocityCommand& c, const SwarmShape& shape);
 /// A RobotState of grf/pose or grf/state.
 Reject checkRobotState(const grf_msgs::RobotState& r, const SwarmShape& shape);

@@ -1,0 +1,39 @@
+#include "grf/orca_safety.hpp"
+
+#include <algorithm>
+
+namespace grf {
+
+void orcaNeighbourList(const Neighbourhood& nb, double range, std::size_t max, std::vector<std::uint32_t>& out,
+                       std::vector<std::pair<double, std::uint32_t>>& scratch) {
+  scratch.clear();
+  const double range2 = range * range;
+  for (std::uint32_t k = 0; k < nb.neighbours.size(); ++k) {
+    const Vec2 p = nb.neighbours[k].rel_position;
+    const double d2 = p.x * p.x + p.y * p.y;
+    if (d2 < range2) scratch.emplace_back(d2, k);
+  }
+  // nb.neighbours is in increasing id order, so the index breaks distance ties by id.
+  const std::size_t keep = std::min(max, scratch.size());
+  std::partial_sort(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(keep), scratch.end());
+  out.clear();
+  for (std::size_t k = 0; k < keep; ++k) out.push_back(scratch[k].second);
+}
+
+OrcaSafety::OrcaSafety(std::unique_ptr<VelocityController> inner, const ModelParams& model, const OrcaParams& params)
+    : inner_(std::move(inner)),
+      solver_{2.0 * params.radius, params.time_horizon, model.dt, model.max_speed},
+      range_(params.neighbourDistance(model)),
+      max_neighbours_(params.max_neighbours) {}
+
+Vec2 OrcaSafety::nextVelocity(const Neighbourhood& nb) {
+  preferred_ = inner_->nextVelocity(nb);
+  orcaNeighbourList(nb, range_, max_neighbours_, list_, sort_scratch_);
+  neighbours_.clear();
+  for (const std::uint32_t k : list_) {
+    neighbours_.push_back({nb.neighbours[k].rel_position, nb.neighbours[k].rel_velocity});
+  }
+  return orcaVelocity(nb.own_velocity, preferred_, neighbours_, solver_, scratch_).velocity;
+}
+
+}  // namespace grf
