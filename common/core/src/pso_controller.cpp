@@ -176,7 +176,8 @@ Vec2 PsoController::nextVelocity(const Neighbourhood& nb) {
   } else {
     // C: kin around. Integer inertia weight 7/n: 7, 3, 2, 1, 1, 1, 1, then 0.
     const Vec2 social = gv + (empty_memory_ ? Vec2{} : m) + rep;
-    pref = social * (1.0 / n_) + v_prev * static_cast<double>(7 / n_);
+    const int inertia = 7 / n_;  // integer division, as published
+    pref = social * (1.0 / n_) + v_prev * static_cast<double>(inertia);
     if (n_ <= 2) {
       // The "noise" block: rand() % 1 is 0, so it adds (0, 0) after four draws.
       for (int d = 0; d < 4; ++d) rs.nextU64();

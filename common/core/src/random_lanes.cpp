@@ -21,7 +21,7 @@ constexpr std::size_t kLanes = 8;
 // with its exp and log, is what a draw costs. A word's bits 0-9 pick the layer, bit 10 the
 // normal's sign, bits 12-63 the uniform.
 constexpr unsigned kLayerBits = 10;
-constexpr unsigned kLayers = 1u << kLayerBits;
+constexpr std::size_t kLayers = std::size_t{1} << kLayerBits;
 constexpr std::uint64_t kSignBit = std::uint64_t{1} << kLayerBits;
 
 // r (the base strip's edge) and v (each layer's area) of the 1024-layer constructions, solved
@@ -44,10 +44,10 @@ Ziggurat makeZiggurat(double r, double v, Shape shape, Inverse inverse) {
   Ziggurat z{};
   z.x[0] = v / shape(r);
   z.x[1] = r;
-  for (unsigned i = 1; i < kLayers - 1; ++i) z.x[i + 1] = inverse(v / z.x[i] + shape(z.x[i]));
+  for (std::size_t i = 1; i < kLayers - 1; ++i) z.x[i + 1] = inverse(v / z.x[i] + shape(z.x[i]));
   z.x[kLayers] = 0.0;
-  for (unsigned i = 0; i <= kLayers; ++i) z.f[i] = shape(z.x[i]);
-  for (unsigned i = 0; i < kLayers; ++i) {
+  for (std::size_t i = 0; i <= kLayers; ++i) z.f[i] = shape(z.x[i]);
+  for (std::size_t i = 0; i < kLayers; ++i) {
     z.fast[2 * i] = z.x[i];
     z.fast[2 * i + 1] = z.x[i + 1] / z.x[i];
   }
@@ -108,7 +108,7 @@ inline std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 
 // minus 1 (exact, and without a 64-bit integer conversion, which AVX2 lacks).
 inline double unit52(std::uint64_t w) { return std::bit_cast<double>((w >> 12) | 0x3ff0000000000000ULL) - 1.0; }
 
-inline unsigned layerOf(std::uint64_t w) { return static_cast<unsigned>(w & (kLayers - 1)); }
+inline std::size_t layerOf(std::uint64_t w) { return static_cast<std::size_t>(w & (kLayers - 1)); }
 
 // What a round of eight draws leaves besides its values: which lanes failed the fast test
 // (bit i) and their words, for the slow path.
@@ -119,7 +119,7 @@ struct SlowRound {
 };
 
 // One round: value = u x[layer] (with the sign bit for normals), fast when u < ratio[layer].
-template <bool kSigned>
+template <bool Signed>
 unsigned roundScalar(Lanes& l, const double* fast, double* out, std::uint64_t* words) {
   unsigned mask = 0;
   for (std::size_t i = 0; i < kLanes; ++i) {
@@ -132,10 +132,10 @@ unsigned roundScalar(Lanes& l, const double* fast, double* out, std::uint64_t* w
     l.s2[i] ^= t;
     l.s3[i] = rotl(l.s3[i], 45);
     words[i] = w;
-    const unsigned layer = layerOf(w);
+    const std::size_t layer = layerOf(w);
     const double u = unit52(w);
     std::uint64_t v = std::bit_cast<std::uint64_t>(u * fast[2 * layer]);
-    if constexpr (kSigned) v ^= (w & kSignBit) << (63 - kLayerBits);
+    if constexpr (Signed) v ^= (w & kSignBit) << (63 - kLayerBits);
     out[i] = std::bit_cast<double>(v);
     mask |= (u < fast[2 * layer + 1] ? 0u : 1u) << i;
   }
@@ -149,11 +149,11 @@ __attribute__((target("avx2"))) inline __m256i rotl256(__m256i x, int k) {
   return _mm256_or_si256(_mm256_slli_epi64(x, k), _mm256_srli_epi64(x, 64 - k));
 }
 
-template <bool kSigned>
+template <bool Signed>
 __attribute__((target("avx2"))) std::size_t roundsAvx2(Lanes& l, const double* fast, double* out, std::size_t rounds,
                                                        SlowRound* slow) {
   __m256i s0[2], s1[2], s2[2], s3[2];
-  for (int h = 0; h < 2; ++h) {
+  for (std::size_t h = 0; h < 2; ++h) {
     s0[h] = _mm256_load_si256(reinterpret_cast<const __m256i*>(l.s0 + 4 * h));
     s1[h] = _mm256_load_si256(reinterpret_cast<const __m256i*>(l.s1 + 4 * h));
     s2[h] = _mm256_load_si256(reinterpret_cast<const __m256i*>(l.s2 + 4 * h));
@@ -165,7 +165,7 @@ __attribute__((target("avx2"))) std::size_t roundsAvx2(Lanes& l, const double* f
   for (std::size_t r = 0; r < rounds; ++r) {
     unsigned mask = 0;
     alignas(32) std::uint64_t words[kLanes];
-    for (int h = 0; h < 2; ++h) {
+    for (std::size_t h = 0; h < 2; ++h) {
       const __m256i w = _mm256_add_epi64(rotl256(_mm256_add_epi64(s0[h], s3[h]), 23), s0[h]);
       const __m256i t = _mm256_slli_epi64(s1[h], 17);
       s2[h] = _mm256_xor_si256(s2[h], s0[h]);
@@ -177,14 +177,14 @@ __attribute__((target("avx2"))) std::size_t roundsAvx2(Lanes& l, const double* f
       // The layers through memory: four loads of (x, ratio) pairs are cheaper than gathers.
       std::uint64_t* lw = words + 4 * h;
       _mm256_store_si256(reinterpret_cast<__m256i*>(lw), w);
-      const auto entry = [&](int i) { return _mm_load_pd(fast + 2 * layerOf(lw[i])); };
+      const auto entry = [&](std::size_t i) { return _mm_load_pd(fast + 2 * layerOf(lw[i])); };
       const __m256d e02 = _mm256_insertf128_pd(_mm256_castpd128_pd256(entry(0)), entry(2), 1);
       const __m256d e13 = _mm256_insertf128_pd(_mm256_castpd128_pd256(entry(1)), entry(3), 1);
       const __m256d x = _mm256_unpacklo_pd(e02, e13);
       const __m256d ratio = _mm256_unpackhi_pd(e02, e13);
       const __m256d u = _mm256_sub_pd(_mm256_castsi256_pd(_mm256_or_si256(_mm256_srli_epi64(w, 12), one_bits)), one);
       __m256d v = _mm256_mul_pd(u, x);
-      if constexpr (kSigned) {
+      if constexpr (Signed) {
         const __m256i sign = _mm256_slli_epi64(_mm256_srli_epi64(w, kLayerBits), 63);
         v = _mm256_xor_pd(v, _mm256_castsi256_pd(sign));
       }
@@ -199,7 +199,7 @@ __attribute__((target("avx2"))) std::size_t roundsAvx2(Lanes& l, const double* f
       std::memcpy(s.words, words, sizeof words);
     }
   }
-  for (int h = 0; h < 2; ++h) {
+  for (std::size_t h = 0; h < 2; ++h) {
     _mm256_store_si256(reinterpret_cast<__m256i*>(l.s0 + 4 * h), s0[h]);
     _mm256_store_si256(reinterpret_cast<__m256i*>(l.s1 + 4 * h), s1[h]);
     _mm256_store_si256(reinterpret_cast<__m256i*>(l.s2 + 4 * h), s2[h]);
@@ -218,7 +218,7 @@ bool haveAvx2() {
 // on rejection a whole new draw from the fallback stream.
 double normalSlow(RandomStream& s, std::uint64_t w) {
   for (;;) {
-    const unsigned layer = layerOf(w);
+    const std::size_t layer = layerOf(w);
     const bool negative = (w & kSignBit) != 0;
     double v;
     if (layer == 0) {
@@ -247,7 +247,7 @@ double normalSlow(RandomStream& s, std::uint64_t w) {
 double exponentialSlow(RandomStream& s, std::uint64_t w) {
   double offset = 0.0;
   for (;;) {
-    const unsigned layer = layerOf(w);
+    const std::size_t layer = layerOf(w);
     if (layer == 0) {
       offset += kExponentialR;  // the tail beyond r is r plus another exponential
     } else {
@@ -264,7 +264,7 @@ double exponentialSlow(RandomStream& s, std::uint64_t w) {
 // Whole rounds straight into out, the last partial one through a small buffer; then the slow
 // draws are finished in index order, so a longer batch extends a shorter one. Rounds go in
 // chunks so that the slow records stay on the stack.
-template <bool kSigned, typename Slow>
+template <bool Signed, typename Slow>
 void draw(const StreamKey& key, const Ziggurat& z, double* out, std::size_t n, LanePath path, Slow slow_path) {
   constexpr std::size_t kChunkRounds = 64;
   Lanes lanes = seedLanes(key);
@@ -278,7 +278,7 @@ void draw(const StreamKey& key, const Ziggurat& z, double* out, std::size_t n, L
     std::size_t r = 0;
 #if defined(__x86_64__) && defined(__GNUC__)
     if (path == LanePath::Fastest && haveAvx2()) {
-      slow_rounds = roundsAvx2<kSigned>(lanes, z.fast, out + done, full, slow);
+      slow_rounds = roundsAvx2<Signed>(lanes, z.fast, out + done, full, slow);
       r = full;
     }
 #endif
@@ -286,7 +286,7 @@ void draw(const StreamKey& key, const Ziggurat& z, double* out, std::size_t n, L
     for (; r < rounds; ++r) {
       alignas(32) double values[kLanes];
       SlowRound& s = slow[slow_rounds];
-      s.mask = roundScalar<kSigned>(lanes, z.fast, values, s.words);
+      s.mask = roundScalar<Signed>(lanes, z.fast, values, s.words);
       s.round = r;
       if (s.mask != 0) ++slow_rounds;
       std::memcpy(out + done + r * kLanes, values, (std::min(want, (r + 1) * kLanes) - r * kLanes) * sizeof(double));
