@@ -60,6 +60,10 @@ int run(int argc, char** argv) {
   app.add_option("--out", options.out_dir, "Output directory");
   app.add_flag("--trajectory", options.trajectory, "Also write trajectory.csv");
   app.add_flag("--stop-at-groups", options.stop_at_groups, "Stop when the clusters equal the number of groups");
+  grf::cli::addCount(app, "--metrics-stride", options.metrics_stride,
+                     "Compute the metrics every N steps only, and at the last (large swarms; the first step at the "
+                     "number of groups is then a multiple of N)",
+                     1);
   app.add_option("--set", overrides, "Override one scenario key: --set model.sensing_range=0.3");
   bool quiet = false;
   app.add_flag("-q,--quiet", quiet, "No progress line");

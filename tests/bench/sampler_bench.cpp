@@ -4,9 +4,11 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "grf/obstacles.hpp"
 #include "grf/random.hpp"
+#include "grf/random_lanes.hpp"
 #include "grf/sampler.hpp"
 #include "grf/scenario.hpp"
 #include "grf/simulation.hpp"
@@ -95,6 +97,25 @@ void BM_NaiveBaselineRobotStep(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_NaiveBaselineRobotStep)->Arg(0)->Arg(5)->Arg(10)->Arg(20)->ArgName("neighbours");
+
+// One robot-step's draws: 200 normals (the proposals' offsets) and 100 exponentials (the
+// accept variates) of a keyed batch, by code path (0 the fastest this CPU has, 1 the portable
+// code; both give the same bits).
+void BM_RobotStepDraws(benchmark::State& state) {
+  const auto path = static_cast<grf::LanePath>(state.range(0));
+  std::vector<double> normals(200), exps(104);
+  grf::StreamKey key{1, 7, 0, grf::Purpose::Proposal, 0};
+  for (auto _ : state) {
+    ++key.step;
+    key.purpose = grf::Purpose::Proposal;
+    grf::drawNormals(key, normals.data(), normals.size(), path);
+    key.purpose = grf::Purpose::Accept;
+    grf::drawExponentials(key, exps.data(), exps.size(), path);
+    benchmark::DoNotOptimize(normals.data());
+    benchmark::DoNotOptimize(exps.data());
+  }
+}
+BENCHMARK(BM_RobotStepDraws)->Arg(0)->Arg(1)->ArgName("path");
 
 // Whole simulation: robots (args 0) in groups of 10 (5 groups for 50), threads (arg 1). The
 // swarm starts spread out, as in the paper; 200 warm-up steps are not timed.

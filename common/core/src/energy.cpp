@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace grf {
 namespace {
@@ -50,13 +53,40 @@ GRF_CANDIDATE_LOOP void obstaclePotentials(const Potential phi, std::size_t m, c
   for (std::size_t i = 0; i < m; ++i) out[i] = phi(std::sqrt(dx[i] * dx[i] + dy[i] * dy[i]) * k_obs, c);
 }
 
+// Whether any candidate's consensus gradient is over its limit. Most often none is, and then
+// kineticTerms() skips the division that would scale it (s = 1 multiplies exactly: the same
+// values either way).
+GRF_CANDIDATE_LOOP bool anyOverLimit(std::size_t n, const double* __restrict gx, const double* __restrict gy,
+                                     double g_limit, SpeedLimit kind) {
+  unsigned over = 0;
+  if (kind == SpeedLimit::Box) {
+    for (std::size_t k = 0; k < n; ++k)
+      over |= (std::fabs(gx[k]) > g_limit ? 1u : 0u) | (std::fabs(gy[k]) > g_limit ? 1u : 0u);
+  } else {
+    for (std::size_t k = 0; k < n; ++k) over |= gx[k] * gx[k] + gy[k] * gy[k] > g_limit * g_limit ? 1u : 0u;
+  }
+  return over != 0;
+}
+
 // Adds pair and kinetic terms to the obstacle term in out[k] (E = U_obs + pair + consensus +
-// drive), or E_break where a group mate would be lost; branch-free, as limitSpeeds().
+// drive), or E_break where a group mate would be lost; branch-free, as limitSpeeds(). With
+// scale false no gradient is over its limit (anyOverLimit()).
 GRF_CANDIDATE_LOOP void kineticTerms(std::size_t n, const double* __restrict pair, const double* __restrict gx,
                                      const double* __restrict gy, const double* __restrict mass,
                                      const double* __restrict broken, const double* __restrict ux,
-                                     const double* __restrict uy, double g_limit, SpeedLimit kind, double vmax,
-                                     double floor, double e_break, double* __restrict out) {
+                                     const double* __restrict uy, double g_limit, SpeedLimit kind, bool scale,
+                                     double vmax, double floor, double e_break, double* __restrict out) {
+  // Two loops rather than a test inside one: each vectorises.
+  const auto finish = [&](std::size_t k, double g_x, double g_y) {
+    const double consensus = 0.5 * mass[k] * (g_x * g_x + g_y * g_y + floor);
+    const double drive = 0.5 * mass[k] * (vmax - (ux[k] * ux[k] + uy[k] * uy[k]));
+    const double normal = out[k] + pair[k] + consensus + drive;
+    out[k] = broken[k] != 0.0 ? out[k] + e_break : normal;
+  };
+  if (!scale) {
+    for (std::size_t k = 0; k < n; ++k) finish(k, gx[k], gy[k]);
+    return;
+  }
   for (std::size_t k = 0; k < n; ++k) {
     double g_x = gx[k], g_y = gy[k];
     double s;
@@ -68,13 +98,49 @@ GRF_CANDIDATE_LOOP void kineticTerms(std::size_t n, const double* __restrict pai
       const double n2 = g_x * g_x + g_y * g_y;
       s = n2 > g_limit * g_limit ? g_limit / std::sqrt(n2) : 1.0;
     }
-    g_x *= s;
-    g_y *= s;
-    const double consensus = 0.5 * mass[k] * (g_x * g_x + g_y * g_y + floor);
-    const double drive = 0.5 * mass[k] * (vmax - (ux[k] * ux[k] + uy[k] * uy[k]));
-    const double normal = out[k] + pair[k] + consensus + drive;
-    out[k] = broken[k] != 0.0 ? out[k] + e_break : normal;
+    finish(k, g_x * s, g_y * s);
   }
+}
+
+// The candidates and their offsets u dt (a loop the vector units take whole).
+GRF_CANDIDATE_LOOP void copyCandidates(std::size_t n, const double* __restrict ux, const double* __restrict uy,
+                                       double dt, double* __restrict cux, double* __restrict cuy, double* __restrict ox,
+                                       double* __restrict oy) {
+  for (std::size_t k = 0; k < n; ++k) {
+    cux[k] = ux[k];
+    cuy[k] = uy[k];
+    ox[k] = ux[k] * dt;
+    oy[k] = uy[k] * dt;
+  }
+}
+
+// The largest |o|^2 over n >= 1 offsets, NaN ignored (r2 > m ? r2 : m, which is what maxpd
+// computes: its second operand when either is NaN). A max is exact and order-free, so eight
+// running maxima give the value of one; without SSE2 (or vectorised selects), the scalar loop.
+double largestSquare(std::size_t n, const double* ox, const double* oy) {
+  double m = 0.0;
+  std::size_t k = 0;
+#if defined(__SSE2__)
+  __m128d m0 = _mm_setzero_pd(), m1 = m0, m2 = m0, m3 = m0;
+  const auto sq = [&](std::size_t i) {
+    const __m128d x = _mm_loadu_pd(ox + i), y = _mm_loadu_pd(oy + i);
+    return _mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(y, y));
+  };
+  for (; k + 8 <= n; k += 8) {
+    m0 = _mm_max_pd(sq(k), m0);
+    m1 = _mm_max_pd(sq(k + 2), m1);
+    m2 = _mm_max_pd(sq(k + 4), m2);
+    m3 = _mm_max_pd(sq(k + 6), m3);
+  }
+  const __m128d all = _mm_max_pd(_mm_max_pd(m0, m1), _mm_max_pd(m2, m3));
+  const double lo = _mm_cvtsd_f64(all), hi = _mm_cvtsd_f64(_mm_unpackhi_pd(all, all));
+  m = lo > hi ? lo : hi;
+#endif
+  for (; k < n; ++k) {
+    const double r2 = ox[k] * ox[k] + oy[k] * oy[k];
+    m = r2 > m ? r2 : m;
+  }
+  return m;
 }
 
 }  // namespace
@@ -83,24 +149,21 @@ EnergyModel::EnergyModel(const ModelParams& params)
     : params_(params), phi_(params.potential), obstacle_range_(params.obstacle_range) {}
 
 // Copies the candidates into padded scratch arrays: the candidate loops then run over a
-// multiple of 8 lanes with no scalar remainder (padding repeats the last candidate).
+// multiple of 8 lanes with no scalar remainder (padding repeats the last candidate, so it
+// leaves the largest offset as it is).
 std::size_t EnergyModel::load(const double* ux, const double* uy, std::size_t n) {
   const std::size_t padded = (n + 7) / 8 * 8;
   if (pair_.size() < padded) {
     for (auto* v : {&pair_, &gx_, &gy_, &mass_, &broken_, &ox_, &oy_, &cux_, &cuy_}) v->resize(padded);
   }
-  const double dt = params_.dt;
-  double reach2 = 0.0;
-  for (std::size_t k = 0; k < padded; ++k) {
-    const std::size_t src = k < n ? k : n - 1;
-    cux_[k] = ux[src];
-    cuy_[k] = uy[src];
-    ox_[k] = ux[src] * dt;
-    oy_[k] = uy[src] * dt;
-    const double r2 = ox_[k] * ox_[k] + oy_[k] * oy_[k];
-    reach2 = r2 > reach2 ? r2 : reach2;
+  copyCandidates(n, ux, uy, params_.dt, cux_.data(), cuy_.data(), ox_.data(), oy_.data());
+  for (std::size_t k = n; k < padded; ++k) {
+    cux_[k] = cux_[n - 1];
+    cuy_[k] = cuy_[n - 1];
+    ox_[k] = ox_[n - 1];
+    oy_[k] = oy_[n - 1];
   }
-  reach_ = std::sqrt(reach2);
+  reach_ = std::sqrt(largestSquare(n, ox_.data(), oy_.data()));
   return padded;
 }
 
@@ -211,8 +274,9 @@ double EnergyModel::energy(Vec2 u) {
 // Reference profile. Inner loops run over candidates and are branch-free, so they vectorise.
 void EnergyModel::pairAndKineticReference(std::size_t n, std::size_t padded, double* out) {
   pairTermsReference(padded);
+  const bool scale = anyOverLimit(n, gx_.data(), gy_.data(), params_.consensus_limit, params_.speed_limit);
   kineticTerms(n, pair_.data(), gx_.data(), gy_.data(), mass_.data(), broken_.data(), cux_.data(), cuy_.data(),
-               params_.consensus_limit, params_.speed_limit, params_.max_speed, params_.kinetic_floor,
+               params_.consensus_limit, params_.speed_limit, scale, params_.max_speed, params_.kinetic_floor,
                params_.break_energy, out);
 }
 

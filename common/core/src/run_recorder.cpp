@@ -32,10 +32,20 @@ void RunRecorder::record(const SwarmState& state, const SwarmMetrics& metrics, c
     metrics_csv_->write(metrics);
     last_written_ = metrics.step;
   }
+  writeState(state, stale);
+}
+
+void RunRecorder::recordState(const SwarmState& state) {
+  if (recorded_ == 0) recording_.first_step = state.step;
+  ++recorded_;
+  writeState(state, nullptr);
+}
+
+void RunRecorder::writeState(const SwarmState& state, const std::vector<bool>* stale) {
   if (trajectory_csv_) trajectory_csv_->write(state, stale);
-  if (!dir_.empty() && std::find(options_.snapshot_steps.begin(), options_.snapshot_steps.end(), metrics.step) !=
+  if (!dir_.empty() && std::find(options_.snapshot_steps.begin(), options_.snapshot_steps.end(), state.step) !=
                            options_.snapshot_steps.end()) {
-    writeSnapshotSvg((dir_ / ("snapshot-" + std::to_string(metrics.step) + ".svg")).string(), state, scenario_);
+    writeSnapshotSvg((dir_ / ("snapshot-" + std::to_string(state.step) + ".svg")).string(), state, scenario_);
   }
 }
 

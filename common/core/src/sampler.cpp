@@ -23,6 +23,8 @@ inline double select(bool a, double x, double y) {
 }
 #endif
 
+std::size_t wholeRounds(std::size_t n) { return (n + kDrawRound - 1) / kDrawRound * kDrawRound; }
+
 }  // namespace
 
 Vec2 runChain(Vec2 x0, double e0, const double* ux, const double* uy, const double* energies, const double* exp_draws,
@@ -98,8 +100,9 @@ GrfSampler::GrfSampler(const ModelParams& model, const SamplerParams& sampler, s
   ux_.resize(n);
   uy_.resize(n);
   e_.resize(n);
-  exp_draws_.resize(n);
-  normals_.resize(2 * n);
+  // Whole rounds of draws (a longer batch extends a shorter one: the first K are the same).
+  exp_draws_.resize(wholeRounds(n - 1));
+  normals_.resize(wholeRounds(2 * (n - 1)));
 }
 
 double GrfSampler::temperatureAt(std::uint64_t step) const {
@@ -125,7 +128,7 @@ Vec2 GrfSampler::nextVelocity(const Neighbourhood& nb) {
     }
   } else {
     // Proposal k's offsets are normals 2(k-1) and 2(k-1)+1 of the step's batch.
-    drawNormals({seed_, nb.self_id, nb.step, Purpose::Proposal}, normals_.data(), 2 * k_count);
+    drawNormals({seed_, nb.self_id, nb.step, Purpose::Proposal}, normals_.data(), normals_.size());
     for (std::size_t k = 1; k <= k_count; ++k) {
       ux_[k] = v.x + sp_.sigma * normals_[2 * k - 2];
       uy_[k] = v.y + sp_.sigma * normals_[2 * k - 1];
@@ -141,7 +144,7 @@ Vec2 GrfSampler::nextVelocity(const Neighbourhood& nb) {
   }
   limitSpeeds(ux_.data() + 1, uy_.data() + 1, k_count, mp.max_speed, mp.speed_limit);
   energy_.energies(ux_.data(), uy_.data(), k_count + 1, e_.data());
-  drawExponentials({seed_, nb.self_id, nb.step, Purpose::Accept}, exp_draws_.data(), k_count);
+  drawExponentials({seed_, nb.self_id, nb.step, Purpose::Accept}, exp_draws_.data(), exp_draws_.size());
   const Vec2 x = runChain(v, e_[0], ux_.data() + 1, uy_.data() + 1, e_.data() + 1, exp_draws_.data(), k_max,
                           temperatureAt(nb.step), sp_.burn_in, sp_.output);
   return limitSpeed(x, mp.max_speed, mp.speed_limit);

@@ -23,6 +23,7 @@ RunSummary runSimulation(const Scenario& scenario, const SimRunOptions& options)
     if (options.on_step) options.on_step(sim.metrics(), recorder.tracker().minClusters());
   };
   record();
+  const std::uint64_t stride = options.metrics_stride > 0 ? options.metrics_stride : 1;
   bool interrupted = false;
   while (sim.state().step < scenario.steps) {
     if (options.stop_at_groups && recorder.tracker().reachedGroups()) break;
@@ -30,9 +31,17 @@ RunSummary runSimulation(const Scenario& scenario, const SimRunOptions& options)
       interrupted = true;
       break;
     }
-    sim.step();
-    record();
+    const std::uint64_t next = sim.state().step + 1;
+    const bool with_metrics = next % stride == 0 || next == scenario.steps;
+    sim.step(with_metrics);
+    if (with_metrics) {
+      record();
+    } else {
+      recorder.recordState(sim.state());
+    }
   }
+  // An interrupted run may end between metrics steps: its summary has the last state's.
+  sim.computeMetrics();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   RunSummary s = recorder.summarize(sim.state(), sim.metrics(), wall, interrupted);
   recorder.finish(s, sim.state(), sim.metrics());

@@ -70,7 +70,11 @@ void Simulation::collectMessages() {
   }
 }
 
-void Simulation::step() {
+void Simulation::computeMetrics() {
+  if (metrics_.step != state_.step) metrics_computer_.compute(state_, metrics_);
+}
+
+void Simulation::step(bool with_metrics) {
   sensing_.update(state_);
   if (sequential_) {
     // The published PSO's order: robots one by one in index order, each seeing the messages
@@ -91,7 +95,7 @@ void Simulation::step() {
     if (!messages_.empty()) collectMessages();
   }
   integrate(state_, commands_, scenario_);
-  metrics_computer_.compute(state_, metrics_);
+  if (with_metrics) metrics_computer_.compute(state_, metrics_);
 }
 
 }  // namespace grf

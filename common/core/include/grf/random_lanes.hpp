@@ -24,7 +24,13 @@ struct StreamKey {
 
 // Which code computes the lanes: the fastest this CPU has (AVX2 where present), or the
 // portable one every CPU runs. Both give the same bits; Portable is there to test that.
+// (AVX-512 rounds, with the table read by gathers, measured slower than AVX2 on this
+// project's AMD EPYC: 1.19 against 1.07 us per robot-step's draws.)
 enum class LanePath { Fastest, Portable };
+
+// Draws come in rounds of this many (one per lane): asking for a whole number of rounds saves
+// the scalar code of a partial last round, and costs nothing else.
+inline constexpr std::size_t kDrawRound = 8;
 
 // out[0..n) = standard normal draws of the keyed batch stream (the same n from the same key
 // always give the same values; a longer batch extends a shorter one).

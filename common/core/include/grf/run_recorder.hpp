@@ -35,6 +35,9 @@ class RunRecorder {
   /// One step's state and metrics; `stale` (by robot id, optional): poses not updated at this
   /// step (a lost sample), counted in the recording and marked in trajectory.csv.
   void record(const SwarmState& state, const SwarmMetrics& metrics, const std::vector<bool>* stale = nullptr);
+  /// A step whose metrics were not computed (SimRunOptions::metrics_stride): its trajectory
+  /// rows and snapshot only.
+  void recordState(const SwarmState& state);
 
   const RunTracker& tracker() const { return tracker_; }
   /// Steps recorded so far.
@@ -49,6 +52,8 @@ class RunRecorder {
   void finish(const RunSummary& summary, const SwarmState& final_state, const SwarmMetrics& final_metrics);
 
  private:
+  void writeState(const SwarmState& state, const std::vector<bool>* stale);
+
   const Scenario& scenario_;
   RecorderOptions options_;
   std::filesystem::path dir_;

@@ -25,11 +25,16 @@ class Simulation {
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  // Advances one step: every robot chooses its velocity from the current state, then all move.
-  void step();
+  // Advances one step: every robot chooses its velocity from the current state, then all move;
+  // then the metrics of the new state, unless with_metrics is false (large swarms that need
+  // them only every k steps: metrics() then keeps an earlier step's until computeMetrics()).
+  void step(bool with_metrics = true);
+  // The metrics of the current state, if step() left them out.
+  void computeMetrics();
 
   const SwarmState& state() const { return state_; }
-  // Metrics of the current state (computed at construction and after every step).
+  // Metrics of the last state they were computed for (metrics().step says which): at
+  // construction and after every step(true).
   const SwarmMetrics& metrics() const { return metrics_; }
   const Scenario& scenario() const { return scenario_; }
 
