@@ -75,12 +75,17 @@ void SpatialGrid::build(const std::vector<Vec2>& points, double cell) {
   const std::size_t cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
   start_.assign(cells + 1, 0);
   order_.resize(n);
+  cell_points_.resize(n);
   const auto cellOf = [this](const Vec2& p) {
     return static_cast<std::size_t>(cellY(p.y)) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(cellX(p.x));
   };
   for (const Vec2& p : points) ++start_[cellOf(p) + 1];
   for (std::size_t c = 1; c <= cells; ++c) start_[c] += start_[c - 1];
-  for (std::size_t i = 0; i < n; ++i) order_[start_[cellOf(points[i])]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t k = start_[cellOf(points[i])]++;
+    order_[k] = static_cast<std::uint32_t>(i);
+    cell_points_[k] = points[i];
+  }
   for (std::size_t c = cells; c > 0; --c) start_[c] = start_[c - 1];
   start_[0] = 0;
 }

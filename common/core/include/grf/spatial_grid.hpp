@@ -27,9 +27,8 @@ class SpatialGrid {
       for (int x = std::max(0, cx - reach); x <= std::min(nx_ - 1, cx + reach); ++x) {
         const std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
         for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k) {
-          const std::uint32_t j = order_[k];
-          const Vec2 d = (*points_)[j] - p;
-          if (d.x * d.x + d.y * d.y <= r2) f(j);
+          const Vec2 d = cell_points_[k] - p;
+          if (d.x * d.x + d.y * d.y <= r2) f(order_[k]);
         }
       }
     }
@@ -67,6 +66,7 @@ class SpatialGrid {
   int nx_ = 1, ny_ = 1;
   std::vector<std::uint32_t> start_;  // cell c holds order_[start_[c] .. start_[c+1])
   std::vector<std::uint32_t> order_;
+  std::vector<Vec2> cell_points_;  // points[order_[k]]: a query reads its cells' points in a row
 };
 
 }  // namespace grf
