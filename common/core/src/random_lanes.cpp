@@ -112,9 +112,10 @@ inline std::size_t layerOf(std::uint64_t w) { return static_cast<std::size_t>(w 
 
 // What a round of eight draws leaves besides its values: which lanes failed the fast test
 // (bit i) and their words, for the slow path.
+// No initialisers: draw() keeps an array of them on the stack and writes each before use.
 struct SlowRound {
-  std::size_t round = 0;
-  unsigned mask = 0;
+  std::size_t round;
+  unsigned mask;
   alignas(32) std::uint64_t words[kLanes];
 };
 
@@ -269,7 +270,7 @@ void draw(const StreamKey& key, const Ziggurat& z, double* out, std::size_t n, L
   constexpr std::size_t kChunkRounds = 64;
   Lanes lanes = seedLanes(key);
   std::optional<RandomStream> fallback;  // made on the first slow draw
-  SlowRound slow[kChunkRounds];
+  SlowRound slow[kChunkRounds];  // each written before it is read
   std::size_t done = 0;
   while (done < n) {
     const std::size_t want = std::min(n - done, kChunkRounds * kLanes);
