@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """The proposal study (issue 13, point 8): how the proposals' draws change how fast GRF
-segregates, from a grf-experiment results folder (experiments/fig3-proposals.yaml).
+segregates, from grf-experiment results folders (experiments/fig3-proposals.yaml and its
+control, fig3-proposals-control.yaml); their configurations are put side by side.
 
-    proposal_study.py RESULTS_DIR [--markdown OUT.md] [--json OUT.json]
+    proposal_study.py RESULTS_DIR... [--markdown OUT.md] [--json OUT.json]
 
 Per configuration and method, over its seeds:
   reached       runs reaching the number of groups G within the run's steps, with a Wilson
@@ -95,13 +96,24 @@ def scenario_steps(path):
     raise ValueError(f"{path}: no steps")
 
 
-def study(results):
+def configurations(folders):
+    """(name, folder) of every configuration in the results folders; a name twice is an error."""
+    found = {}
+    for results in folders:
+        for conf in sorted(os.listdir(results)):
+            cdir = os.path.join(results, conf)
+            if not os.path.isdir(cdir) or conf == "batches":
+                continue
+            if conf in found:
+                raise SystemExit(f"proposal_study.py: configuration {conf} is in both {found[conf]} and {results}")
+            found[conf] = results
+    return [(c, os.path.join(found[c], c)) for c in sorted(found)]
+
+
+def study(folders):
     rng = random.Random(13)
     out = {}
-    for conf in sorted(os.listdir(results)):
-        cdir = os.path.join(results, conf)
-        if not os.path.isdir(cdir) or conf == "batches":
-            continue
+    for conf, cdir in configurations(folders):
         out[conf] = {}
         steps_by_method = {}
         for method in sorted(os.listdir(cdir)):
@@ -182,7 +194,7 @@ def markdown(res):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("results")
+    ap.add_argument("results", nargs="+")
     ap.add_argument("--markdown")
     ap.add_argument("--json")
     a = ap.parse_args()

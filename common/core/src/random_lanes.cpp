@@ -270,7 +270,7 @@ void draw(const StreamKey& key, const Ziggurat& z, double* out, std::size_t n, L
   constexpr std::size_t kChunkRounds = 64;
   Lanes lanes = seedLanes(key);
   std::optional<RandomStream> fallback;  // made on the first slow draw
-  SlowRound slow[kChunkRounds];  // each written before it is read
+  SlowRound slow[kChunkRounds];          // each written before it is read
   std::size_t done = 0;
   while (done < n) {
     const std::size_t want = std::min(n - done, kChunkRounds * kLanes);
