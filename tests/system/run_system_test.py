@@ -678,9 +678,11 @@ def test_world_restart(run):
 
 def test_duplicate_agent(run):
     """A second agent started with an id already running is reported by the world (two writers
-    alternating on one robot's commands), and the run goes on to its end."""
+    alternating on one robot's commands), and the run goes on until it is stopped."""
     scenario = run.src / "tests/system/scenarios/parity-20.yaml"
-    extra = ["--steps", "3000"]
+    # More steps than any machine runs in the test's time (lock-step runs at 1500 steps/s here):
+    # the run must still be going when the second agent is found, however fast the core is.
+    extra = ["--steps", "100000000"]
     world = run.world(scenario, *extra)
     agents = [run.agent(i) for i in range(20)]
     run.wait_for(lambda: "present after" in world.text(), 60, "every agent present")
@@ -690,10 +692,13 @@ def test_duplicate_agent(run):
     check(world.alive(), "the run goes on")
     dup.p.send_signal(signal.SIGINT)
     run.wait_exit(dup, 30)
-    check(run.wait_exit(world, 120) == 0, "grf-world exits 0")
+    check(world.alive(), "the run goes on after the second agent left")
+    run.stop_all()
+    check(world.p.returncode == EXIT_SIGINT, "grf-world exits 130 on SIGINT")
     check("1 robot(s) were commanded by two agents at once" in world.text(), "the world's summary counts it")
     for a in agents:
-        run.wait_exit(a, 30)
+        # 130 on the SIGINT, or 0 if the world's end reached it first.
+        check(a.p.returncode in (0, EXIT_SIGINT), f"{a.name} exits cleanly")
 
 
 def world_report(path):

@@ -2,21 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "grf/scenario.hpp"
 #include "grf/sim_run.hpp"
+#include "text_files.hpp"
 
 namespace grf {
 namespace {
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::string runTrajectory(const Scenario& s, unsigned threads, const std::string& tag) {
   const auto dir = std::filesystem::path(::testing::TempDir()) / ("grf_determinism_" + tag);
@@ -26,7 +18,7 @@ std::string runTrajectory(const Scenario& s, unsigned threads, const std::string
   o.out_dir = dir.string();
   o.trajectory = true;
   runSimulation(s, o);
-  return slurp(dir / "trajectory.csv");
+  return test::readFile(dir / "trajectory.csv");
 }
 
 Scenario small(const std::string& extra = "", const std::string& arena = "{half_width: 1.5}") {

@@ -3,30 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "grf/scenario.hpp"
 #include "grf/sim_run.hpp"
+#include "text_files.hpp"
 
 namespace grf {
 namespace {
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string l; std::getline(in, l);) out.push_back(l);
-  return out;
-}
 
 struct StridedRun {
   RunSummary summary;
@@ -47,8 +32,8 @@ StridedRun runWithStride(const Scenario& s, std::uint64_t stride, const std::str
   o.stop_at_groups = stop_at_groups;
   o.on_step = [&r](const SwarmMetrics& m, int) { r.seen.push_back(m.step); };
   r.summary = runSimulation(s, o);
-  r.trajectory = slurp(dir / "trajectory.csv");
-  r.metrics = lines(slurp(dir / "metrics.csv"));
+  r.trajectory = test::readFile(dir / "trajectory.csv");
+  r.metrics = test::splitLines(test::readFile(dir / "metrics.csv"));
   return r;
 }
 

@@ -6,12 +6,11 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "grf/scenario.hpp"
 #include "grf/sim_run.hpp"
 #include "grf/simulation.hpp"
+#include "text_files.hpp"
 
 namespace grf {
 namespace {
@@ -137,13 +136,6 @@ TEST(OrcaSafety, AvoidsOnlyTheNearestWithinTheNeighbourDistance) {
   EXPECT_EQ(c.x, 1.0) << "nobody within 0.2 m";
 }
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 std::string trajectory(const Scenario& s, unsigned threads, const std::string& tag) {
   const auto dir = std::filesystem::path(::testing::TempDir()) / ("grf_orca_safety_" + tag);
   std::filesystem::remove_all(dir);
@@ -152,7 +144,7 @@ std::string trajectory(const Scenario& s, unsigned threads, const std::string& t
   o.out_dir = dir.string();
   o.trajectory = true;
   runSimulation(s, o);
-  return slurp(dir / "trajectory.csv");
+  return test::readFile(dir / "trajectory.csv");
 }
 
 TEST(OrcaSafety, ThreadCountDoesNotChangeTheTrajectory) {

@@ -7,8 +7,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "grf/orca_safety.hpp"
 #include "grf/scenario.hpp"
@@ -16,6 +14,7 @@
 #include "grf/sim_run.hpp"
 #include "grf/simulation.hpp"
 #include "grf/world.hpp"
+#include "text_files.hpp"
 
 namespace grf {
 namespace {
@@ -349,13 +348,6 @@ TEST(PsoOrca, ScenarioKeysAndErrors) {
             std::string::npos);
 }
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 std::string trajectory(const Scenario& s, unsigned threads, const std::string& tag) {
   const auto dir = std::filesystem::path(::testing::TempDir()) / ("grf_pso_orca_" + tag);
   std::filesystem::remove_all(dir);
@@ -364,7 +356,7 @@ std::string trajectory(const Scenario& s, unsigned threads, const std::string& t
   o.out_dir = dir.string();
   o.trajectory = true;
   runSimulation(s, o);
-  return slurp(dir / "trajectory.csv");
+  return test::readFile(dir / "trajectory.csv");
 }
 
 Scenario smallSwarm(const std::string& extra = "") {

@@ -1,5 +1,6 @@
 // Run outputs: round-trip doubles, CSV headers and rows, summary.json, SVG snapshot.
 #include "grf/run_output.hpp"
+#include "text_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,12 +9,10 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -31,20 +30,6 @@ fs::path testDir() {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
-}
-
-std::string readAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string l; std::getline(in, l);) out.push_back(l);
-  return out;
 }
 
 std::vector<std::string> fields(const std::string& line) {
@@ -138,7 +123,7 @@ TEST(RunOutputTest, MetricsCsvHeaderAndRows) {
     w.write(m);
     w.flush();
   }
-  const auto ls = lines(readAll(p));
+  const auto ls = grf::test::splitLines(grf::test::readFile(p));
   ASSERT_EQ(ls.size(), 3u);
   EXPECT_EQ(ls[0],
             "step,clusters,cohesion,velocity_error,collisions,clusters_g0,clusters_g1,cohesion_g0,"
@@ -155,13 +140,13 @@ TEST(RunOutputTest, MetricsCsvWithoutGroupsAndShortVectors) {
     grf::SwarmMetrics m;
     w.write(m);
   }
-  EXPECT_EQ(readAll(dir / "none.csv"), "step,clusters,cohesion,velocity_error,collisions\n0,0,0,0,0\n");
+  EXPECT_EQ(grf::test::readFile(dir / "none.csv"), "step,clusters,cohesion,velocity_error,collisions\n0,0,0,0,0\n");
   {
     grf::MetricsCsvWriter w((dir / "short.csv").string(), 3);
     grf::SwarmMetrics m;  // per-group vectors empty: the fields stay empty, columns line up
     w.write(m);
   }
-  const auto ls = lines(readAll(dir / "short.csv"));
+  const auto ls = grf::test::splitLines(grf::test::readFile(dir / "short.csv"));
   ASSERT_EQ(ls.size(), 2u);
   EXPECT_EQ(fields(ls[0]).size(), 5u + 9u);
   EXPECT_EQ(fields(ls[1]).size(), 5u + 9u);
@@ -182,7 +167,7 @@ TEST(RunOutputTest, TrajectoryCsvHeaderAndRows) {
     w.write(s);
     w.flush();
   }
-  const auto ls = lines(readAll(p));
+  const auto ls = grf::test::splitLines(grf::test::readFile(p));
   ASSERT_EQ(ls.size(), 5u);
   EXPECT_EQ(ls[0], "step,id,group,x,y,vx,vy");
   EXPECT_EQ(ls[1], "0,0,0,1.5,-2,0.1,0");
@@ -213,7 +198,7 @@ TEST(RunOutputTest, TrajectoryCsvRoundTripsALargeSwarmExactly) {
       steps.push_back(std::move(s));
     }
   }
-  const auto ls = lines(readAll(p));
+  const auto ls = grf::test::splitLines(grf::test::readFile(p));
   ASSERT_EQ(ls.size(), 1u + 5u * 700u);
   std::size_t k = 1;
   for (const auto& s : steps) {
@@ -270,7 +255,7 @@ TEST(RunOutputTest, SummaryJsonParsesBackWithTheRightKeys) {
   s.controller = "gradient";
   grf::writeSummaryJson((dir / "summary.json").string(), s);
 
-  const auto j = nlohmann::json::parse(readAll(dir / "summary.json"));
+  const auto j = nlohmann::json::parse(grf::test::readFile(dir / "summary.json"));
   std::set<std::string> keys;
   for (const auto& [k, v] : j.items()) keys.insert(k);
   EXPECT_EQ(keys, (std::set<std::string>{"scenario", "seed", "steps", "robots", "groups", "min_clusters",
@@ -299,7 +284,7 @@ TEST(RunOutputTest, SummaryJsonParsesBackWithTheRightKeys) {
   s.first_step_at_groups = 4321;
   s.first_step_at_min = std::nullopt;
   grf::writeSummaryJson((dir / "summary2.json").string(), s);
-  const auto j2 = nlohmann::json::parse(readAll(dir / "summary2.json"));
+  const auto j2 = nlohmann::json::parse(grf::test::readFile(dir / "summary2.json"));
   EXPECT_EQ(j2["first_step_at_groups"], 4321);
   EXPECT_TRUE(j2["first_step_at_min"].is_null());
 }
@@ -320,7 +305,7 @@ TEST(RunOutputTest, SnapshotSvgHasOneCirclePerRobot) {
   for (std::uint32_t i = 0; i < 37; ++i) s.robots.push_back({i, i % 14, {u(rng), u(rng)}, {0.0, 0.0}});
   grf::writeSnapshotSvg(p.string(), s, sc);
 
-  const std::string svg = readAll(p);
+  const std::string svg = grf::test::readFile(p);
   EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
   EXPECT_NE(svg.find("<svg xmlns=\"http://www.w3.org/2000/svg\""), std::string::npos);
   EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
@@ -347,7 +332,7 @@ TEST(RunOutputTest, SnapshotSvgHasOneCirclePerRobot) {
 
   // No robots: no circles, still a valid document.
   grf::writeSnapshotSvg(p.string(), grf::SwarmState{}, grf::Scenario{});
-  const std::string empty = readAll(p);
+  const std::string empty = grf::test::readFile(p);
   EXPECT_EQ(count(empty, "<circle"), 0);
   EXPECT_EQ(empty.substr(empty.size() - 7), "</svg>\n");
 }

@@ -6,27 +6,20 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include "grf/run_recorder.hpp"
 #include "grf/scenario.hpp"
 #include "grf/world.hpp"
+#include "text_files.hpp"
 
 namespace grf {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
 std::size_t lines(const fs::path& p) {
-  const std::string s = slurp(p);
+  const std::string s = test::readFile(p);
   return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
 }
 
@@ -106,8 +99,9 @@ TEST_F(RecorderFixture, RecordingCountsStalePosesAndTheFirstStep) {
   EXPECT_EQ(s.recording->stale_steps, 1u);
   EXPECT_EQ(s.recording->rejected_samples, 7u);
   r.finish(s, state, metricsOf(11, 2));
-  EXPECT_NE(slurp(dir / "trajectory.csv").find("stale"), std::string::npos);
-  EXPECT_NE(slurp(dir / "summary.json").find("\"missing_poses\": 2"), std::string::npos) << slurp(dir / "summary.json");
+  EXPECT_NE(test::readFile(dir / "trajectory.csv").find("stale"), std::string::npos);
+  EXPECT_NE(test::readFile(dir / "summary.json").find("\"missing_poses\": 2"), std::string::npos)
+      << test::readFile(dir / "summary.json");
 }
 
 TEST_F(RecorderFixture, NothingWrittenWithoutADirectory) {
