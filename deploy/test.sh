@@ -38,7 +38,7 @@ if [ ${#excluded[@]} -gt 0 ]; then ctest_select=(-LE "^($(IFS='|'; echo "${exclu
     echo "== failed: $failed"
     for t in $failed; do
       case $t in
-        system.* | launch.* | crossvendor.*) ;;
+        system.* | launch.* | crossvendor.* | view.live_endpoints* | view.browser_live) ;;
         *) echo "== $t is not a multi-process test: not retried"; exit 1 ;;
       esac
     done

@@ -18,6 +18,7 @@ Run with Debian's Python (/usr/bin/python3), which has python3-selenium. Exit 0 
 
 import argparse
 import ctypes
+import json
 import os
 import signal
 import subprocess
@@ -70,6 +71,34 @@ def stop(proc, sig=signal.SIGINT, limit_s=30):
         return proc.wait()
 
 
+def tail(path, n):
+    try:
+        with open(path, errors="replace") as f:
+            return f.readlines()[-n:]
+    except OSError as e:
+        return ["(cannot read %s: %s)\n" % (path, e)]
+
+
+def explain_launch(out, launch_log):
+    """A failed launch says why on the test's output: its failures, and the end of each failed child's log."""
+    print("---- %s (last 40 lines)" % launch_log)
+    sys.stdout.writelines(tail(launch_log, 40))
+    try:
+        with open(os.path.join(out, "launch.json")) as f:
+            j = json.load(f)
+    except (OSError, ValueError) as e:
+        print("---- no readable launch.json:", e)
+        return
+    print("---- launch.json failures:", j.get("failures"))
+    for c in j.get("children", []):
+        if not c.get("clean", True):
+            log = os.path.join(out, "logs", c["name"] + ".log")
+            print("---- %s: %s, signals sent %s; %s (last 20 lines)" % (c["name"], c.get("exit"), c.get("signals_sent"), log))
+            sys.stdout.writelines(tail(log, 20))
+    for name in ("summary.json", "world.json"):
+        print("---- %s:" % name, "".join(tail(os.path.join(out, name), 60)))
+
+
 def live(a):
     out = os.path.join(a.work_dir, "live-out")
     launch = start([os.path.join(a.bin_dir, "launcher", "grf-launch"),
@@ -102,6 +131,8 @@ def live(a):
             print("end:", r.read().decode())
         code = launch.wait(60)
         print("grf-launch exited with", code)
+        if code != 0:
+            explain_launch(out, os.path.join(a.work_dir, "live-launch.log"))
         return 0 if code == 0 else 1
     finally:
         stop(launch)
