@@ -6,12 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <numeric>
 #include <random>
 #include <stdexcept>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -313,6 +315,51 @@ TEST(MetricsTest, RepeatedComputeIsIdenticalAndIntoOutReusesIt) {
     EXPECT_TRUE(sameBits(out.cohesion, first.cohesion));
     EXPECT_EQ(out.group_clusters, first.group_clusters);
     EXPECT_EQ(out.group_cohesion, first.group_cohesion);
+  }
+}
+
+// The parts Simulation hands to its threads: the cluster pass and the groups' pairs, taken
+// here by two threads in a scrambled order (the cluster pass last), give compute()'s bits.
+TEST(MetricsTest, PartsFromTwoThreadsInAnyOrderEqualCompute) {
+  std::mt19937_64 rng(12);
+  const std::uint32_t groups = 9;
+  for (const std::uint32_t n : {400u, 61u, 3u}) {
+    const SwarmState s = randomSwarm(rng, n, groups, 2.5);
+    MetricsComputer whole({}, groups), parts({}, groups);
+    const SwarmMetrics expected = whole.compute(s);
+    SwarmMetrics out;
+    out.cohesion = 99.0;  // begin() resets what a previous step left
+    out.group_cohesion.assign(2, 7.0);
+    parts.begin(s, out);
+    std::vector<std::uint32_t> order(groups);
+    std::iota(order.begin(), order.end(), 0u);
+    std::shuffle(order.begin(), order.end(), rng);
+    std::atomic<std::size_t> next{0};
+    const auto worker = [&] {
+      MetricsComputer::PairScratch scratch;
+      for (std::size_t t; (t = next.fetch_add(1)) <= order.size();) {
+        if (t == order.size()) {
+          parts.clusterPass(s, out);
+        } else {
+          parts.groupPairs(s, order[t], out, scratch);
+        }
+      }
+    };
+    std::thread other(worker);
+    worker();
+    other.join();
+    parts.end(out);
+    EXPECT_EQ(out.step, expected.step);
+    EXPECT_EQ(out.clusters, expected.clusters);
+    EXPECT_EQ(out.collisions, expected.collisions);
+    EXPECT_EQ(out.group_clusters, expected.group_clusters);
+    EXPECT_TRUE(sameBits(out.cohesion, expected.cohesion)) << n;
+    EXPECT_TRUE(sameBits(out.velocity_error, expected.velocity_error)) << n;
+    ASSERT_EQ(out.group_cohesion.size(), groups);
+    for (std::uint32_t g = 0; g < groups; ++g) {
+      EXPECT_TRUE(sameBits(out.group_cohesion[g], expected.group_cohesion[g])) << n << " group " << g;
+      EXPECT_TRUE(sameBits(out.group_velocity_error[g], expected.group_velocity_error[g])) << n << " group " << g;
+    }
   }
 }
 

@@ -46,7 +46,7 @@ GRF_CANDIDATE_LOOP void pairNorms(std::size_t n, double x, double y, const doubl
 }  // namespace
 
 MetricsComputer::MetricsComputer(const MetricsParams& params, std::uint32_t groups)
-    : params_(params), groups_(groups), members_(groups) {}
+    : params_(params), groups_(groups), members_(groups), dist_sums_(groups), vel_sums_(groups) {}
 
 SwarmMetrics MetricsComputer::compute(const SwarmState& state) {
   SwarmMetrics m;
@@ -55,6 +55,13 @@ SwarmMetrics MetricsComputer::compute(const SwarmState& state) {
 }
 
 void MetricsComputer::compute(const SwarmState& state, SwarmMetrics& out) {
+  begin(state, out);
+  clusterPass(state, out);
+  for (std::uint32_t g = 0; g < groups_; ++g) groupPairs(state, g, out, scratch_);
+  end(out);
+}
+
+void MetricsComputer::begin(const SwarmState& state, SwarmMetrics& out) {
   const auto& robots = state.robots;
   const std::size_t n = robots.size();
 
@@ -87,67 +94,82 @@ void MetricsComputer::compute(const SwarmState& state, SwarmMetrics& out) {
   for (auto& g : members_) {
     if (!std::is_sorted(g.begin(), g.end(), byId)) std::sort(g.begin(), g.end(), byId);
   }
+}
 
-  // Clusters and collisions: one pass over the grid pairs within the larger of the two ranges.
+// Clusters and collisions: one pass over the grid pairs within the larger of the two ranges.
+void MetricsComputer::clusterPass(const SwarmState& state, SwarmMetrics& out) {
+  const auto& robots = state.robots;
+  const std::size_t n = robots.size();
   const double link = params_.cluster_range;
   const double touch = 2.0 * params_.robot_radius;
   const double link2 = link * link;
   const double touch2 = touch * touch;
   const double reach = std::max(link, touch);
-  if (n > 0) {
-    // A zero, infinite or NaN range still gets a usable cell; the query radius decides.
-    grid_.build(positions_, reach > 0.0 && std::isfinite(reach) ? reach : 1.0);
-    int collisions = 0;
-    grid_.forEachPairWithin(reach, [&](std::uint32_t i, std::uint32_t j) {
-      const Vec2 d = positions_[j] - positions_[i];
-      const double d2 = d.x * d.x + d.y * d.y;
-      if (d2 <= link2 && link >= 0.0 && robots[i].group == robots[j].group) unite(parent_, i, j);
-      if (touch > 0.0 && d2 < touch2) ++collisions;
-    });
-    out.collisions = collisions;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (parent_[i] == i) ++out.group_clusters[robots[i].group];
+  if (n == 0) return;
+  // A zero, infinite or NaN range still gets a usable cell; the query radius decides.
+  grid_.build(positions_, reach > 0.0 && std::isfinite(reach) ? reach : 1.0);
+  int collisions = 0;
+  grid_.forEachPairWithin(reach, [&](std::uint32_t i, std::uint32_t j) {
+    const Vec2 d = positions_[j] - positions_[i];
+    const double d2 = d.x * d.x + d.y * d.y;
+    if (d2 <= link2 && link >= 0.0 && robots[i].group == robots[j].group) unite(parent_, i, j);
+    if (touch > 0.0 && d2 < touch2) ++collisions;
+  });
+  out.collisions = collisions;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (parent_[i] == i) ++out.group_clusters[robots[i].group];
+  }
+}
+
+// Cohesion and velocity error of one group: all unordered same-group pairs (the mean over
+// ordered pairs is the same), summed by increasing id.
+void MetricsComputer::groupPairs(const SwarmState& state, std::uint32_t g, SwarmMetrics& out, PairScratch& s) {
+  const auto& mem = members_[g];
+  const std::size_t k = mem.size();
+  dist_sums_[g] = 0.0;
+  vel_sums_[g] = 0.0;
+  if (k < 2) return;
+  // Members' states as arrays; for each a, the distances to every b > a in one vectorised
+  // pass, then summed in order b = a+1, a+2, ... (the same sums, bit for bit, as one loop).
+  s.px.resize(k);
+  s.py.resize(k);
+  s.vx.resize(k);
+  s.vy.resize(k);
+  s.dist.resize(k);
+  s.vel.resize(k);
+  for (std::size_t a = 0; a < k; ++a) {
+    const RobotState& r = state.robots[mem[a]];
+    s.px[a] = r.position.x;
+    s.py[a] = r.position.y;
+    s.vx[a] = r.velocity.x;
+    s.vy[a] = r.velocity.y;
+  }
+  double dist_sum = 0.0, vel_sum = 0.0;
+  for (std::size_t a = 0; a + 1 < k; ++a) {
+    pairNorms(k - a - 1, s.px[a], s.py[a], s.px.data() + a + 1, s.py.data() + a + 1, s.dist.data());
+    pairNorms(k - a - 1, s.vx[a], s.vy[a], s.vx.data() + a + 1, s.vy.data() + a + 1, s.vel.data());
+    for (std::size_t b = 0; b + a + 1 < k; ++b) {
+      dist_sum += s.dist[b];
+      vel_sum += s.vel[b];
     }
   }
+  const double pairs = static_cast<double>(k) * static_cast<double>(k - 1) / 2.0;
+  out.group_cohesion[g] = dist_sum / pairs;
+  out.group_velocity_error[g] = vel_sum / pairs;
+  dist_sums_[g] = dist_sum;
+  vel_sums_[g] = vel_sum;
+}
 
-  // Cohesion and velocity error: all unordered same-group pairs (the mean over ordered pairs
-  // is the same), summed by increasing id within each group, then pooled in group order.
+// The groups pooled in group order.
+void MetricsComputer::end(SwarmMetrics& out) {
   double dist_total = 0.0, vel_total = 0.0, pairs_total = 0.0;
   for (std::uint32_t g = 0; g < groups_; ++g) {
-    const auto& mem = members_[g];
     out.clusters += out.group_clusters[g];
-    const std::size_t k = mem.size();
+    const std::size_t k = members_[g].size();
     if (k < 2) continue;
-    // Members' states as arrays; for each a, the distances to every b > a in one vectorised
-    // pass, then summed in order b = a+1, a+2, ... (the same sums, bit for bit, as one loop).
-    px_.resize(k);
-    py_.resize(k);
-    vx_.resize(k);
-    vy_.resize(k);
-    dist_.resize(k);
-    vel_.resize(k);
-    for (std::size_t a = 0; a < k; ++a) {
-      const RobotState& r = robots[mem[a]];
-      px_[a] = r.position.x;
-      py_[a] = r.position.y;
-      vx_[a] = r.velocity.x;
-      vy_[a] = r.velocity.y;
-    }
-    double dist_sum = 0.0, vel_sum = 0.0;
-    for (std::size_t a = 0; a + 1 < k; ++a) {
-      pairNorms(k - a - 1, px_[a], py_[a], px_.data() + a + 1, py_.data() + a + 1, dist_.data());
-      pairNorms(k - a - 1, vx_[a], vy_[a], vx_.data() + a + 1, vy_.data() + a + 1, vel_.data());
-      for (std::size_t b = 0; b + a + 1 < k; ++b) {
-        dist_sum += dist_[b];
-        vel_sum += vel_[b];
-      }
-    }
-    const double pairs = static_cast<double>(k) * static_cast<double>(k - 1) / 2.0;
-    out.group_cohesion[g] = dist_sum / pairs;
-    out.group_velocity_error[g] = vel_sum / pairs;
-    dist_total += dist_sum;
-    vel_total += vel_sum;
-    pairs_total += pairs;
+    dist_total += dist_sums_[g];
+    vel_total += vel_sums_[g];
+    pairs_total += static_cast<double>(k) * static_cast<double>(k - 1) / 2.0;
   }
   if (pairs_total > 0.0) {
     out.cohesion = dist_total / pairs_total;

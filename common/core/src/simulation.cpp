@@ -29,8 +29,9 @@ Simulation::Simulation(const Scenario& scenario, unsigned threads)
     sequential_ = scenario_.controller == Controller::PsoOrca && scenario_.pso.update == PsoUpdate::Sequential;
   }
   buffers_.resize(threads_);
-  metrics_computer_.compute(state_, metrics_);
   for (unsigned w = 1; w < threads_; ++w) workers_.emplace_back([this, w] { workerLoop(w); });
+  sensing_.update(state_);
+  runPhase(true, !sequential_ && state_.step < scenario_.steps);
 }
 
 Simulation::~Simulation() {
@@ -40,6 +41,8 @@ Simulation::~Simulation() {
 }
 
 void Simulation::work(unsigned worker) {
+  if (phase_metrics_) workMetrics(worker);
+  if (!phase_decide_) return;
   const auto n = static_cast<std::uint32_t>(state_.robots.size());
   Neighbourhood& nb = buffers_[worker].nb;
   for (;;) {
@@ -54,12 +57,43 @@ void Simulation::work(unsigned worker) {
   }
 }
 
+void Simulation::workMetrics(unsigned worker) {
+  const std::uint32_t tasks = 1 + metrics_computer_.groups();
+  for (;;) {
+    const std::uint32_t t = next_task_.fetch_add(1, std::memory_order_relaxed);
+    if (t >= tasks) break;
+    if (t == 0) {
+      metrics_computer_.clusterPass(state_, metrics_);
+    } else {
+      metrics_computer_.groupPairs(state_, t - 1, metrics_, buffers_[worker].pairs);
+    }
+  }
+}
+
 void Simulation::workerLoop(unsigned worker) {
   for (;;) {
     start_.arriveAndWait();
     if (stopping_.load()) return;
     work(worker);
     done_.arriveAndWait();
+  }
+}
+
+void Simulation::runPhase(bool metrics, bool decide) {
+  if (!metrics && !decide) return;
+  if (metrics) metrics_computer_.begin(state_, metrics_);
+  phase_metrics_ = metrics;
+  phase_decide_ = decide;
+  next_task_.store(0, std::memory_order_relaxed);
+  next_robot_.store(0, std::memory_order_relaxed);
+  if (!workers_.empty()) start_.arriveAndWait();
+  work(0);
+  if (!workers_.empty()) done_.arriveAndWait();
+  if (metrics) metrics_computer_.end(metrics_);
+  if (decide) {
+    decided_step_ = state_.step;
+    // Synchronous: this step's messages are read at the next step.
+    if (!messages_.empty()) collectMessages();
   }
 }
 
@@ -71,11 +105,10 @@ void Simulation::collectMessages() {
 }
 
 void Simulation::computeMetrics() {
-  if (metrics_.step != state_.step) metrics_computer_.compute(state_, metrics_);
+  if (metrics_.step != state_.step) runPhase(true, false);
 }
 
 void Simulation::step(bool with_metrics) {
-  sensing_.update(state_);
   if (sequential_) {
     // The published PSO's order: robots one by one in index order, each seeing the messages
     // its lower-index neighbours published a moment ago (one thread: the order is the rule).
@@ -86,16 +119,16 @@ void Simulation::step(bool with_metrics) {
       const std::span<const double> m = controllers_[i]->message();
       messages_[i].assign(m.begin(), m.end());
     }
-  } else {
-    next_robot_.store(0, std::memory_order_relaxed);
-    if (!workers_.empty()) start_.arriveAndWait();
-    work(0);
-    if (!workers_.empty()) done_.arriveAndWait();
-    // Synchronous: this step's messages are read at the next step.
-    if (!messages_.empty()) collectMessages();
+  } else if (decided_step_ != state_.step) {
+    runPhase(false, true);  // decided ahead unless the previous step was the scenario's last
   }
   integrate(state_, commands_, scenario_);
-  if (with_metrics) metrics_computer_.compute(state_, metrics_);
+  sensing_.update(state_);
+  // The metrics of the new state and the robots' next velocities from it, in one parallel
+  // phase: both only read the state, so the metrics run beside the robots instead of after
+  // them. The last step of the scenario decides nothing ahead (a run that stops earlier wastes
+  // one step's decisions, which nothing reads).
+  runPhase(with_metrics, !sequential_ && state_.step < scenario_.steps);
 }
 
 }  // namespace grf

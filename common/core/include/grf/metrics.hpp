@@ -34,13 +34,27 @@ class MetricsComputer {
   // Same, into `out`, reusing its vectors: no heap allocation once the buffers have grown.
   void compute(const SwarmState& state, SwarmMetrics& out);
 
+  // The same computation in parts, for several threads (Simulation): begin() alone; then
+  // clusterPass() once and groupPairs() once for every group, in any order and from any
+  // threads at once (each part writes only its own outputs; a thread brings its own scratch);
+  // then end() alone. The result is compute()'s, bit for bit: every sum keeps its order.
+  struct PairScratch {
+    std::vector<double> px, py, vx, vy, dist, vel;  // one group's states and pair norms
+  };
+  void begin(const SwarmState& state, SwarmMetrics& out);
+  void clusterPass(const SwarmState& state, SwarmMetrics& out);
+  void groupPairs(const SwarmState& state, std::uint32_t group, SwarmMetrics& out, PairScratch& scratch);
+  void end(SwarmMetrics& out);
+  std::uint32_t groups() const { return groups_; }
+
  private:
   MetricsParams params_;
   std::uint32_t groups_;
   std::vector<Vec2> positions_;
   std::vector<std::uint32_t> parent_;
   std::vector<std::vector<std::uint32_t>> members_;
-  std::vector<double> px_, py_, vx_, vy_, dist_, vel_;  // one group's states and pair norms
+  std::vector<double> dist_sums_, vel_sums_;  // per group, pooled in group order by end()
+  PairScratch scratch_;                       // compute()'s own
   SpatialGrid grid_;
 };
 

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <memory>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -28,6 +29,9 @@ class Simulation {
   // Advances one step: every robot chooses its velocity from the current state, then all move;
   // then the metrics of the new state, unless with_metrics is false (large swarms that need
   // them only every k steps: metrics() then keeps an earlier step's until computeMetrics()).
+  // The velocities of the step after are chosen in the same parallel phase as those metrics
+  // (both read the new state only), so the metrics cost no serial time; they are what the next
+  // step() would have chosen, bit for bit.
   void step(bool with_metrics = true);
   // The metrics of the current state, if step() left them out.
   void computeMetrics();
@@ -40,7 +44,12 @@ class Simulation {
 
  private:
   void work(unsigned worker);
+  void workMetrics(unsigned worker);
   void workerLoop(unsigned worker);
+  // One parallel phase over the current state: its metrics into metrics_ (MetricsComputer's
+  // parts shared by the workers: the same bits for any number of threads) and/or every
+  // robot's velocity for the next step into commands_.
+  void runPhase(bool metrics, bool decide);
 
   Scenario scenario_;
   SwarmState state_;
@@ -61,11 +70,19 @@ class Simulation {
   // One cache line apart at least: workers write their own neighbourhood buffer constantly.
   struct alignas(64) WorkerBuffer {
     Neighbourhood nb;
+    MetricsComputer::PairScratch pairs;
   };
   std::vector<WorkerBuffer> buffers_;
 
   unsigned threads_;
   std::atomic<std::uint32_t> next_robot_{0};
+  // What the workers do between the barriers (written before start_, read after it): the
+  // metrics' parts first (task 0 the cluster pass, task 1 + g the pairs of group g, from
+  // next_task_), then the robots' velocities (chunks from next_robot_).
+  bool phase_metrics_ = false, phase_decide_ = false;
+  std::atomic<std::uint32_t> next_task_{0};
+  // The step whose velocities commands_ holds (decided ahead, at the end of the step before).
+  std::optional<std::uint64_t> decided_step_;
   std::atomic<bool> stopping_{false};
   SpinBarrier start_;
   SpinBarrier done_;
