@@ -28,9 +28,12 @@ import matplotlib.ticker  # noqa: E402
 # The published code's measured cost on this machine (experiments.md): 23 to 50 us per robot-step.
 PUBLISHED_US = (23.0, 50.0)
 METHOD_LABELS = {"grf": "GRF", "gradient": "gradient descent (potential)",
-                 "gradient-energy": "gradient descent (whole energy)", "global-potential": "global potential"}
-COLOURS = {"grf": "#1f77b4", "gradient": "#d62728", "gradient-energy": "#ff7f0e", "global-potential": "#2ca02c"}
-CONTROLLER_LABELS = {"grf": "GRF sampler", "gradient": "gradient descent", "global-potential": "global potential"}
+                 "gradient-energy": "gradient descent (whole energy)", "global-potential": "global potential",
+                 "minimal": "minimal ternary sensor (Mitrano)", "pso-orca": "PSO + ORCA (Inacio)"}
+COLOURS = {"grf": "#1f77b4", "gradient": "#d62728", "gradient-energy": "#ff7f0e", "global-potential": "#2ca02c",
+           "minimal": "#9467bd", "pso-orca": "#8c564b"}
+CONTROLLER_LABELS = {"grf": "GRF sampler", "gradient": "gradient descent", "global-potential": "global potential",
+                     "minimal": "minimal (Mitrano et al.)", "pso-orca": "PSO with ORCA (Inacio et al.)"}
 
 
 def load_aggregate(folder):
