@@ -11,6 +11,7 @@ r=experiments/results
   --segregation $r/fig3-segregation \
   --segregation $r/fig3-longer-15x10 \
   --segregation $r/fig3-longer-30x10 \
+  --segregation $r/fig3-pso-range \
   --noise $r/fig5-noise \
   --noise $r/fig5-noise-per-robot \
   --snapshots $r/fig4-snapshots \
