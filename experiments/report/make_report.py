@@ -25,8 +25,9 @@ matplotlib.rcParams["svg.hashsalt"] = "grf-swarm"
 import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.ticker  # noqa: E402
 
-# The published code's measured cost on this machine (experiments.md): 23 to 50 us per robot-step.
-PUBLISHED_US = (23.0, 50.0)
+# The published code's cost, measured on this machine (top-level README, Performance: its GRF,
+# 150 robots, 20 000 steps, one thread): 23.7 us per robot-step at -O3, 27.2 at -O2.
+PUBLISHED_US = (23.7, 27.2)
 METHOD_LABELS = {"grf": "GRF", "gradient": "gradient descent (potential)",
                  "gradient-energy": "gradient descent (whole energy)", "global-potential": "global potential",
                  "minimal": "minimal ternary sensor (Mitrano)", "pso-orca": "PSO + ORCA (Inacio)"}
@@ -34,6 +35,13 @@ COLOURS = {"grf": "#1f77b4", "gradient": "#d62728", "gradient-energy": "#ff7f0e"
            "minimal": "#9467bd", "pso-orca": "#8c564b"}
 CONTROLLER_LABELS = {"grf": "GRF sampler", "gradient": "gradient descent", "global-potential": "global potential",
                      "minimal": "minimal (Mitrano et al.)", "pso-orca": "PSO with ORCA (Inacio et al.)"}
+
+
+def published_cost_line(robot_steps):
+    """What a batch's robot-steps would cost the published code on one core."""
+    return (f"Robot-steps in this batch: {robot_steps:.3g}; at the published code's {PUBLISHED_US[0]:.1f} to "
+            f"{PUBLISHED_US[1]:.1f} us per robot-step on one core (measured here) that is "
+            f"{fmt_duration(robot_steps * PUBLISHED_US[0] * 1e-6)} to {fmt_duration(robot_steps * PUBLISHED_US[1] * 1e-6)}.\n")
 
 
 def load_aggregate(folder):
@@ -204,10 +212,7 @@ def segregation_section(folder, figures, lines):
         fig.savefig(os.path.join(figures, figure), metadata={"Date": None})
         plt.close(fig)
         lines.append(f"\n![mean clusters over steps, {name}](figures/{figure})\n")
-    lines.append(f"Robot-steps in this batch: {total_robot_steps:.3g}; at the published code's "
-                 f"{PUBLISHED_US[0]:.0f} to {PUBLISHED_US[1]:.0f} us per robot-step on one core that is "
-                 f"{fmt_duration(total_robot_steps * PUBLISHED_US[0] * 1e-6)} to "
-                 f"{fmt_duration(total_robot_steps * PUBLISHED_US[1] * 1e-6)}.\n")
+    lines.append(published_cost_line(total_robot_steps))
 
 
 def noise_section(folder, figures, lines):
@@ -246,10 +251,7 @@ def noise_section(folder, figures, lines):
     fig.savefig(os.path.join(figures, figure), metadata={"Date": None})
     plt.close(fig)
     lines.append(f"\n![clusters, cohesion and velocity error per noise level](figures/{figure})\n")
-    lines.append(f"Robot-steps in this batch: {total_robot_steps:.3g}; at the published code's "
-                 f"{PUBLISHED_US[0]:.0f} to {PUBLISHED_US[1]:.0f} us per robot-step on one core that is "
-                 f"{fmt_duration(total_robot_steps * PUBLISHED_US[0] * 1e-6)} to "
-                 f"{fmt_duration(total_robot_steps * PUBLISHED_US[1] * 1e-6)}.\n")
+    lines.append(published_cost_line(total_robot_steps))
 
 
 def snapshot_section(folder, figures, lines):

@@ -103,7 +103,7 @@ cat "$work/robots.log"
 
 # 5. What happened.
 python3 - "$work" "$robots" <<'EOF' || fail "the checks above"
-import csv, json, re, sys
+import csv, json, math, re, sys
 work, n = sys.argv[1], int(sys.argv[2])
 failed = []
 def check(ok, what):
@@ -152,8 +152,12 @@ for i in range(n):
     (xw, yw), (xc, yc) = last[i], final[i]
     check(abs(xw - xc) < 0.03 and abs(yw - yc) < 0.03,
           f"robot {i}: the world's last pose ({xw:.3f}, {yw:.3f}) is Cyclone's ({xc:.3f}, {yc:.3f})")
-moved = [abs(final[i][0] - initial[i][0]) + abs(final[i][1] - initial[i][1]) for i in range(n)]
-check(min(moved) > 0.02, f"every robot moved (by {min(moved):.3f} m at least, {max(moved):.3f} m at most)")
+# How far each robot travelled along the world's view of it: a robot that came back near its
+# start has still moved (start-to-end distance failed a run once here: 0.013 m after 400 ticks).
+order = sorted(steps)
+moved = [sum(math.hypot(steps[b][i][0] - steps[a][i][0], steps[b][i][1] - steps[a][i][1])
+             for a, b in zip(order, order[1:])) for i in range(n)]
+check(min(moved) > 0.02, f"every robot moved (travelled {min(moved):.3f} m at least, {max(moved):.3f} m at most)")
 
 # Segregation.
 rows = list(csv.DictReader(open(f"{work}/run/metrics.csv")))
