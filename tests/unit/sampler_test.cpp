@@ -2,7 +2,10 @@
 // and the sampler's determinism.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <vector>
 
@@ -79,6 +82,61 @@ TEST(Chain, BurnInCountsStates) {
   EXPECT_DOUBLE_EQ(c.run({0, 0}, 1.0, 1.0, 0.5).x, 7.5);
   // b = floor(0.99 * 11) = 10: only the last state.
   EXPECT_DOUBLE_EQ(c.run({0, 0}, 1.0, 1.0, 0.99).x, 10.0);
+}
+
+// The chain one step at a time, as grf-model.md states it: the reference the blocked chain
+// in runChain() must equal bit for bit.
+Vec2 stepByStep(Vec2 x0, double e0, const Chain& c, double t, double burn, SamplerOutput out) {
+  const int k_max = static_cast<int>(c.ux.size());
+  const int b = std::min(static_cast<int>(std::floor(burn * (k_max + 1))), k_max);
+  Vec2 x = x0;
+  double e = e0, sx = 0.0, sy = 0.0;
+  int count = 0;
+  for (int k = 0; k <= k_max; ++k) {
+    if (k > 0 && c.e[k - 1] - t * c.xi[k - 1] <= e) {
+      x = {c.ux[k - 1], c.uy[k - 1]};
+      e = c.e[k - 1];
+    }
+    if (k >= b) {
+      sx += x.x;
+      sy += x.y;
+      ++count;
+    }
+  }
+  return out == SamplerOutput::Sample ? x : Vec2{sx / count, sy / count};
+}
+
+TEST(Chain, BlocksEqualTheStepByStepChainBitForBit) {
+  // Random energies on a coarse grid (so ties happen), draws that are sometimes zero, a NaN
+  // now and then; every chain length around the block sizes and several burn-ins.
+  RandomStream rs(11, 0, 0, Purpose::Accept);
+  int chains = 0;
+  for (int k = 1; k <= 23; ++k) {
+    for (const double burn : {0.0, 0.1, 0.35, 0.6, 0.9, 1.0}) {
+      for (int rep = 0; rep < 40; ++rep) {
+        Chain c(k);
+        for (int i = 0; i < k; ++i) {
+          c.ux[i] = rs.normal();
+          c.uy[i] = rs.normal();
+          c.e[i] = std::floor(rs.uniform(-4.0, 4.0) * 2.0) / 2.0;
+          c.xi[i] = rs.uniform() < 0.2 ? 0.0 : rs.exponential();
+          if (rs.uniform() < 0.03) c.e[i] = std::nan("");
+        }
+        const double e0 = rep % 7 == 0 ? std::nan("") : rs.uniform(-4.0, 4.0);
+        const double t = rep % 2 == 0 ? 1.0 : 0.3;
+        for (const SamplerOutput out : {SamplerOutput::Mean, SamplerOutput::Sample}) {
+          const Vec2 want = stepByStep({0.5, -0.25}, e0, c, t, burn, out);
+          const Vec2 got = c.run({0.5, -0.25}, e0, t, burn, out);
+          ASSERT_EQ(std::bit_cast<std::uint64_t>(got.x), std::bit_cast<std::uint64_t>(want.x))
+              << "K " << k << " burn " << burn << " rep " << rep;
+          ASSERT_EQ(std::bit_cast<std::uint64_t>(got.y), std::bit_cast<std::uint64_t>(want.y))
+              << "K " << k << " burn " << burn << " rep " << rep;
+        }
+        ++chains;
+      }
+    }
+  }
+  EXPECT_EQ(chains, 23 * 6 * 40);
 }
 
 Neighbourhood sample(std::uint64_t step) {

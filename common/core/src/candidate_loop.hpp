@@ -6,7 +6,7 @@
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__) && \
     !defined(__SANITIZE_THREAD__)
-#define GRF_CANDIDATE_LOOP __attribute__((target_clones("avx512f", "avx2", "default")))
+#define GRF_CANDIDATE_LOOP __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 #else
 #define GRF_CANDIDATE_LOOP
 #endif

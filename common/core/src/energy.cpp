@@ -157,13 +157,14 @@ std::size_t EnergyModel::load(const double* ux, const double* uy, std::size_t n)
     for (auto* v : {&pair_, &gx_, &gy_, &mass_, &broken_, &ox_, &oy_, &cux_, &cuy_}) v->resize(padded);
   }
   copyCandidates(n, ux, uy, params_.dt, cux_.data(), cuy_.data(), ox_.data(), oy_.data());
+  // Before the padding: its scalar stores would stall the vector loads reading them back.
+  reach_ = std::sqrt(largestSquare(n, ox_.data(), oy_.data()));
   for (std::size_t k = n; k < padded; ++k) {
     cux_[k] = cux_[n - 1];
     cuy_[k] = cuy_[n - 1];
     ox_[k] = ox_[n - 1];
     oy_[k] = oy_[n - 1];
   }
-  reach_ = std::sqrt(largestSquare(n, ox_.data(), oy_.data()));
   return padded;
 }
 

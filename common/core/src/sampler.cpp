@@ -8,6 +8,7 @@
 #include <emmintrin.h>
 #endif
 
+#include "candidate_loop.hpp"
 #include "grf/potential.hpp"
 #include "grf/published_draws.hpp"
 #include "grf/random_lanes.hpp"
@@ -15,71 +16,131 @@
 namespace grf {
 namespace {
 
-#if !defined(__SSE2__)
-// a ? x : y without a branch (the accept decision is a coin flip the predictor cannot learn).
-inline double select(bool a, double x, double y) {
-  const std::uint64_t mask = 0 - static_cast<std::uint64_t>(a);
-  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(x) & mask) | (std::bit_cast<std::uint64_t>(y) & ~mask));
-}
-#endif
-
 std::size_t wholeRounds(std::size_t n) { return (n + kDrawRound - 1) / kDrawRound * kDrawRound; }
+
+// Proposals centred on (vx, vy): u_k = v + sigma (normal 2k, normal 2k+1).
+GRF_CANDIDATE_LOOP void centredProposals(std::size_t n, double vx, double vy, double sigma,
+                                         const double* __restrict normals, double* __restrict ux,
+                                         double* __restrict uy) {
+  for (std::size_t k = 0; k < n; ++k) {
+    ux[k] = vx + sigma * normals[2 * k];
+    uy[k] = vy + sigma * normals[2 * k + 1];
+  }
+}
 
 }  // namespace
 
-Vec2 runChain(Vec2 x0, double e0, const double* ux, const double* uy, const double* energies, const double* exp_draws,
-              int k_max, double temperature, double burn_in, SamplerOutput output) {
+#if defined(__GNUC__) && defined(__SSE2__)
+namespace {
+
+// The chain in two-lane vectors: E broadcast in both lanes (so a compare gives a mask for
+// both coordinates), positions as (x, y). `m ? a : b` on these lowers to one blend where the
+// instruction set has it, else and/andnot/or: exact selects, no branch.
+using V2 = double __attribute__((vector_size(16)));
+
+struct ChainState {
+  V2 e;  // energy, both lanes
+  V2 p;  // (x, y)
+};
+
+// Proposal k's energy, position and accept bar E(u_k) - T xi_k. A proposal is accepted from
+// a state of energy E when bar <= E, which is dE <= T xi (see runChain()).
+struct Proposal {
+  V2 e, p, bar;
+};
+
+inline Proposal proposalAt(const double* ux, const double* uy, const double* energies, const double* exp_draws,
+                           double temperature, int k) {
+  const double e = energies[k - 1];
+  const double bar = e - temperature * exp_draws[k - 1];
+  return {V2{e, e}, V2{ux[k - 1], uy[k - 1]}, V2{bar, bar}};
+}
+
+inline ChainState stepFrom(const ChainState& s, const Proposal& q) {
+  const auto accept = q.bar <= s.e;
+  return {accept ? q.e : s.e, accept ? q.p : s.p};
+}
+
+// M steps at once. Whatever state the block starts from, the first proposal it accepts
+// decides the rest: after accepting proposal i the chain is at (E_i, u_i), and the states
+// after[i] it then reaches by the block's end depend on the proposals only. So after[] is
+// computed beside the chain, and the chain's own path is M compares against the start energy,
+// all at once, then M selects, instead of M compare-and-select steps in a row. The compares
+// are the same ones the step-by-step chain makes, so the result is the same, bit for bit.
+template <int M>
+inline ChainState blockFrom(const ChainState& start, const Proposal* q) {
+  ChainState after[M];
+  after[M - 1] = {q[M - 1].e, q[M - 1].p};
+  for (int i = M - 2; i >= 0; --i) {
+    ChainState s{q[i].e, q[i].p};
+    for (int j = M - 1; j > i; --j) {
+      const auto accept = q[j].bar <= q[i].e;  // first accept after i from (E_i, u_i)
+      s = {accept ? after[j].e : s.e, accept ? after[j].p : s.p};
+    }
+    after[i] = s;
+  }
+  ChainState s = start;
+  for (int j = M - 1; j >= 0; --j) {
+    const auto accept = q[j].bar <= start.e;
+    s = {accept ? after[j].e : s.e, accept ? after[j].p : s.p};
+  }
+  return s;
+}
+
+}  // namespace
+#endif
+
+// Metropolis: accept with probability min(1, exp(-(E(u) - E_{k-1}) / T)). With xi a standard
+// exponential draw, P(xi >= dE / T) is exactly that, and downhill moves (dE <= 0 <= xi)
+// always pass: no exp, no branch. The test is written E(u) - T xi <= E_{k-1}: its left side
+// does not depend on the chain, so the chain's critical path is compares and selects.
+GRF_CANDIDATE_LOOP Vec2 runChain(Vec2 x0, double e0, const double* ux, const double* uy, const double* energies,
+                                 const double* exp_draws, int k_max, double temperature, double burn_in,
+                                 SamplerOutput output) {
   // States x_0 .. x_K; the output averages x_b .. x_K.
   const int b = std::min(static_cast<int>(std::floor(burn_in * (k_max + 1))), k_max);
-  double cx = x0.x, cy = x0.y, e_current = e0;
-  double sum_x = 0.0, sum_y = 0.0;
-  int count = 0;
-  if (b == 0) {
-    sum_x = x0.x;
-    sum_y = x0.y;
-    count = 1;
-  }
-  // Metropolis: accept with probability min(1, exp(-(E(u) - E_{k-1}) / T)). With xi a standard
-  // exponential draw, P(xi >= dE / T) is exactly that, and downhill moves (dE <= 0 <= xi)
-  // always pass: no exp, no branch. The test is written E(u) - T xi <= E_{k-1}: its left side
-  // does not depend on the chain, so the chain's critical path is one compare and a select.
-#if defined(__SSE2__)
-  // The same selects in SSE2 registers: the chain's critical path (E_{k-1} -> compare ->
-  // select) then never leaves the floating-point unit.
-  __m128d cur = _mm_set_pd(cy, cx);
-  __m128d e_cur = _mm_set_sd(e_current);
-  const __m128d t = _mm_set_sd(temperature);
-  auto step = [&](int k) {
-    const __m128d e = _mm_set_sd(energies[k - 1]);
-    const __m128d bar = _mm_sub_sd(e, _mm_mul_sd(t, _mm_set_sd(exp_draws[k - 1])));
-    const __m128d accept_sd = _mm_cmple_sd(bar, e_cur);
-    const __m128d accept = _mm_unpacklo_pd(accept_sd, accept_sd);  // both lanes
-    const __m128d u = _mm_set_pd(uy[k - 1], ux[k - 1]);
-    cur = _mm_or_pd(_mm_and_pd(accept, u), _mm_andnot_pd(accept, cur));
-    e_cur = _mm_or_pd(_mm_and_pd(accept_sd, e), _mm_andnot_pd(accept_sd, e_cur));
-  };
-  auto current = [&] {
-    cx = _mm_cvtsd_f64(cur);
-    cy = _mm_cvtsd_f64(_mm_unpackhi_pd(cur, cur));
-  };
+  const bool start_counts = b == 0;
+#if defined(__GNUC__) && defined(__SSE2__)
+  ChainState s{V2{e0, e0}, _mm_set_pd(x0.y, x0.x)};
+  V2 sum = start_counts ? s.p : V2{0.0, 0.0};
+  int count = start_counts ? 1 : 0;
+  const auto at = [&](int k) { return proposalAt(ux, uy, energies, exp_draws, temperature, k); };
   int k = 1;
-  for (; k < b; ++k) step(k);  // burn-in
-  __m128d sum = _mm_set_pd(sum_y, sum_x);
-  for (; k <= k_max; ++k) {
-    step(k);
-    sum = _mm_add_pd(sum, cur);
+  // Burn-in (steps 1 .. b-1): only the last state counts, four steps per block.
+  for (; k + 3 < b; k += 4) {
+    const Proposal q[4] = {at(k), at(k + 1), at(k + 2), at(k + 3)};
+    s = blockFrom<4>(s, q);
+  }
+  for (; k < b; ++k) s = stepFrom(s, at(k));
+  // Steps b .. K: every state is summed, in order, so blocks of two (the state between them
+  // is the first step's select).
+  for (; k + 1 <= k_max; k += 2) {
+    const Proposal q[2] = {at(k), at(k + 1)};
+    sum += stepFrom(s, q[0]).p;
+    s = blockFrom<2>(s, q);
+    sum += s.p;
+    count += 2;
+  }
+  if (k == k_max) {
+    s = stepFrom(s, at(k));
+    sum += s.p;
     ++count;
   }
-  sum_x = _mm_cvtsd_f64(sum);
-  sum_y = _mm_cvtsd_f64(_mm_unpackhi_pd(sum, sum));
-  current();
+  // Lanes read with intrinsics: subscripts would make GCC keep the chain's state in memory.
+  const auto lanes = [](V2 v) { return Vec2{_mm_cvtsd_f64(v), _mm_cvtsd_f64(_mm_unpackhi_pd(v, v))}; };
+  if (output == SamplerOutput::Sample) return lanes(s.p);
+  return lanes(sum / V2{static_cast<double>(count), static_cast<double>(count)});
 #else
+  double cx = x0.x, cy = x0.y, e_current = e0;
+  double sum_x = start_counts ? cx : 0.0, sum_y = start_counts ? cy : 0.0;
+  int count = start_counts ? 1 : 0;
   auto step = [&](int k) {
     const double e = energies[k - 1];
-    const bool accept = e - temperature * exp_draws[k - 1] <= e_current;
-    cx = select(accept, ux[k - 1], cx);
-    cy = select(accept, uy[k - 1], cy);
-    e_current = select(accept, e, e_current);
+    if (e - temperature * exp_draws[k - 1] <= e_current) {
+      cx = ux[k - 1];
+      cy = uy[k - 1];
+      e_current = e;
+    }
   };
   int k = 1;
   for (; k < b; ++k) step(k);  // burn-in
@@ -89,9 +150,9 @@ Vec2 runChain(Vec2 x0, double e0, const double* ux, const double* uy, const doub
     sum_y += cy;
     ++count;
   }
-#endif
   if (output == SamplerOutput::Sample) return {cx, cy};
   return {sum_x / count, sum_y / count};
+#endif
 }
 
 GrfSampler::GrfSampler(const ModelParams& model, const SamplerParams& sampler, std::uint64_t seed)
@@ -129,10 +190,7 @@ Vec2 GrfSampler::nextVelocity(const Neighbourhood& nb) {
   } else {
     // Proposal k's offsets are normals 2(k-1) and 2(k-1)+1 of the step's batch.
     drawNormals({seed_, nb.self_id, nb.step, Purpose::Proposal}, normals_.data(), normals_.size());
-    for (std::size_t k = 1; k <= k_count; ++k) {
-      ux_[k] = v.x + sp_.sigma * normals_[2 * k - 2];
-      uy_[k] = v.y + sp_.sigma * normals_[2 * k - 1];
-    }
+    centredProposals(k_count, v.x, v.y, sp_.sigma, normals_.data(), ux_.data() + 1, uy_.data() + 1);
     if (sp_.proposal == ProposalDraws::Mixture) {
       // Stratified, not drawn: exactly one proposal in wide_every is wide, at fixed places.
       const auto every = static_cast<std::size_t>(sp_.wide_every);
