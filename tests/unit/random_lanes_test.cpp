@@ -53,13 +53,16 @@ TEST(RandomLanes, ALongerBatchExtendsAShorterOne) {
   }
 }
 
-// The AVX2 rounds and the portable ones give the same bits (on a CPU without AVX2 both are
-// the portable code, and the test still checks repeatability).
+// The AVX-512, AVX2 and portable rounds give the same bits (on a CPU without one of them the
+// path falls back to the next, and the test still checks repeatability). 1000 batches of 203
+// draws take each path through about 2000 slow draws.
 TEST(RandomLanes, EveryCodePathGivesTheSameBits) {
   for (Draw d : {Draw{drawNormals}, Draw{drawExponentials}}) {
-    for (std::uint64_t robot = 0; robot < 200; ++robot) {
+    for (std::uint64_t robot = 0; robot < 1000; ++robot) {
       const StreamKey key{3, robot, 9, Purpose::Proposal, 0};
-      ASSERT_TRUE(sameBits(batch(d, key, 203, LanePath::Fastest), batch(d, key, 203, LanePath::Portable))) << robot;
+      const std::vector<double> portable = batch(d, key, 203, LanePath::Portable);
+      ASSERT_TRUE(sameBits(batch(d, key, 203, LanePath::Fastest), portable)) << robot;
+      ASSERT_TRUE(sameBits(batch(d, key, 203, LanePath::Avx2), portable)) << robot;
     }
   }
 }

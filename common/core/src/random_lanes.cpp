@@ -213,6 +213,74 @@ bool haveAvx2() {
   static const bool yes = __builtin_cpu_supports("avx2");
   return yes;
 }
+
+// The same rounds in AVX-512, the eight lanes in one vector: native rotates, the fast test
+// straight into a lane mask, and the table's (x, ratio) pairs put together by two permutes
+// (eight 16-byte loads: gathers measured slower on this project's AMD EPYC).
+template <bool Signed>
+__attribute__((target("avx512f,avx512vl,avx512dq"))) std::size_t roundsAvx512(Lanes& l, const double* fast,
+                                                                              double* out, std::size_t rounds,
+                                                                              SlowRound* slow) {
+  __m512i s0 = _mm512_load_si512(l.s0), s1 = _mm512_load_si512(l.s1);
+  __m512i s2 = _mm512_load_si512(l.s2), s3 = _mm512_load_si512(l.s3);
+  const __m512i one_bits = _mm512_set1_epi64(0x3ff0000000000000LL);
+  const __m512d one = _mm512_set1_pd(1.0);
+  // Lanes 0-3 of a pair vector hold entries 0-3 (x, ratio, x, ratio ...), the other entries 4-7.
+  const __m512i evens = _mm512_set_epi64(14, 12, 10, 8, 6, 4, 2, 0);
+  const __m512i odds = _mm512_set_epi64(15, 13, 11, 9, 7, 5, 3, 1);
+  // The shifts and rotates in their masked form, all lanes on: GCC 12's plain forms pass an
+  // undefined source that -Wmaybe-uninitialized reports.
+  constexpr __mmask8 all = 0xff;
+  std::size_t slow_rounds = 0;
+  for (std::size_t r = 0; r < rounds; ++r) {
+    const __m512i w = _mm512_add_epi64(_mm512_maskz_rol_epi64(all, _mm512_add_epi64(s0, s3), 23), s0);
+    const __m512i t = _mm512_maskz_slli_epi64(all, s1, 17);
+    s2 = _mm512_xor_si512(s2, s0);
+    s3 = _mm512_xor_si512(s3, s1);
+    s1 = _mm512_xor_si512(s1, s2);
+    s0 = _mm512_xor_si512(s0, s3);
+    s2 = _mm512_xor_si512(s2, t);
+    s3 = _mm512_maskz_rol_epi64(all, s3, 45);
+    alignas(64) std::uint64_t words[kLanes];
+    _mm512_store_si512(words, w);
+    const auto entry = [&](std::size_t i) { return _mm_load_pd(fast + 2 * layerOf(words[i])); };
+    // (A lambda would not inherit this function's target: the inserts are written out.)
+    __m512d lo = _mm512_castpd128_pd512(entry(0)), hi = _mm512_castpd128_pd512(entry(4));
+    lo = _mm512_insertf64x2(lo, entry(1), 1);
+    hi = _mm512_insertf64x2(hi, entry(5), 1);
+    lo = _mm512_insertf64x2(lo, entry(2), 2);
+    hi = _mm512_insertf64x2(hi, entry(6), 2);
+    lo = _mm512_insertf64x2(lo, entry(3), 3);
+    hi = _mm512_insertf64x2(hi, entry(7), 3);
+    const __m512d x = _mm512_permutex2var_pd(lo, evens, hi);
+    const __m512d ratio = _mm512_permutex2var_pd(lo, odds, hi);
+    const __m512d u = _mm512_sub_pd(_mm512_castsi512_pd(_mm512_or_si512(_mm512_maskz_srli_epi64(all, w, 12), one_bits)), one);
+    __m512d v = _mm512_mul_pd(u, x);
+    if constexpr (Signed) {
+      const __m512i sign = _mm512_maskz_slli_epi64(all, _mm512_maskz_srli_epi64(all, w, kLayerBits), 63);
+      v = _mm512_xor_pd(v, _mm512_castsi512_pd(sign));
+    }
+    _mm512_storeu_pd(out + r * kLanes, v);
+    const unsigned mask = ~static_cast<unsigned>(_mm512_cmp_pd_mask(u, ratio, _CMP_LT_OQ)) & 0xffu;
+    if (mask != 0) {
+      SlowRound& s = slow[slow_rounds++];
+      s.round = r;
+      s.mask = mask;
+      std::memcpy(s.words, words, sizeof words);
+    }
+  }
+  _mm512_store_si512(l.s0, s0);
+  _mm512_store_si512(l.s1, s1);
+  _mm512_store_si512(l.s2, s2);
+  _mm512_store_si512(l.s3, s3);
+  return slow_rounds;
+}
+
+bool haveAvx512() {
+  static const bool yes =
+      __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq");
+  return yes;
+}
 #endif
 
 // The slow path of a draw whose fast test failed: the tail beyond r, or the wedge test, and
@@ -278,7 +346,10 @@ void draw(const StreamKey& key, const Ziggurat& z, double* out, std::size_t n, L
     std::size_t slow_rounds = 0;
     std::size_t r = 0;
 #if defined(__x86_64__) && defined(__GNUC__)
-    if (path == LanePath::Fastest && haveAvx2()) {
+    if (path == LanePath::Fastest && haveAvx512()) {
+      slow_rounds = roundsAvx512<Signed>(lanes, z.fast, out + done, full, slow);
+      r = full;
+    } else if ((path == LanePath::Fastest || path == LanePath::Avx2) && haveAvx2()) {
       slow_rounds = roundsAvx2<Signed>(lanes, z.fast, out + done, full, slow);
       r = full;
     }

@@ -22,11 +22,10 @@ struct StreamKey {
   std::uint64_t extra = 0;
 };
 
-// Which code computes the lanes: the fastest this CPU has (AVX2 where present), or the
-// portable one every CPU runs. Both give the same bits; Portable is there to test that.
-// (AVX-512 rounds, with the table read by gathers, measured slower than AVX2 on this
-// project's AMD EPYC: 1.19 against 1.07 us per robot-step's draws.)
-enum class LanePath { Fastest, Portable };
+// Which code computes the lanes: the fastest this CPU has (AVX-512, else AVX2, else
+// portable), the AVX2 one (portable where the CPU lacks AVX2), or the portable one every CPU
+// runs. All give the same bits; Avx2 and Portable are there to test that.
+enum class LanePath { Fastest, Avx2, Portable };
 
 // Draws come in rounds of this many (one per lane): asking for a whole number of rounds saves
 // the scalar code of a partial last round, and costs nothing else.
