@@ -218,9 +218,8 @@ bool haveAvx2() {
 // straight into a lane mask, and the table's (x, ratio) pairs put together by two permutes
 // (eight 16-byte loads: gathers measured slower on this project's AMD EPYC).
 template <bool Signed>
-__attribute__((target("avx512f,avx512vl,avx512dq"))) std::size_t roundsAvx512(Lanes& l, const double* fast,
-                                                                              double* out, std::size_t rounds,
-                                                                              SlowRound* slow) {
+__attribute__((target("avx512f,avx512vl,avx512dq"))) std::size_t roundsAvx512(Lanes& l, const double* fast, double* out,
+                                                                              std::size_t rounds, SlowRound* slow) {
   __m512i s0 = _mm512_load_si512(l.s0), s1 = _mm512_load_si512(l.s1);
   __m512i s2 = _mm512_load_si512(l.s2), s3 = _mm512_load_si512(l.s3);
   const __m512i one_bits = _mm512_set1_epi64(0x3ff0000000000000LL);
@@ -230,17 +229,17 @@ __attribute__((target("avx512f,avx512vl,avx512dq"))) std::size_t roundsAvx512(La
   const __m512i odds = _mm512_set_epi64(15, 13, 11, 9, 7, 5, 3, 1);
   // The shifts and rotates in their masked form, all lanes on: GCC 12's plain forms pass an
   // undefined source that -Wmaybe-uninitialized reports.
-  constexpr __mmask8 all = 0xff;
+  constexpr __mmask8 kAll = 0xff;
   std::size_t slow_rounds = 0;
   for (std::size_t r = 0; r < rounds; ++r) {
-    const __m512i w = _mm512_add_epi64(_mm512_maskz_rol_epi64(all, _mm512_add_epi64(s0, s3), 23), s0);
-    const __m512i t = _mm512_maskz_slli_epi64(all, s1, 17);
+    const __m512i w = _mm512_add_epi64(_mm512_maskz_rol_epi64(kAll, _mm512_add_epi64(s0, s3), 23), s0);
+    const __m512i t = _mm512_maskz_slli_epi64(kAll, s1, 17);
     s2 = _mm512_xor_si512(s2, s0);
     s3 = _mm512_xor_si512(s3, s1);
     s1 = _mm512_xor_si512(s1, s2);
     s0 = _mm512_xor_si512(s0, s3);
     s2 = _mm512_xor_si512(s2, t);
-    s3 = _mm512_maskz_rol_epi64(all, s3, 45);
+    s3 = _mm512_maskz_rol_epi64(kAll, s3, 45);
     alignas(64) std::uint64_t words[kLanes];
     _mm512_store_si512(words, w);
     const auto entry = [&](std::size_t i) { return _mm_load_pd(fast + 2 * layerOf(words[i])); };
@@ -254,10 +253,11 @@ __attribute__((target("avx512f,avx512vl,avx512dq"))) std::size_t roundsAvx512(La
     hi = _mm512_insertf64x2(hi, entry(7), 3);
     const __m512d x = _mm512_permutex2var_pd(lo, evens, hi);
     const __m512d ratio = _mm512_permutex2var_pd(lo, odds, hi);
-    const __m512d u = _mm512_sub_pd(_mm512_castsi512_pd(_mm512_or_si512(_mm512_maskz_srli_epi64(all, w, 12), one_bits)), one);
+    const __m512d u =
+        _mm512_sub_pd(_mm512_castsi512_pd(_mm512_or_si512(_mm512_maskz_srli_epi64(kAll, w, 12), one_bits)), one);
     __m512d v = _mm512_mul_pd(u, x);
     if constexpr (Signed) {
-      const __m512i sign = _mm512_maskz_slli_epi64(all, _mm512_maskz_srli_epi64(all, w, kLayerBits), 63);
+      const __m512i sign = _mm512_maskz_slli_epi64(kAll, _mm512_maskz_srli_epi64(kAll, w, kLayerBits), 63);
       v = _mm512_xor_pd(v, _mm512_castsi512_pd(sign));
     }
     _mm512_storeu_pd(out + r * kLanes, v);
