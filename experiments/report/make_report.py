@@ -26,8 +26,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.ticker  # noqa: E402
 
 # The published code's cost, measured on this machine (top-level README, Performance: its GRF,
-# 150 robots, 20 000 steps, one thread): 23.7 us per robot-step at -O3, 27.2 at -O2.
-PUBLISHED_US = (23.7, 27.2)
+# 150 robots, 20 000 steps, one thread, 2026-12-24): 25.0 us per robot-step at -O3, 28.0 at -O2.
+PUBLISHED_US = (25.0, 28.0)
 METHOD_LABELS = {"grf": "GRF", "gradient": "gradient descent (potential)",
                  "gradient-energy": "gradient descent (whole energy)", "global-potential": "global potential",
                  "minimal": "minimal ternary sensor (Mitrano)", "pso-orca": "PSO + ORCA (Inacio)"}
