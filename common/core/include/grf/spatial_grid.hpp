@@ -23,13 +23,16 @@ class SpatialGrid {
     const int reach = reachFor(r);
     const int cx = cellX(p.x), cy = cellY(p.y);
     const double r2 = r * r;
+    const int x0 = std::max(0, cx - reach), x1 = std::min(nx_ - 1, cx + reach);
+    if (x0 > x1) return;
     for (int y = std::max(0, cy - reach); y <= std::min(ny_ - 1, cy + reach); ++y) {
-      for (int x = std::max(0, cx - reach); x <= std::min(nx_ - 1, cx + reach); ++x) {
-        const std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
-        for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k) {
-          const Vec2 d = cell_points_[k] - p;
-          if (d.x * d.x + d.y * d.y <= r2) f(order_[k]);
-        }
+      // A row's cells are consecutive, and so are their points: one run per row (the same
+      // points in the same order as cell by cell, with one loop instead of one per cell).
+      const std::size_t row = static_cast<std::size_t>(y) * nx_;
+      const std::uint32_t end = start_[row + x1 + 1];
+      for (std::uint32_t k = start_[row + x0]; k < end; ++k) {
+        const Vec2 d = cell_points_[k] - p;
+        if (d.x * d.x + d.y * d.y <= r2) f(order_[k]);
       }
     }
   }
