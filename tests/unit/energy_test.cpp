@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "grf/energy.hpp"
 #include "grf/obstacles.hpp"
@@ -165,6 +166,30 @@ TEST_F(EnergyTest, BatchEqualsOneByOne) {
   for (std::size_t k = 0; k < ux.size(); ++k) ux[k] = rs.uniform(-1, 1), uy[k] = rs.uniform(-1, 1);
   em.energies(ux.data(), uy.data(), ux.size(), batch.data());
   for (std::size_t k = 0; k < ux.size(); ++k) EXPECT_EQ(batch[k], em.energy({ux[k], uy[k]})) << k;
+}
+
+// Robots of another group are left out of a batch when they are beyond r_safe of every
+// candidate, judged from the batch's largest offset: wherever the farthest candidate is in the
+// batch (in a whole block of eight or in the rest), a robot within r_safe of it alone still
+// counts, as it does when that candidate is evaluated by itself.
+TEST_F(EnergyTest, FarthestCandidateKeepsItsOtherGroupNeighbour) {
+  EnergyModel em(mp);
+  const double far_speed = mp.max_speed;
+  Neighbourhood nb = alone();
+  // Straight ahead of the far candidate's offset, just inside r_safe of it and beyond r_safe
+  // (plus the others' offsets) of every other candidate.
+  nb.neighbours.push_back({1, 1, {far_speed * mp.dt + mp.safe_range - 0.005, 0.0}, {0.0, 0.0}});
+  em.prepare(nb);
+  for (const std::size_t n : {1u, 7u, 8u, 9u, 17u, 37u}) {
+    for (std::size_t far = 0; far < n; ++far) {
+      std::vector<double> ux(n, 0.05), uy(n, 0.0), batch(n);
+      ux[far] = far_speed;
+      em.energies(ux.data(), uy.data(), n, batch.data());
+      const double alone_energy = em.energy({far_speed, 0.0});
+      ASSERT_EQ(batch[far], alone_energy) << "n " << n << " far " << far;
+      ASSERT_NE(alone_energy, kinetic({far_speed, 0.0}, {0, 0}, mp.mass));  // the neighbour counts
+    }
+  }
 }
 
 TEST_F(EnergyTest, PaperProfileInteractsAtEveryDistance) {

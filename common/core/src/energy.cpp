@@ -7,6 +7,9 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
 
 namespace grf {
 namespace {
@@ -117,9 +120,40 @@ GRF_CANDIDATE_LOOP void copyCandidates(std::size_t n, const double* __restrict u
 // The largest |o|^2 over n >= 1 offsets, NaN ignored (r2 > m ? r2 : m, which is what maxpd
 // computes: its second operand when either is NaN). A max is exact and order-free, so eight
 // running maxima give the value of one; without SSE2 (or vectorised selects), the scalar loop.
+#if defined(__x86_64__) && defined(__GNUC__)
+// The same eight running maxima in one AVX-512 register (_mm512_max_pd is maxpd lane by lane).
+__attribute__((target("avx512f"))) double largestSquareAvx512(std::size_t n, const double* ox, const double* oy,
+                                                               std::size_t& done) {
+  __m512d m8 = _mm512_setzero_pd();
+  std::size_t k = 0;
+  for (; k + 8 <= n; k += 8) {
+    const __m512d x = _mm512_loadu_pd(ox + k), y = _mm512_loadu_pd(oy + k);
+    // (The masked form, all lanes on: the plain one trips GCC 12's -Wmaybe-uninitialized.)
+    m8 = _mm512_maskz_max_pd(0xff, _mm512_add_pd(_mm512_mul_pd(x, x), _mm512_mul_pd(y, y)), m8);
+  }
+  alignas(64) double lanes[8];
+  _mm512_store_pd(lanes, m8);
+  double m = 0.0;
+  for (const double v : lanes) m = v > m ? v : m;
+  done = k;
+  return m;
+}
+#endif
+
 double largestSquare(std::size_t n, const double* ox, const double* oy) {
   double m = 0.0;
   std::size_t k = 0;
+#if defined(__x86_64__) && defined(__GNUC__)
+  static const bool avx512 = __builtin_cpu_supports("avx512f");
+  if (avx512) {
+    m = largestSquareAvx512(n, ox, oy, k);
+    for (; k < n; ++k) {
+      const double r2 = ox[k] * ox[k] + oy[k] * oy[k];
+      m = r2 > m ? r2 : m;
+    }
+    return m;
+  }
+#endif
 #if defined(__SSE2__)
   __m128d m0 = _mm_setzero_pd(), m1 = m0, m2 = m0, m3 = m0;
   const auto sq = [&](std::size_t i) {
