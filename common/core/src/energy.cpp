@@ -123,7 +123,7 @@ GRF_CANDIDATE_LOOP void copyCandidates(std::size_t n, const double* __restrict u
 #if defined(__x86_64__) && defined(__GNUC__)
 // The same eight running maxima in one AVX-512 register (_mm512_max_pd is maxpd lane by lane).
 __attribute__((target("avx512f"))) double largestSquareAvx512(std::size_t n, const double* ox, const double* oy,
-                                                               std::size_t& done) {
+                                                              std::size_t& done) {
   __m512d m8 = _mm512_setzero_pd();
   std::size_t k = 0;
   for (; k + 8 <= n; k += 8) {
