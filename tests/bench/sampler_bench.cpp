@@ -99,8 +99,8 @@ void BM_NaiveBaselineRobotStep(benchmark::State& state) {
 BENCHMARK(BM_NaiveBaselineRobotStep)->Arg(0)->Arg(5)->Arg(10)->Arg(20)->ArgName("neighbours");
 
 // One robot-step's draws: 200 normals (the proposals' offsets) and 100 exponentials (the
-// accept variates) of a keyed batch, by code path (0 the fastest this CPU has, 1 the portable
-// code; both give the same bits).
+// accept variates) of a keyed batch, by code path (0 the fastest this CPU has: AVX-512 where
+// present, 1 AVX2, 2 the portable code; all give the same bits).
 void BM_RobotStepDraws(benchmark::State& state) {
   const auto path = static_cast<grf::LanePath>(state.range(0));
   std::vector<double> normals(200), exps(104);
@@ -115,7 +115,7 @@ void BM_RobotStepDraws(benchmark::State& state) {
     benchmark::DoNotOptimize(exps.data());
   }
 }
-BENCHMARK(BM_RobotStepDraws)->Arg(0)->Arg(1)->ArgName("path");
+BENCHMARK(BM_RobotStepDraws)->Arg(0)->Arg(1)->Arg(2)->ArgName("path");
 
 // Whole simulation: robots (args 0) in groups of 10 (5 groups for 50), threads (arg 1). The
 // swarm starts spread out, as in the paper; 200 warm-up steps are not timed.
