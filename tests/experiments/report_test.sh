@@ -38,12 +38,35 @@ if grep -q "wall_s" "$work/results/aggregate.json"; then echo "measured times in
 # The us per robot-step column is timing.json's.
 us=$(/usr/bin/python3 -c "import json,sys; t=json.load(open(sys.argv[1])); print(f\"{t['configurations'][0]['methods'][0]['us_per_robot_step']:.2f}\")" "$work/results/timing.json")
 grep -q "^| GRF | 3 |.* | $us |\$" "$report" || { echo "no GRF row with timing.json's $us us per robot-step"; grep "^| GRF" "$report"; exit 1; }
-# Committed results keep their times in aggregate.json: they still render.
-/usr/bin/python3 "$root/experiments/report/make_report.py" --out "$work/old" --noise "$root/experiments/results/fig5-noise" >/dev/null
-old_min=$(/usr/bin/python3 -c "import json,sys; print(f\"{json.load(open(sys.argv[1]))['batch_wall_s'] / 60:.1f}\")" \
-  "$root/experiments/results/fig5-noise/aggregate.json")
-grep -q "Batch wall time (2 cores, 2 runs at a time): \*\*$old_min min\*\*" "$work/old/README.md" \
-  || { echo "committed results lost their wall time"; grep -n "wall time" "$work/old/README.md"; exit 1; }
+# Results from before timing.json kept their times in aggregate.json: they still render, the
+# same as the new form. No committed batch is in that form any more, so both forms are made from
+# this batch, with a batch wall time of 754 s (12.6 min) to look for.
+cp -r "$work/results" "$work/new-form"
+cp -r "$work/results" "$work/old-form"
+/usr/bin/python3 - "$work/new-form" "$work/old-form" <<'PY'
+import json, os, sys
+new_form, old_form = sys.argv[1], sys.argv[2]
+timing = json.load(open(os.path.join(new_form, "timing.json")))
+timing["batch_wall_s"] = 754.0
+json.dump(timing, open(os.path.join(new_form, "timing.json"), "w"))
+agg = json.load(open(os.path.join(old_form, "aggregate.json")))
+agg["batch_wall_s"] = timing["batch_wall_s"]
+agg["invocations"] = timing["invocations"]
+times = {(c["name"], m["method"]): m for c in timing["configurations"] for m in c["methods"]}
+for c in agg["configurations"]:
+    for m in c["methods"]:
+        m.update({k: v for k, v in times[(c["name"], m["method"])].items() if k != "method"})
+json.dump(agg, open(os.path.join(old_form, "aggregate.json"), "w"))
+os.remove(os.path.join(old_form, "timing.json"))
+PY
+# Rendered from the same folder name, so that the two reports can be compared whole.
+mv "$work/old-form" "$work/batch"
+/usr/bin/python3 "$root/experiments/report/make_report.py" --out "$work/old" --segregation "$work/batch" >/dev/null
+mv "$work/batch" "$work/old-form" && mv "$work/new-form" "$work/batch"
+/usr/bin/python3 "$root/experiments/report/make_report.py" --out "$work/new" --segregation "$work/batch" >/dev/null
+grep -q "Batch wall time on this machine (2 cores, 2 runs at a time): \*\*12.6 min\*\*" "$work/old/README.md" \
+  || { echo "results of the old form lost their wall time"; grep -n "wall time" "$work/old/README.md"; exit 1; }
+diff "$work/new/README.md" "$work/old/README.md" || { echo "results of the old form render differently"; exit 1; }
 grep -q '^| gradient descent (whole energy) | gradient descent | `gradient.energy=full` | `energy: full`' "$report" \
   || { echo "no parameters of the variant"; grep -n "parameters" -A6 "$report"; exit 1; }
 grep -q '^| global potential | global potential | - | `same_distance: 0.3`' "$report" || { echo "no global potential parameters"; exit 1; }
