@@ -476,10 +476,13 @@ def test_fault_inject(run):
     """Malformed samples (NaN, unknown group, oversize sequence, duplicate id, unknown id) from a
     test publisher are dropped and counted; the run goes on, unchanged."""
     scenario = run.src / "tests/system/scenarios/parity-20.yaml"
-    extra = ["--steps", "2500"]
-    sim = run.sim(scenario, *extra)
+    sim = run.sim(scenario, "--steps", "2500")
     victim = 7
-    world = run.world(scenario, "--monitor", *extra)
+    # More steps than any machine runs in the test's time: the run must still be going when the
+    # probe has found agent 7 and injected, however fast the core is (at 1200 lock-step steps/s
+    # a run of 2500 steps could end before the probe had discovered the agent). It is stopped
+    # once it is past grf-sim's 2500 steps, which it must repeat byte for byte.
+    world = run.world(scenario, "--monitor", "--steps", "100000000")
     monitor = run.monitor()
     agents = [run.agent(i) for i in range(20)]
     run.wait_for(lambda: "present after" in world.text(), 60, "every agent present")
@@ -493,10 +496,14 @@ def test_fault_inject(run):
               "rejected_unknown_id"):
         check(status[k] >= 3, f"AgentStatus.{k} = {status[k]} >= 3")
     check(world.alive(), "the run goes on after the injection")
-    check(run.wait_exit(world, 120) == 0, "grf-world exits 0")
-    check(run.wait_exit(monitor, 30) == 0, "grf-monitor exits 0")
+    run.wait_for(lambda: max(csv_steps(run.dir / "dist/metrics.csv"), default=0) > 2600, 120,
+                 "the run past grf-sim's 2500 steps")
+    run.stop_all()
+    check(world.p.returncode == EXIT_SIGINT, "grf-world exits 130 on SIGINT")
+    check(monitor.p.returncode in (0, EXIT_SIGINT), "grf-monitor exits cleanly")
     for a in agents:
-        check(run.wait_exit(a, 30) == 0, f"{a.name} exits 0")
+        # 130 on the SIGINT, or 0 if the world's end reached it first.
+        check(a.p.returncode in (0, EXIT_SIGINT), f"{a.name} exits cleanly")
     # grf/cmd and grf/swarm are best-effort keep-last 1 (per robot for commands): an injected
     # sample can be superseded in the reader's history (by robot 7's own command or the world's
     # next grf/swarm sample) before it is taken,
@@ -514,8 +521,10 @@ def test_fault_inject(run):
     s = agent_summary(agents[victim].text())
     check(s and int(s["non_finite"]) >= 3 and int(s["oversize"]) >= 3 and int(s["duplicate"]) >= 3,
           f"agent {victim}'s own summary counts them too")
-    same = (run.dir / "dist/trajectory.csv").read_bytes() == (sim / "trajectory.csv").read_bytes()
-    check(same, "and the run is unchanged: trajectory byte-identical to grf-sim's")
+    ours = (run.dir / "dist/trajectory.csv").read_bytes()
+    theirs = (sim / "trajectory.csv").read_bytes()
+    check(len(ours) > len(theirs) and ours.startswith(theirs),
+          "and the run is unchanged: its first 2500 steps byte-identical to grf-sim's trajectory")
 
 
 def lockstep_faults(run, *extra):
