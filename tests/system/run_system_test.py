@@ -658,7 +658,9 @@ def test_world_restart(run):
     """kill -9 of the world and a new one with the same run id and --checkpoint: it resumes the
     run at its checkpoint; agents and the monitor carry on; the run is grf-sim's, byte for byte."""
     ckpt = run.dir / "world.checkpoint"
-    args = ["--steps", "600", "--run-id", "restart-test", "--checkpoint", ckpt]
+    # Steps enough that the run is still going when its checkpoint passes step 100 (the kill
+    # comes then), whatever the core's speed: 3000, 30 times that.
+    args = ["--steps", "3000", "--run-id", "restart-test", "--checkpoint", ckpt]
     scenario, world = lockstep_faults(run, *args)
     monitor = run.monitor()
     agents = [run.agent(i) for i in range(8)]
@@ -680,7 +682,7 @@ def test_world_restart(run):
     m = re.search(r"resuming run restart-test at step (\d+)", world2.text())
     check(m and int(m.group(1)) >= 100, f"the new world resumed at step {m.group(1) if m else '?'}")
     check(all("resuming" in a.text() for a in agents), "every agent followed the restarted world")
-    sim = run.sim(scenario, "--steps", "600")
+    sim = run.sim(scenario, "--steps", "3000")
     same = (run.dir / "dist/trajectory.csv").read_bytes() == (sim / "trajectory.csv").read_bytes()
     check(same, "the monitor's trajectory.csv is byte-identical to grf-sim's")
 
