@@ -145,30 +145,27 @@ double largestSquare(std::size_t n, const double* ox, const double* oy) {
   std::size_t k = 0;
 #if defined(__x86_64__) && defined(__GNUC__)
   static const bool avx512 = __builtin_cpu_supports("avx512f");
-  if (avx512) {
-    m = largestSquareAvx512(n, ox, oy, k);
-    for (; k < n; ++k) {
-      const double r2 = ox[k] * ox[k] + oy[k] * oy[k];
-      m = r2 > m ? r2 : m;
-    }
-    return m;
-  }
+  if (avx512) m = largestSquareAvx512(n, ox, oy, k);
+#else
+  [[maybe_unused]] const bool avx512 = false;
 #endif
 #if defined(__SSE2__)
-  __m128d m0 = _mm_setzero_pd(), m1 = m0, m2 = m0, m3 = m0;
-  const auto sq = [&](std::size_t i) {
-    const __m128d x = _mm_loadu_pd(ox + i), y = _mm_loadu_pd(oy + i);
-    return _mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(y, y));
-  };
-  for (; k + 8 <= n; k += 8) {
-    m0 = _mm_max_pd(sq(k), m0);
-    m1 = _mm_max_pd(sq(k + 2), m1);
-    m2 = _mm_max_pd(sq(k + 4), m2);
-    m3 = _mm_max_pd(sq(k + 6), m3);
+  if (!avx512) {
+    __m128d m0 = _mm_setzero_pd(), m1 = m0, m2 = m0, m3 = m0;
+    const auto sq = [&](std::size_t i) {
+      const __m128d x = _mm_loadu_pd(ox + i), y = _mm_loadu_pd(oy + i);
+      return _mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(y, y));
+    };
+    for (; k + 8 <= n; k += 8) {
+      m0 = _mm_max_pd(sq(k), m0);
+      m1 = _mm_max_pd(sq(k + 2), m1);
+      m2 = _mm_max_pd(sq(k + 4), m2);
+      m3 = _mm_max_pd(sq(k + 6), m3);
+    }
+    const __m128d all = _mm_max_pd(_mm_max_pd(m0, m1), _mm_max_pd(m2, m3));
+    const double lo = _mm_cvtsd_f64(all), hi = _mm_cvtsd_f64(_mm_unpackhi_pd(all, all));
+    m = lo > hi ? lo : hi;
   }
-  const __m128d all = _mm_max_pd(_mm_max_pd(m0, m1), _mm_max_pd(m2, m3));
-  const double lo = _mm_cvtsd_f64(all), hi = _mm_cvtsd_f64(_mm_unpackhi_pd(all, all));
-  m = lo > hi ? lo : hi;
 #endif
   for (; k < n; ++k) {
     const double r2 = ox[k] * ox[k] + oy[k] * oy[k];

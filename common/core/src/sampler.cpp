@@ -1,7 +1,6 @@
 #include "grf/sampler.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #if defined(__SSE2__)
