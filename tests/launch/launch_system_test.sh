@@ -150,8 +150,15 @@ assert s["steps"] == 150 and not s["interrupted"], s
 rows = list(csv.DictReader(open(os.path.join(out, "trajectory.csv"))))
 first = {r["id"]: (float(r["x"]), float(r["y"])) for r in rows if r["step"] == "0"}
 last = {r["id"]: (float(r["x"]), float(r["y"])) for r in rows if r["step"] == "150"}
-moved = [i for i in first if abs(first[i][0] - last[i][0]) + abs(first[i][1] - last[i][1]) > 1e-3]
-assert len(first) == 6 and len(last) == 6 and len(moved) == 6, (first, last)
+# How far each robot travelled over the run (not start to end, where a robot may come back).
+path, at = {}, {}
+for r in sorted(rows, key=lambda r: int(r["step"])):
+    p = (float(r["x"]), float(r["y"]))
+    if r["id"] in at:
+        path[r["id"]] = path.get(r["id"], 0.0) + ((p[0] - at[r["id"]][0]) ** 2 + (p[1] - at[r["id"]][1]) ** 2) ** 0.5
+    at[r["id"]] = p
+moved = [i for i in first if path.get(i, 0.0) > 1e-3]
+assert len(first) == 6 and len(last) == 6 and len(moved) == 6, (first, last, path)
 print("-- 150 real-time ticks in peer mode, every robot moved")
 EOF3
   pgid=$(launch_json "$out" process_group)

@@ -15,6 +15,7 @@ import contextlib
 import csv
 import ctypes
 import json
+import math
 import os
 import re
 import shutil
@@ -754,9 +755,11 @@ def test_bridge(run, source="sensing"):
     print(f"pose to command: mean {1e3 * lat['mean_s']:.1f} ms, p95 {1e3 * lat['p95_s']:.1f} ms")
     em = emulated_rows(run.dir / "robots.csv")
     check(sorted(em) == list(range(6)), "the emulator recorded every robot")
-    moved = [abs(rows[-1][1] - rows[0][1]) + abs(rows[-1][2] - rows[0][2]) for rows in em.values()]
+    # How far each robot travelled (not start to end: a robot of a small arena can end the run
+    # near where it began; one failed so, 0.019 m from its start).
+    moved = [sum(math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in zip(rows, rows[1:])) for rows in em.values()]
     turned = [max(x[3] for x in rows) - min(x[3] for x in rows) for rows in em.values()]
-    check(all(m > 0.02 for m in moved), f"every robot moved (by {min(moved):.3f} m at least)")
+    check(all(m > 0.1 for m in moved), f"every robot moved ({min(moved):.2f} m at least)")
     check(all(t > 0.1 for t in turned), "and turned (differential drive)")
     # What the world saw of the robots is what the emulator did (the monitor's trajectory is
     # the controlled points the world built from the poses): its last row matches, within what a
