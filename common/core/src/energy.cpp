@@ -188,7 +188,7 @@ std::size_t EnergyModel::load(const double* ux, const double* uy, std::size_t n)
     for (auto* v : {&pair_, &gx_, &gy_, &mass_, &broken_, &ox_, &oy_, &cux_, &cuy_}) v->resize(padded);
   }
   copyCandidates(n, ux, uy, params_.dt, cux_.data(), cuy_.data(), ox_.data(), oy_.data());
-  // Before the padding: its scalar stores would stall the vector loads reading them back.
+  // Over the real candidates (the padding repeats the last one, so it would change nothing).
   reach_ = std::sqrt(largestSquare(n, ox_.data(), oy_.data()));
   for (std::size_t k = n; k < padded; ++k) {
     cux_[k] = cux_[n - 1];
