@@ -4,12 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-#if defined(__x86_64__) && defined(__GNUC__)
-#include <immintrin.h>
-#endif
 
 namespace grf {
 namespace {
@@ -105,69 +99,38 @@ GRF_CANDIDATE_LOOP void kineticTerms(std::size_t n, const double* __restrict pai
   }
 }
 
-// The candidates and their offsets u dt (a loop the vector units take whole).
-GRF_CANDIDATE_LOOP void copyCandidates(std::size_t n, const double* __restrict ux, const double* __restrict uy,
-                                       double dt, double* __restrict cux, double* __restrict cuy, double* __restrict ox,
-                                       double* __restrict oy) {
-  for (std::size_t k = 0; k < n; ++k) {
+// Eight doubles as one GCC vector: per lane, `a > b ? a : b` is the scalar select (lowered to
+// maxpd or a blend in each instruction set, exact either way).
+using V8 = double __attribute__((vector_size(64)));
+
+// The candidates, their offsets u dt, and the largest |u dt|^2 among them (NaN ignored: r2 > m
+// ? r2 : m keeps m), in one pass. A max is exact and order-free, so eight running maxima give
+// the value of one.
+GRF_CANDIDATE_LOOP double copyCandidates(std::size_t n, const double* __restrict ux, const double* __restrict uy,
+                                         double dt, double* __restrict cux, double* __restrict cuy,
+                                         double* __restrict ox, double* __restrict oy) {
+  V8 m8 = {};
+  std::size_t k = 0;
+  for (; k + 8 <= n; k += 8) {
+    // (memcpy, not helpers: a vector passed to or from a function would change the ABI.)
+    V8 x, y;
+    __builtin_memcpy(&x, ux + k, sizeof x);
+    __builtin_memcpy(&y, uy + k, sizeof y);
+    const V8 dx = x * dt, dy = y * dt;
+    __builtin_memcpy(cux + k, &x, sizeof x);
+    __builtin_memcpy(cuy + k, &y, sizeof y);
+    __builtin_memcpy(ox + k, &dx, sizeof dx);
+    __builtin_memcpy(oy + k, &dy, sizeof dy);
+    const V8 r2 = dx * dx + dy * dy;
+    m8 = r2 > m8 ? r2 : m8;
+  }
+  double m = 0.0;
+  for (int i = 0; i < 8; ++i) m = m8[i] > m ? m8[i] : m;
+  for (; k < n; ++k) {
     cux[k] = ux[k];
     cuy[k] = uy[k];
     ox[k] = ux[k] * dt;
     oy[k] = uy[k] * dt;
-  }
-}
-
-// The largest |o|^2 over n >= 1 offsets, NaN ignored (r2 > m ? r2 : m, which is what maxpd
-// computes: its second operand when either is NaN). A max is exact and order-free, so eight
-// running maxima give the value of one; without SSE2 (or vectorised selects), the scalar loop.
-#if defined(__x86_64__) && defined(__GNUC__)
-// The same eight running maxima in one AVX-512 register (_mm512_max_pd is maxpd lane by lane).
-__attribute__((target("avx512f"))) double largestSquareAvx512(std::size_t n, const double* ox, const double* oy,
-                                                              std::size_t& done) {
-  __m512d m8 = _mm512_setzero_pd();
-  std::size_t k = 0;
-  for (; k + 8 <= n; k += 8) {
-    const __m512d x = _mm512_loadu_pd(ox + k), y = _mm512_loadu_pd(oy + k);
-    // (The masked form, all lanes on: the plain one trips GCC 12's -Wmaybe-uninitialized.)
-    m8 = _mm512_maskz_max_pd(0xff, _mm512_add_pd(_mm512_mul_pd(x, x), _mm512_mul_pd(y, y)), m8);
-  }
-  alignas(64) double lanes[8];
-  _mm512_store_pd(lanes, m8);
-  double m = 0.0;
-  for (const double v : lanes) m = v > m ? v : m;
-  done = k;
-  return m;
-}
-#endif
-
-double largestSquare(std::size_t n, const double* ox, const double* oy) {
-  double m = 0.0;
-  std::size_t k = 0;
-#if defined(__x86_64__) && defined(__GNUC__)
-  static const bool avx512 = __builtin_cpu_supports("avx512f");
-  if (avx512) m = largestSquareAvx512(n, ox, oy, k);
-#else
-  [[maybe_unused]] const bool avx512 = false;
-#endif
-#if defined(__SSE2__)
-  if (!avx512) {
-    __m128d m0 = _mm_setzero_pd(), m1 = m0, m2 = m0, m3 = m0;
-    const auto sq = [&](std::size_t i) {
-      const __m128d x = _mm_loadu_pd(ox + i), y = _mm_loadu_pd(oy + i);
-      return _mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(y, y));
-    };
-    for (; k + 8 <= n; k += 8) {
-      m0 = _mm_max_pd(sq(k), m0);
-      m1 = _mm_max_pd(sq(k + 2), m1);
-      m2 = _mm_max_pd(sq(k + 4), m2);
-      m3 = _mm_max_pd(sq(k + 6), m3);
-    }
-    const __m128d all = _mm_max_pd(_mm_max_pd(m0, m1), _mm_max_pd(m2, m3));
-    const double lo = _mm_cvtsd_f64(all), hi = _mm_cvtsd_f64(_mm_unpackhi_pd(all, all));
-    m = lo > hi ? lo : hi;
-  }
-#endif
-  for (; k < n; ++k) {
     const double r2 = ox[k] * ox[k] + oy[k] * oy[k];
     m = r2 > m ? r2 : m;
   }
@@ -187,9 +150,8 @@ std::size_t EnergyModel::load(const double* ux, const double* uy, std::size_t n)
   if (pair_.size() < padded) {
     for (auto* v : {&pair_, &gx_, &gy_, &mass_, &broken_, &ox_, &oy_, &cux_, &cuy_}) v->resize(padded);
   }
-  copyCandidates(n, ux, uy, params_.dt, cux_.data(), cuy_.data(), ox_.data(), oy_.data());
   // Over the real candidates (the padding repeats the last one, so it would change nothing).
-  reach_ = std::sqrt(largestSquare(n, ox_.data(), oy_.data()));
+  reach_ = std::sqrt(copyCandidates(n, ux, uy, params_.dt, cux_.data(), cuy_.data(), ox_.data(), oy_.data()));
   for (std::size_t k = n; k < padded; ++k) {
     cux_[k] = cux_[n - 1];
     cuy_[k] = cuy_[n - 1];
