@@ -11,16 +11,13 @@ GRF_CANDIDATE_LOOP void limitSpeeds(double* __restrict ux, double* __restrict uy
                                     SpeedLimit kind) {
   if (kind == SpeedLimit::Box) {
     for (std::size_t k = 0; k < n; ++k) {
-      const double ax = std::fabs(ux[k]), ay = std::fabs(uy[k]);
-      const double m = ax > ay ? ax : ay;
-      const double s = m > vmax ? vmax / m : 1.0;  // x * 1.0 is x: unchanged when within
+      const double s = boxLimitScale(ux[k], uy[k], vmax);
       ux[k] *= s;
       uy[k] *= s;
     }
   } else {
     for (std::size_t k = 0; k < n; ++k) {
-      const double n2 = ux[k] * ux[k] + uy[k] * uy[k];
-      const double s = n2 > vmax * vmax ? vmax / std::sqrt(n2) : 1.0;
+      const double s = euclideanLimitScale(ux[k], uy[k], vmax);
       ux[k] *= s;
       uy[k] *= s;
     }

@@ -17,13 +17,25 @@ namespace {
 
 std::size_t wholeRounds(std::size_t n) { return (n + kDrawRound - 1) / kDrawRound * kDrawRound; }
 
-// Proposals centred on (vx, vy): u_k = v + sigma (normal 2k, normal 2k+1).
+// Proposals centred on (vx, vy): u_k = v + sigma (normal 2k, normal 2k+1), each limited as
+// limitSpeeds() limits it, in the same pass.
 GRF_CANDIDATE_LOOP void centredProposals(std::size_t n, double vx, double vy, double sigma,
-                                         const double* __restrict normals, double* __restrict ux,
-                                         double* __restrict uy) {
-  for (std::size_t k = 0; k < n; ++k) {
-    ux[k] = vx + sigma * normals[2 * k];
-    uy[k] = vy + sigma * normals[2 * k + 1];
+                                         const double* __restrict normals, double vmax, SpeedLimit kind,
+                                         double* __restrict ux, double* __restrict uy) {
+  if (kind == SpeedLimit::Box) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const double x = vx + sigma * normals[2 * k], y = vy + sigma * normals[2 * k + 1];
+      const double s = boxLimitScale(x, y, vmax);
+      ux[k] = x * s;
+      uy[k] = y * s;
+    }
+  } else {
+    for (std::size_t k = 0; k < n; ++k) {
+      const double x = vx + sigma * normals[2 * k], y = vy + sigma * normals[2 * k + 1];
+      const double s = euclideanLimitScale(x, y, vmax);
+      ux[k] = x * s;
+      uy[k] = y * s;
+    }
   }
 }
 
@@ -186,20 +198,25 @@ Vec2 GrfSampler::nextVelocity(const Neighbourhood& nb) {
       ux_[k] = freshNormal(engines.x, v.x, sp_.sigma);
       uy_[k] = freshNormal(engines.y, v.y, sp_.sigma);
     }
+    limitSpeeds(ux_.data() + 1, uy_.data() + 1, k_count, mp.max_speed, mp.speed_limit);
   } else {
     // Proposal k's offsets are normals 2(k-1) and 2(k-1)+1 of the step's batch.
     drawNormals({seed_, nb.self_id, nb.step, Purpose::Proposal}, normals_.data(), normals_.size());
-    centredProposals(k_count, v.x, v.y, sp_.sigma, normals_.data(), ux_.data() + 1, uy_.data() + 1);
+    centredProposals(k_count, v.x, v.y, sp_.sigma, normals_.data(), mp.max_speed, mp.speed_limit, ux_.data() + 1,
+                     uy_.data() + 1);
     if (sp_.proposal == ProposalDraws::Mixture) {
-      // Stratified, not drawn: exactly one proposal in wide_every is wide, at fixed places.
+      // Stratified, not drawn: exactly one proposal in wide_every is wide, at fixed places
+      // (limited as the others are).
       const auto every = static_cast<std::size_t>(sp_.wide_every);
       for (std::size_t k = every; k <= k_count; k += every) {
-        ux_[k] = v.x + sp_.wide_sigma * normals_[2 * k - 2];
-        uy_[k] = v.y + sp_.wide_sigma * normals_[2 * k - 1];
+        const Vec2 wide =
+            limitSpeed({v.x + sp_.wide_sigma * normals_[2 * k - 2], v.y + sp_.wide_sigma * normals_[2 * k - 1]},
+                       mp.max_speed, mp.speed_limit);
+        ux_[k] = wide.x;
+        uy_[k] = wide.y;
       }
     }
   }
-  limitSpeeds(ux_.data() + 1, uy_.data() + 1, k_count, mp.max_speed, mp.speed_limit);
   energy_.energies(ux_.data(), uy_.data(), k_count + 1, e_.data());
   drawExponentials({seed_, nb.self_id, nb.step, Purpose::Accept}, exp_draws_.data(), exp_draws_.size());
   const Vec2 x = runChain(v, e_[0], ux_.data() + 1, uy_.data() + 1, e_.data() + 1, exp_draws_.data(), k_max,

@@ -29,6 +29,19 @@ class Potential {
   double floor_, r0_, inv_r0_, linear_, repulsive_, coulomb_;
 };
 
+// The factor limitSpeeds() scales a finite u by: 1 within the limit (x * 1.0 is x), else the
+// limit over the box or Euclidean norm. Branch-free, so loops of it vectorise.
+inline double boxLimitScale(double x, double y, double vmax) {
+  const double ax = std::fabs(x), ay = std::fabs(y);
+  const double m = ax > ay ? ax : ay;
+  return m > vmax ? vmax / m : 1.0;
+}
+
+inline double euclideanLimitScale(double x, double y, double vmax) {
+  const double n2 = x * x + y * y;
+  return n2 > vmax * vmax ? vmax / std::sqrt(n2) : 1.0;
+}
+
 // limitSpeed() over arrays of finite candidates, branch-free and vectorised; the same results
 // as limitSpeed() on each (used for the sampler's proposals).
 void limitSpeeds(double* ux, double* uy, std::size_t n, double vmax, SpeedLimit kind);
