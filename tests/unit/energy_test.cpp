@@ -1,7 +1,9 @@
 // The energy of hand-built neighbourhoods, one rule at a time (grf-model.md).
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "grf/energy.hpp"
@@ -190,6 +192,53 @@ TEST_F(EnergyTest, FarthestCandidateKeepsItsOtherGroupNeighbour) {
       ASSERT_NE(alone_energy, kinetic({far_speed, 0.0}, {0, 0}, mp.mass));  // the neighbour counts
     }
   }
+}
+
+// The group mates' loop has an AVX-512 form (used where the CPU has it and the inputs are
+// bounded) and the portable one: energies and potentials must be the same bits from both, with
+// mates beyond lambda (E_break; and left out of the potentials), exactly at r_safe and lambda,
+// robots of the other group, and unbounded inputs (the fast form must step aside).
+TEST_F(EnergyTest, MateLoopsGiveTheSameBits) {
+  EnergyModel fast(mp), portable(mp);
+  portable.setMateLoop(MateLoop::Portable);
+  RandomStream rs(21, 0, 0, Purpose::Proposal);
+  const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  std::size_t broken = 0, compared = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    Neighbourhood nb = alone({rs.uniform(-0.5, 0.5), rs.uniform(-0.5, 0.5)});
+    const auto count = static_cast<std::uint32_t>(1 + trial % 12);
+    for (std::uint32_t j = 1; j <= count; ++j) {
+      const std::uint32_t group = rs.uniform() < 0.75 ? 0u : 1u;
+      Vec2 p{rs.uniform(-0.75, 0.75), rs.uniform(-0.75, 0.75)}, v{rs.uniform(-1, 1), rs.uniform(-1, 1)};
+      if (trial % 7 == 0) {  // exactly at r_safe or lambda from a still candidate at the origin
+        p = {j % 2 ? mp.safe_range : mp.sensing_range, 0.0};
+        v = {-nb.own_velocity.x, -nb.own_velocity.y};  // absolute velocity 0: no prediction offset
+      }
+      nb.neighbours.push_back({j, group, p, v});
+    }
+    if (trial % 500 == 499) nb.neighbours.push_back({99, 0, {1e200, 0.0}, {0.0, 0.0}});  // unbounded
+    fast.prepare(nb);
+    portable.prepare(nb);
+    const std::size_t n = 1 + static_cast<std::size_t>(trial) % 37;
+    std::vector<double> ux(n), uy(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      ux[k] = trial % 7 == 0 && k == 0 ? 0.0 : rs.uniform(-1, 1);
+      uy[k] = trial % 7 == 0 && k == 0 ? 0.0 : rs.uniform(-1, 1);
+    }
+    std::vector<double> a(n), b(n);
+    fast.energies(ux.data(), uy.data(), n, a.data());
+    portable.energies(ux.data(), uy.data(), n, b.data());
+    for (std::size_t k = 0; k < n; ++k) {
+      ASSERT_EQ(bits(a[k]), bits(b[k])) << "energy, trial " << trial << " candidate " << k;
+      broken += a[k] >= mp.break_energy ? 1 : 0;
+    }
+    fast.potentials(ux.data(), uy.data(), n, a.data());
+    portable.potentials(ux.data(), uy.data(), n, b.data());
+    for (std::size_t k = 0; k < n; ++k)
+      ASSERT_EQ(bits(a[k]), bits(b[k])) << "potential, trial " << trial << " candidate " << k;
+    compared += n;
+  }
+  EXPECT_GT(broken, compared / 20);  // mates beyond lambda were among the cases
 }
 
 TEST_F(EnergyTest, PaperProfileInteractsAtEveryDistance) {

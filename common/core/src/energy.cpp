@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
 
 namespace grf {
 namespace {
@@ -31,6 +34,62 @@ GRF_CANDIDATE_LOOP void sameGroupTerms(const Potential phi, std::size_t n, const
     mass[k] += consensus * m;
   }
 }
+
+#if defined(__x86_64__) && defined(__GNUC__)
+// sameGroupTerms() in AVX-512, where the mates' loop spends most of a run. Compares go to
+// lane masks, so the masks' 0/1 multiplications become masked adds and the count of lost
+// mates a masked move. For bounded inputs (see bounded_neighbours_) the bits are those of
+// sameGroupTerms():
+// - every term is finite, so a masked-out term would have added 0 times a finite value, +-0,
+//   to a sum that is never -0 (each starts at +0 or m > 0, and x + -x is +0): no change;
+// - broken[k] is set to 1 instead of counted up: only broken[k] != 0 is read;
+// - with pair_within_range false the pair term is added at every distance, as the portable
+//   loop's mask would where no mate is lost (1 e is e), and where one is, the candidate's pair
+//   sum is dropped for E_break.
+// Potential's arithmetic is written out in the order operator() evaluates it.
+__attribute__((target("avx512f,avx512dq"))) void sameGroupTermsAvx512(
+    const Potential::Coefficients& pc, bool pair_within_range, std::size_t n, const double* __restrict ox,
+    const double* __restrict oy, const double* __restrict ux, const double* __restrict uy, double qx, double qy,
+    double wx, double wy, double lambda, double r_safe, double k_pair, double c, double m, double* __restrict broken,
+    double* __restrict pair, double* __restrict gx, double* __restrict gy, double* __restrict mass) {
+  const __m512d vqx = _mm512_set1_pd(qx), vqy = _mm512_set1_pd(qy), vwx = _mm512_set1_pd(wx);
+  const __m512d vwy = _mm512_set1_pd(wy), vlambda = _mm512_set1_pd(lambda), vsafe = _mm512_set1_pd(r_safe);
+  const __m512d vk = _mm512_set1_pd(k_pair), vm = _mm512_set1_pd(m), one = _mm512_set1_pd(1.0);
+  const __m512d floor = _mm512_set1_pd(pc.floor), r0 = _mm512_set1_pd(pc.r0), inv_r0 = _mm512_set1_pd(pc.inv_r0);
+  const __m512d linear = _mm512_set1_pd(pc.linear), repulsive = _mm512_set1_pd(pc.repulsive);
+  const __m512d charge_coulomb = _mm512_set1_pd(c * pc.coulomb);  // (charge coulomb) inv, as operator()
+  // The square root in its masked form, all lanes on: GCC 12's plain form trips
+  // -Wmaybe-uninitialized (an undefined source operand).
+  constexpr __mmask8 kAll = 0xff;
+  for (std::size_t k = 0; k < n; k += 8) {
+    const __m512d dx = _mm512_sub_pd(_mm512_loadu_pd(ox + k), vqx);
+    const __m512d dy = _mm512_sub_pd(_mm512_loadu_pd(oy + k), vqy);
+    const __m512d d = _mm512_maskz_sqrt_pd(kAll, _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)));
+    const __m512d rr = _mm512_add_pd(_mm512_mul_pd(vk, d), floor);
+    const __m512d inv = _mm512_div_pd(one, rr);
+    const __m512d t = _mm512_mul_pd(r0, inv);
+    const __m512d t2 = _mm512_mul_pd(t, t);
+    const __m512d t6 = _mm512_mul_pd(_mm512_mul_pd(t2, t2), t2);
+    const __m512d linear_part = _mm512_mul_pd(linear, _mm512_sub_pd(one, _mm512_mul_pd(rr, inv_r0)));
+    const __m512d e =
+        _mm512_add_pd(_mm512_sub_pd(linear_part, _mm512_mul_pd(repulsive, t6)), _mm512_mul_pd(charge_coulomb, inv));
+    const __mmask8 in_range = _mm512_cmp_pd_mask(d, vlambda, _CMP_LE_OQ);
+    const __mmask8 consensus = _mm512_cmp_pd_mask(d, vsafe, _CMP_GT_OQ) & _mm512_cmp_pd_mask(d, vlambda, _CMP_LT_OQ);
+    const __m512d b = _mm512_loadu_pd(broken + k), p = _mm512_loadu_pd(pair + k);
+    _mm512_storeu_pd(broken + k, _mm512_mask_mov_pd(b, static_cast<__mmask8>(~in_range), one));
+    _mm512_storeu_pd(pair + k, pair_within_range ? _mm512_mask_add_pd(p, in_range, p, e) : _mm512_add_pd(p, e));
+    const __m512d sx = _mm512_loadu_pd(gx + k), sy = _mm512_loadu_pd(gy + k), sm = _mm512_loadu_pd(mass + k);
+    _mm512_storeu_pd(gx + k, _mm512_mask_add_pd(sx, consensus, sx, _mm512_sub_pd(vwx, _mm512_loadu_pd(ux + k))));
+    _mm512_storeu_pd(gy + k, _mm512_mask_add_pd(sy, consensus, sy, _mm512_sub_pd(vwy, _mm512_loadu_pd(uy + k))));
+    _mm512_storeu_pd(mass + k, _mm512_mask_add_pd(sm, consensus, sm, vm));
+  }
+}
+
+bool haveAvx512() {
+  static const bool yes = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
+  return yes;
+}
+#endif
 
 // One robot of another group: repulsion only within r_safe, skipped beyond.
 GRF_CANDIDATE_LOOP void otherGroupTerms(const Potential phi, std::size_t n, const double* __restrict ox,
@@ -104,12 +163,14 @@ GRF_CANDIDATE_LOOP void kineticTerms(std::size_t n, const double* __restrict pai
 using V8 = double __attribute__((vector_size(64)));
 
 // The candidates, their offsets u dt, and the largest |u dt|^2 among them (NaN ignored: r2 > m
-// ? r2 : m keeps m), in one pass. A max is exact and order-free, so eight running maxima give
-// the value of one.
+// ? r2 : m keeps m), in one pass; any_nan tells whether an |u dt|^2 was NaN. A max is exact and
+// order-free, so eight running maxima give the value of one.
 GRF_CANDIDATE_LOOP double copyCandidates(std::size_t n, const double* __restrict ux, const double* __restrict uy,
                                          double dt, double* __restrict cux, double* __restrict cuy,
-                                         double* __restrict ox, double* __restrict oy) {
+                                         double* __restrict ox, double* __restrict oy, bool& any_nan) {
   V8 m8 = {};
+  using L8 = long __attribute__((vector_size(64)));
+  L8 nan8 = {};
   std::size_t k = 0;
   for (; k + 8 <= n; k += 8) {
     // (memcpy, not helpers: a vector passed to or from a function would change the ABI.)
@@ -123,9 +184,14 @@ GRF_CANDIDATE_LOOP double copyCandidates(std::size_t n, const double* __restrict
     __builtin_memcpy(oy + k, &dy, sizeof dy);
     const V8 r2 = dx * dx + dy * dy;
     m8 = r2 > m8 ? r2 : m8;
+    nan8 |= r2 != r2;
   }
   double m = 0.0;
-  for (int i = 0; i < 8; ++i) m = m8[i] > m ? m8[i] : m;
+  bool nan = false;
+  for (int i = 0; i < 8; ++i) {
+    m = m8[i] > m ? m8[i] : m;
+    nan = nan || nan8[i] != 0;
+  }
   for (; k < n; ++k) {
     cux[k] = ux[k];
     cuy[k] = uy[k];
@@ -133,9 +199,16 @@ GRF_CANDIDATE_LOOP double copyCandidates(std::size_t n, const double* __restrict
     oy[k] = uy[k] * dt;
     const double r2 = ox[k] * ox[k] + oy[k] * oy[k];
     m = r2 > m ? r2 : m;
+    nan = nan || r2 != r2;
   }
+  any_nan = nan;
   return m;
 }
+
+// The bounds of the AVX-512 mates' loop (see sameGroupTermsAvx512()): within them no square,
+// sum or difference of the loop overflows.
+constexpr double kBoundedValue = 1e150;
+constexpr double kBoundedOffsetSquare = 1e300;
 
 }  // namespace
 
@@ -151,7 +224,11 @@ std::size_t EnergyModel::load(const double* ux, const double* uy, std::size_t n)
     for (auto* v : {&pair_, &gx_, &gy_, &mass_, &broken_, &ox_, &oy_, &cux_, &cuy_}) v->resize(padded);
   }
   // Over the real candidates (the padding repeats the last one, so it would change nothing).
-  reach_ = std::sqrt(copyCandidates(n, ux, uy, params_.dt, cux_.data(), cuy_.data(), ox_.data(), oy_.data()));
+  bool any_nan = false;
+  const double reach2 =
+      copyCandidates(n, ux, uy, params_.dt, cux_.data(), cuy_.data(), ox_.data(), oy_.data(), any_nan);
+  reach_ = std::sqrt(reach2);
+  bounded_candidates_ = !any_nan && reach2 <= kBoundedOffsetSquare;
   for (std::size_t k = n; k < padded; ++k) {
     cux_[k] = cux_[n - 1];
     cuy_[k] = cuy_[n - 1];
@@ -178,6 +255,7 @@ void EnergyModel::prepare(const Neighbourhood& nb) {
   }
   const double dt = params_.dt;
   double sum_vx = 0.0, sum_vy = 0.0;
+  bool bounded = true;
   for (std::size_t k = 0; k < n; ++k) {
     const Neighbour& nj = ns[order_[k]];
     // Absolute neighbour velocity from the sensed relative one; constant-velocity prediction.
@@ -188,12 +266,16 @@ void EnergyModel::prepare(const Neighbourhood& nb) {
     vx_[k] = v.x;
     vy_[k] = v.y;
     same_[k] = nj.group == nb.self_group ? 1 : 0;
+    // (NaN fails every <=.)
+    bounded = bounded && std::fabs(p.x) <= kBoundedValue && std::fabs(p.y) <= kBoundedValue &&
+              std::fabs(v.x) <= kBoundedValue && std::fabs(v.y) <= kBoundedValue;
     if (same_[k]) {
       sum_vx += v.x;
       sum_vy += v.y;
     }
   }
   paper_consensus_ = 0.5 * params_.mass * (sum_vx * sum_vx + sum_vy * sum_vy);
+  bounded_neighbours_ = bounded;
 }
 
 double EnergyModel::obstacleEnergy(Vec2 u) {
@@ -252,7 +334,7 @@ void EnergyModel::potentials(const double* ux, const double* uy, std::size_t n, 
   const std::size_t padded = load(ux, uy, n);
   obstacleTerms(n, out);
   if (params_.profile == Profile::Reference) {
-    pairTermsReference(padded);
+    pairTermsReference(padded, true);
   } else {
     pairTermsPaper(padded);
   }
@@ -267,7 +349,7 @@ double EnergyModel::energy(Vec2 u) {
 
 // Reference profile. Inner loops run over candidates and are branch-free, so they vectorise.
 void EnergyModel::pairAndKineticReference(std::size_t n, std::size_t padded, double* out) {
-  pairTermsReference(padded);
+  pairTermsReference(padded, false);
   const bool scale = anyOverLimit(n, gx_.data(), gy_.data(), params_.consensus_limit, params_.speed_limit);
   kineticTerms(n, pair_.data(), gx_.data(), gy_.data(), mass_.data(), broken_.data(), cux_.data(), cuy_.data(),
                params_.consensus_limit, params_.speed_limit, scale, params_.max_speed, params_.kinetic_floor,
@@ -277,7 +359,7 @@ void EnergyModel::pairAndKineticReference(std::size_t n, std::size_t padded, dou
 // A robot of another group adds only within r_safe of a candidate's position, so one farther
 // than r_safe plus the largest candidate offset from every candidate would add exactly 0 (a
 // mask of 0 times a finite potential) and is left out: the same bits, fewer evaluations.
-void EnergyModel::pairTermsReference(std::size_t padded) {
+void EnergyModel::pairTermsReference(std::size_t padded, bool pair_within_range) {
   const double lambda = params_.sensing_range, r_safe = params_.safe_range;
   const double k_pair = params_.pair_scale, m = params_.mass;
   double* __restrict pair = pair_.data();
@@ -299,11 +381,24 @@ void EnergyModel::pairTermsReference(std::size_t padded) {
   // The relative margin covers the roundings of both distances.
   const double cutoff = (r_safe + reach_) * (1.0 + 1e-9) + 1e-12;
   const Potential phi = phi_;
+#if defined(__x86_64__) && defined(__GNUC__)
+  const bool avx512 = mate_loop_ == MateLoop::Fastest && bounded_neighbours_ && bounded_candidates_ && haveAvx512();
+  const Potential::Coefficients coefficients = phi_.coefficients();
+#else
+  (void)pair_within_range;
+#endif
   for (std::size_t j = 0; j < px_.size(); ++j) {
     const double qx = px_[j], qy = py_[j], wx = vx_[j], wy = vy_[j];
     if (!same_[j] && qx * qx + qy * qy > cutoff * cutoff) continue;
     if (same_[j]) {
       const double c = params_.charge_same;
+#if defined(__x86_64__) && defined(__GNUC__)
+      if (avx512) {
+        sameGroupTermsAvx512(coefficients, pair_within_range, padded, ox, oy, ux, uy, qx, qy, wx, wy, lambda, r_safe,
+                             k_pair, c, m, broken, pair, gx, gy, mass);
+        continue;
+      }
+#endif
       sameGroupTerms(phi, padded, ox, oy, ux, uy, qx, qy, wx, wy, lambda, r_safe, k_pair, c, m, broken, pair, gx, gy,
                      mass);
     } else {

@@ -14,6 +14,11 @@
 
 namespace grf {
 
+// Which loop computes the group mates' terms: the fastest this CPU has (AVX-512 intrinsics
+// where it has them and the inputs are bounded, else the cloned portable loop), or the
+// portable loop always. The same bits either way; tests compare them.
+enum class MateLoop { Fastest, Portable };
+
 class EnergyModel {
  public:
   explicit EnergyModel(const ModelParams& params);
@@ -32,6 +37,8 @@ class EnergyModel {
   void potentials(const double* ux, const double* uy, std::size_t n, double* out);
 
   const ModelParams& params() const { return params_; }
+
+  void setMateLoop(MateLoop loop) { mate_loop_ = loop; }
   const Potential& potential() const { return phi_; }
 
   // Obstacle term alone, for one candidate (exposed for tests).
@@ -41,8 +48,11 @@ class EnergyModel {
   std::size_t load(const double* ux, const double* uy, std::size_t n);
   void obstacleTerms(std::size_t n, double* out);
   void pairAndKineticReference(std::size_t n, std::size_t padded, double* out);
-  void pairTermsReference(std::size_t padded);  // fills pair_, gx_, gy_, mass_, broken_
-  void pairTermsPaper(std::size_t padded);      // fills pair_
+  // Fills pair_, gx_, gy_, mass_, broken_ (broken_[k] != 0: a mate lost). pair_within_range
+  // false lets the pair sum of such a candidate include mates beyond lambda (energies()
+  // drops it); potentials() needs it true.
+  void pairTermsReference(std::size_t padded, bool pair_within_range);
+  void pairTermsPaper(std::size_t padded);  // fills pair_
   void pairAndKineticPaper(std::size_t n, std::size_t padded, double* out);
 
   ModelParams params_;
@@ -59,6 +69,10 @@ class EnergyModel {
   // Per-candidate scratch.
   std::vector<double> pair_, gx_, gy_, mass_, broken_, ox_, oy_, cux_, cuy_;
   double reach_ = 0.0;  // the largest candidate offset |u dt| of the batch loaded
+  // Whether every input of the mates' loop is bounded (|neighbour p, v| <= 1e150 and the
+  // candidates' |u dt|^2 <= 1e300, none NaN), so that no sum or difference in it overflows.
+  bool bounded_neighbours_ = true, bounded_candidates_ = true;
+  MateLoop mate_loop_ = MateLoop::Fastest;
   std::vector<double> point_dx_, point_dy_, point_phi_;
   std::vector<std::size_t> point_end_;
 };

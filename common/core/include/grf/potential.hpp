@@ -25,6 +25,13 @@ class Potential {
     return linear_ * (1.0 - rr * inv_r0_) - repulsive_ * t6 + charge * coulomb_ * inv;
   }
 
+  // The coefficients operator() uses, for loops written out in vector intrinsics that must
+  // compute exactly what it computes.
+  struct Coefficients {
+    double floor, r0, inv_r0, linear, repulsive, coulomb;
+  };
+  Coefficients coefficients() const { return {floor_, r0_, inv_r0_, linear_, repulsive_, coulomb_}; }
+
  private:
   double floor_, r0_, inv_r0_, linear_, repulsive_, coulomb_;
 };
