@@ -46,6 +46,11 @@ void expectQueriesMatch(const std::vector<Vec2>& pts, double cell, const std::ve
       EXPECT_TRUE(std::adjacent_find(got.begin(), got.end()) == got.end())
           << "a point was visited twice (cell " << cell << ", r " << r << ")";
       EXPECT_EQ(got, bruteWithin(pts, q, r)) << "query (" << q.x << ", " << q.y << ") r " << r << " cell " << cell;
+      // collectWithin() appends the very points forEachWithin() visits, in its order.
+      std::vector<std::uint32_t> visited{7u}, collected{7u};
+      g.forEachWithin(q, r, [&](std::uint32_t j) { visited.push_back(j); });
+      g.collectWithin(q, r, collected);
+      EXPECT_EQ(collected, visited) << "query (" << q.x << ", " << q.y << ") r " << r << " cell " << cell;
     }
   }
 }

@@ -57,11 +57,12 @@ void SensingModel::sense(std::uint32_t index, Neighbourhood& out) const {
     for (std::uint32_t j = 0; j < state_->robots.size(); ++j)
       if (j != index) ids.push_back(j);
   } else {
-    grid_.forEachWithin(self.position, search_range_, [&](std::uint32_t j) {
-      if (j != index) ids.push_back(j);
-    });
+    grid_.collectWithin(self.position, search_range_, ids);
+    std::sort(ids.begin(), ids.end());  // a global view is gathered in id order
+    // Itself (at distance 0, unless its position is NaN).
+    const auto self_at = std::lower_bound(ids.begin(), ids.end(), index);
+    if (self_at != ids.end() && *self_at == index) ids.erase(self_at);
   }
-  if (!global_view_) std::sort(ids.begin(), ids.end());  // a global view is gathered in id order
   builder_.begin(out, self.id, self.group, state_->step, self.velocity);
   out.own_position = self.position;
   for (const std::uint32_t j : ids) {

@@ -37,14 +37,43 @@ class SpatialGrid {
     }
   }
 
+  // Appends to `out` the points forEachWithin() would visit, in its order. Branch-free: each
+  // point of a row's run is written and the count advanced by the test, so the distance test
+  // (taken about a third of the time in a 3 x 3 block of cells) costs no mispredictions.
+  void collectWithin(Vec2 p, double r, std::vector<std::uint32_t>& out) const {
+    if (points_ == nullptr || points_->empty()) return;
+    const int reach = reachFor(r);
+    const int cx = cellX(p.x), cy = cellY(p.y);
+    const double r2 = r * r;
+    const int x0 = std::max(0, cx - reach), x1 = std::min(nx_ - 1, cx + reach);
+    if (x0 > x1) return;
+    for (int y = std::max(0, cy - reach); y <= std::min(ny_ - 1, cy + reach); ++y) {
+      const std::size_t row = static_cast<std::size_t>(y) * nx_;
+      const std::uint32_t begin = start_[row + x0], end = start_[row + x1 + 1];
+      const std::size_t base = out.size();
+      out.resize(base + (end - begin));
+      std::uint32_t* w = out.data() + base;
+      std::size_t kept = 0;
+      for (std::uint32_t k = begin; k < end; ++k) {
+        const Vec2 d = cell_points_[k] - p;
+        w[kept] = order_[k];
+        kept += d.x * d.x + d.y * d.y <= r2 ? 1 : 0;
+      }
+      out.resize(base + kept);
+    }
+  }
+
   // Calls f(i, j) once for every unordered pair i < j with |points[i] - points[j]| <= r.
   template <class F>
   void forEachPairWithin(double r, F&& f) const {
     if (points_ == nullptr) return;
+    std::vector<std::uint32_t> near;
     for (std::uint32_t i = 0; i < points_->size(); ++i) {
-      forEachWithin((*points_)[i], r, [&](std::uint32_t j) {
+      near.clear();
+      collectWithin((*points_)[i], r, near);
+      for (const std::uint32_t j : near) {
         if (j > i) f(i, j);
-      });
+      }
     }
   }
 
