@@ -91,6 +91,19 @@ bool haveAvx512() {
 }
 #endif
 
+// The sums the neighbours' terms add to, before the first (a loop of its own so that it is
+// cloned: in the caller it would get the baseline instruction set's 16-byte stores).
+GRF_CANDIDATE_LOOP void resetSums(std::size_t n, double m, double* __restrict pair, double* __restrict gx,
+                                  double* __restrict gy, double* __restrict mass, double* __restrict broken) {
+  for (std::size_t k = 0; k < n; ++k) {
+    pair[k] = 0.0;
+    gx[k] = 0.0;
+    gy[k] = 0.0;
+    mass[k] = m;
+    broken[k] = 0.0;
+  }
+}
+
 // One robot of another group: repulsion only within r_safe, skipped beyond.
 GRF_CANDIDATE_LOOP void otherGroupTerms(const Potential phi, std::size_t n, const double* __restrict ox,
                                         const double* __restrict oy, double qx, double qy, double r_safe, double k_pair,
@@ -371,13 +384,7 @@ void EnergyModel::pairTermsReference(std::size_t padded, bool pair_within_range)
   const double* __restrict oy = oy_.data();
   const double* __restrict ux = cux_.data();
   const double* __restrict uy = cuy_.data();
-  for (std::size_t k = 0; k < padded; ++k) {
-    pair[k] = 0.0;
-    gx[k] = 0.0;
-    gy[k] = 0.0;
-    mass[k] = m;
-    broken[k] = 0.0;
-  }
+  resetSums(padded, m, pair, gx, gy, mass, broken);
   // The relative margin covers the roundings of both distances.
   const double cutoff = (r_safe + reach_) * (1.0 + 1e-9) + 1e-12;
   const Potential phi = phi_;
