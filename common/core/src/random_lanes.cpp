@@ -75,10 +75,21 @@ struct Lanes {
   std::uint64_t fallback[4];
 };
 
-// SplitMix64's outputs z + (i+1) gamma, mixed, for i = 0..35: a loop the vector units take
-// whole (integer arithmetic, the same bits in every instruction set).
-GRF_CANDIDATE_LOOP void splitMixWords(std::uint64_t z, std::uint64_t* __restrict out) {
-  for (std::uint64_t i = 0; i < 4 * kLanes + 4; ++i) out[i] = mix(z + (i + 1) * 0x9e3779b97f4a7c15ULL);
+// SplitMix64's outputs z + (i+1) gamma, mixed, for i = 0..35, straight into the lanes: output
+// 4 lane + r seeds word r of lane `lane`, outputs 32-35 the fallback stream. Loops the vector
+// units take whole (integer arithmetic, the same bits in every instruction set), with no
+// transposition after them.
+GRF_CANDIDATE_LOOP void splitMixLanes(std::uint64_t z, std::uint64_t* __restrict s0, std::uint64_t* __restrict s1,
+                                      std::uint64_t* __restrict s2, std::uint64_t* __restrict s3,
+                                      std::uint64_t* __restrict fallback) {
+  constexpr std::uint64_t kGamma = 0x9e3779b97f4a7c15ULL;
+  for (std::uint64_t i = 0; i < kLanes; ++i) {
+    s0[i] = mix(z + (4 * i + 1) * kGamma);
+    s1[i] = mix(z + (4 * i + 2) * kGamma);
+    s2[i] = mix(z + (4 * i + 3) * kGamma);
+    s3[i] = mix(z + (4 * i + 4) * kGamma);
+  }
+  for (std::uint64_t i = 0; i < 4; ++i) fallback[i] = mix(z + (4 * kLanes + i + 1) * kGamma);
 }
 
 // The key through the mixer part by part (as RandomStream does, with another final constant,
@@ -89,16 +100,8 @@ Lanes seedLanes(const StreamKey& k) {
   z = mix(z ^ (k.step + 0x85157af5a2f2b3d1ULL));
   z = mix(z ^ (static_cast<std::uint64_t>(k.purpose) + 0xd6e8feb86659fd93ULL));
   z = mix(z ^ (k.extra + 0x3c79ac492ba7b653ULL));
-  alignas(64) std::uint64_t w[4 * kLanes + 4];
-  splitMixWords(z, w);
-  Lanes l{};
-  for (std::size_t i = 0; i < kLanes; ++i) {
-    l.s0[i] = w[4 * i];
-    l.s1[i] = w[4 * i + 1];
-    l.s2[i] = w[4 * i + 2];
-    l.s3[i] = w[4 * i + 3];
-  }
-  for (std::size_t i = 0; i < 4; ++i) l.fallback[i] = w[4 * kLanes + i];
+  Lanes l;  // every word written below
+  splitMixLanes(z, l.s0, l.s1, l.s2, l.s3, l.fallback);
   return l;
 }
 
