@@ -7,7 +7,7 @@ include(GoogleTest)
 # tests/bench/scale_bench.sh; 140-149 ad hoc runs by hand; 150-159 tests/bench/bridge_bench.sh;
 # 160-169 tests/crossvendor; 171-181 tests/launch, tests/install and tests/containers; 185-186
 # tests/launch (--source); 190-192 tests/onboard; 200-229 tests/system; 225-231 tests/dds; 108-111
-# tests/view and tests/bench/view_bench.sh; 112-113 tests/security; 187-188 tests/launch (parity-minimal, parity-pso). HTTP ports (tests/view, view_bench): 18100-18139.
+# tests/view and tests/bench/view_bench.sh; 112-113 tests/security; 187-189 tests/launch (parity-minimal, parity-pso, parity-minimal-70). HTTP ports (tests/view, view_bench): 18100-18139.
 
 # Unit tests of the core: one file per concern, one executable.
 file(GLOB GRF_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)

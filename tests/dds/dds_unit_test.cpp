@@ -407,16 +407,26 @@ TEST_F(DdsValidate, ControllerMessages) {
   auto s = good;
   s.x(0.5);
   s.y(-1.5);
-  s.neighbours()[0].message().assign(7, 0.25);
-  EXPECT_EQ(checkSensing(s, pso_shape, 1), Reject::None);
-  EXPECT_EQ(checkSensing(s, shape, 1), Reject::Invalid) << "a message where the controller sends none";
-  s.neighbours()[0].message().assign(6, 0.25);
-  EXPECT_EQ(checkSensing(s, pso_shape, 1), Reject::Invalid) << "a message of the wrong length";
-  s.neighbours()[0].message().assign(msg::MAX_CONTROLLER_MESSAGE + 1, 0.25);
-  EXPECT_EQ(checkSensing(s, pso_shape, 1), Reject::Oversize);
-  s.neighbours()[0].message().assign(7, 0.25);
-  s.neighbours()[0].message()[3] = std::nan("");
-  EXPECT_EQ(checkSensing(s, pso_shape, 1), Reject::NonFinite);
+  const auto withMessage = [&](std::uint32_t size, std::size_t doubles) {
+    auto m = s;
+    m.neighbours()[0].message_size(size);
+    m.messages().assign(doubles, 0.25);
+    return m;
+  };
+  EXPECT_EQ(checkSensing(withMessage(7, 7), pso_shape, 1), Reject::None);
+  EXPECT_EQ(checkSensing(withMessage(7, 7), shape, 1), Reject::Invalid) << "a message where the controller sends none";
+  EXPECT_EQ(checkSensing(withMessage(6, 6), pso_shape, 1), Reject::Invalid) << "a message of the wrong length";
+  EXPECT_EQ(checkSensing(withMessage(msg::MAX_CONTROLLER_MESSAGE + 1, msg::MAX_CONTROLLER_MESSAGE + 1), pso_shape, 1),
+            Reject::Oversize);
+  EXPECT_EQ(checkSensing(withMessage(7, 8), pso_shape, 1), Reject::Invalid) << "messages longer than their sizes";
+  EXPECT_EQ(checkSensing(withMessage(7, 6), pso_shape, 1), Reject::Invalid) << "messages shorter than their sizes";
+  EXPECT_EQ(checkSensing(withMessage(0, 7), pso_shape, 1), Reject::Invalid) << "messages no neighbour sent";
+  auto bad = withMessage(7, 7);
+  bad.messages()[3] = std::nan("");
+  EXPECT_EQ(checkSensing(bad, pso_shape, 1), Reject::NonFinite);
+  auto oversize = withMessage(7, 7);
+  oversize.messages().assign(msg::MAX_SENSED_MESSAGES + 1, 0.25);
+  EXPECT_EQ(checkSensing(oversize, pso_shape, 1), Reject::Oversize);
   s = good;
   s.x(std::numeric_limits<double>::infinity());
   EXPECT_EQ(checkSensing(s, pso_shape, 1), Reject::NonFinite) << "own position";

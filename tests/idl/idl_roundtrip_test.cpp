@@ -90,7 +90,7 @@ msg::Neighbour neighbour(std::size_t i) {
   n.ry(value(i, 8));
   n.rvx(value(i, 9));
   n.rvy(value(i, 10));
-  for (std::size_t k = 0; k < msg::MAX_CONTROLLER_MESSAGE; ++k) n.message().push_back(value(i + k, 20));
+  n.message_size(static_cast<std::uint32_t>(i % (msg::MAX_CONTROLLER_MESSAGE + 1)));
   return n;
 }
 
@@ -148,6 +148,7 @@ msg::Sensing makeSensing(std::uint32_t id) {
   for (std::size_t i = 0; i < msg::MAX_NEIGHBOURS; ++i) {
     s.neighbours().push_back(neighbour(i));
   }
+  for (std::size_t k = 0; k < msg::MAX_SENSED_MESSAGES; ++k) s.messages().push_back(value(k, 20));
   for (std::size_t i = 0; i < msg::MAX_SENSED_SEGMENTS; ++i) {
     s.segments().push_back(segment(i + 100));
   }
@@ -243,8 +244,7 @@ void expectEqual(const msg::Neighbour& a, const msg::Neighbour& b) {
   EXPECT_SAME_DOUBLE(a.ry(), b.ry());
   EXPECT_SAME_DOUBLE(a.rvx(), b.rvx());
   EXPECT_SAME_DOUBLE(a.rvy(), b.rvy());
-  ASSERT_EQ(a.message().size(), b.message().size());
-  for (std::size_t k = 0; k < a.message().size(); ++k) EXPECT_SAME_DOUBLE(a.message()[k], b.message()[k]);
+  EXPECT_EQ(a.message_size(), b.message_size());
 }
 
 template <class T>
@@ -286,6 +286,7 @@ void expectEqual(const msg::Sensing& a, const msg::Sensing& b) {
   EXPECT_SAME_DOUBLE(a.x(), b.x());
   EXPECT_SAME_DOUBLE(a.y(), b.y());
   expectEqualSeq(a.neighbours(), b.neighbours(), "neighbours");
+  expectEqualDoubles(a.messages(), b.messages(), "messages");
   expectEqualSeq(a.segments(), b.segments(), "segments");
   expectEqualSeq(a.circles(), b.circles(), "circles");
 }
@@ -626,6 +627,12 @@ TEST(IdlBounds, SensingSequencesOneOverBound) {
     s.neighbours().push_back(neighbour(999));
     checkOversize<msg::SensingPubSubType>(s, msg::MAX_NEIGHBOURS + 1, "neighbours",
                                           [](const msg::Sensing& x) { return x.neighbours().size(); });
+  }
+  {
+    auto s = makeSensing(1);
+    s.messages().push_back(0.5);
+    checkOversize<msg::SensingPubSubType>(s, msg::MAX_SENSED_MESSAGES + 1, "messages",
+                                          [](const msg::Sensing& x) { return x.messages().size(); });
   }
   {
     auto s = makeSensing(1);

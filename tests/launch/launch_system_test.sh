@@ -11,6 +11,9 @@
 #                  shared memory;
 #   parity-minimal the same with the minimal baseline (deploy/scenarios/minimal-demo.yaml, 400
 #                  steps): agents keep their robot's heading, the world gives them every robot;
+#   parity-minimal-70  the same with 70 robots (5 x 14, arena half-width 3, 150 steps): each
+#                  grf/sensing sample carries 69 neighbours, beyond the 64 one held before its
+#                  neighbours' messages moved to one flat sequence;
 #   parity-pso     the same with pso-orca (tests/launch/pso-3x3.yaml): each agent's message
 #                  (its PSO fitness and memory) reaches its neighbours' agents through the world;
 #                  pso.update sequential (grf-sim only) is refused with an error naming the key;
@@ -27,7 +30,7 @@
 #                  the discovery timeout.
 # Environment (set by ctest): GRF_BUILD_DIR, GRF_SOURCE_DIR, GRF_TEST_WORK, GRF_TEST_DOMAIN.
 set -euo pipefail
-mode=${1:?usage: $0 parity|parity-minimal|parity-pso|sigint|kill-agent|kill-launcher|discovery|source-peer|source-mismatch}
+mode=${1:?usage: $0 parity|parity-minimal|parity-minimal-70|parity-pso|sigint|kill-agent|kill-launcher|discovery|source-peer|source-mismatch}
 domain=${GRF_TEST_DOMAIN:-171}
 work=${GRF_TEST_WORK:-/tmp/grf-launch-tests}/$mode
 # shellcheck source=lib.sh
@@ -76,6 +79,29 @@ parity-minimal)
   cmp "$work/sim/trajectory.csv" "$out/trajectory.csv" || fail "trajectory.csv differs from grf-sim's"
   # The check can tell: with the range limited to sensing, this run goes otherwise.
   "$sim" "$scenario" --steps 400 --set minimal.range=sensing --out "$work/sim-range" --trajectory --quiet >/dev/null
+  ! cmp -s "$work/sim/trajectory.csv" "$work/sim-range/trajectory.csv" ||
+    fail "minimal.range makes no difference here: a world without a global view would pass"
+  pgid=$(launch_json "$out" process_group)
+  check_no_run_processes
+  check_no_shm_left
+  ;;
+
+parity-minimal-70)
+  scenario=$GRF_SOURCE_DIR/deploy/scenarios/minimal-demo.yaml
+  size=(--steps 150 --set groups.count=5 --set groups.size=14 --set arena.half_width=3)
+  rc=0
+  "$launch" "$scenario" "${size[@]}" "${common[@]}" --timeout 170 >"$work/launch.out" 2>&1 || rc=$?
+  note "grf-launch exit $rc"
+  [ $rc -eq 0 ] || { cat "$work/launch.out" >&2; fail "grf-launch exited $rc"; }
+  check_csv "$out/trajectory.csv"
+  python3 - "$out/summary.json" <<'EOF' || fail "summary.json: not a 70-robot run"
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["robots"] == 70 and s["steps"] == 150, s
+EOF
+  "$sim" "$scenario" "${size[@]}" --out "$work/sim" --trajectory --quiet >/dev/null
+  cmp "$work/sim/trajectory.csv" "$out/trajectory.csv" || fail "trajectory.csv differs from grf-sim's"
+  "$sim" "$scenario" "${size[@]}" --set minimal.range=sensing --out "$work/sim-range" --trajectory --quiet >/dev/null
   ! cmp -s "$work/sim/trajectory.csv" "$work/sim-range/trajectory.csv" ||
     fail "minimal.range makes no difference here: a world without a global view would pass"
   pgid=$(launch_json "$out" process_group)

@@ -63,6 +63,7 @@ void toMsg(const Neighbourhood& in, grf_msgs::Sensing& out) {
   out.y(in.own_position.y);
   auto& ns = out.neighbours();
   ns.resize(in.neighbours.size());
+  out.messages().clear();
   for (std::size_t k = 0; k < in.neighbours.size(); ++k) {
     const Neighbour& n = in.neighbours[k];
     grf_msgs::Neighbour& m = ns[k];
@@ -75,7 +76,10 @@ void toMsg(const Neighbourhood& in, grf_msgs::Sensing& out) {
     const std::span<const double> message = in.messageOf(n);
     checkBound(message.size(), grf_msgs::MAX_CONTROLLER_MESSAGE, "a neighbour's controller message",
                "MAX_CONTROLLER_MESSAGE");
-    m.message().assign(message.begin(), message.end());
+    checkBound(out.messages().size() + message.size(), grf_msgs::MAX_SENSED_MESSAGES,
+               "doubles of the sensed neighbours' messages", "MAX_SENSED_MESSAGES");
+    m.message_size(static_cast<std::uint32_t>(message.size()));
+    out.messages().insert(out.messages().end(), message.begin(), message.end());
   }
   copySeq(in.obstacles.segments, out.segments());
   copySeq(in.obstacles.circles, out.circles());
@@ -89,16 +93,14 @@ void fromMsg(const grf_msgs::Sensing& in, std::uint32_t self_group, Neighbourhoo
   out.own_position = {in.x(), in.y()};
   const auto& ns = in.neighbours();
   out.neighbours.resize(ns.size());
-  out.messages.clear();
+  // The messages in the neighbours' order, as Neighbourhood keeps them (checkSensing() has
+  // checked that the sizes add up).
+  out.messages.assign(in.messages().begin(), in.messages().end());
+  std::uint32_t offset = 0;
   for (std::size_t k = 0; k < ns.size(); ++k) {
     const grf_msgs::Neighbour& m = ns[k];
-    out.neighbours[k] = {m.id(),
-                         m.group(),
-                         {m.rx(), m.ry()},
-                         {m.rvx(), m.rvy()},
-                         static_cast<std::uint32_t>(out.messages.size()),
-                         static_cast<std::uint32_t>(m.message().size())};
-    out.messages.insert(out.messages.end(), m.message().begin(), m.message().end());
+    out.neighbours[k] = {m.id(), m.group(), {m.rx(), m.ry()}, {m.rvx(), m.rvy()}, offset, m.message_size()};
+    offset += m.message_size();
   }
   copySeqBack(in.segments(), out.obstacles.segments);
   copySeqBack(in.circles(), out.obstacles.circles);

@@ -119,21 +119,29 @@ Reject checkCircles(const std::vector<grf_msgs::Circle>& circles) {
 }  // namespace
 
 Reject checkSensing(const grf_msgs::Sensing& s, const SwarmShape& shape, std::uint32_t self_id) {
-  if (s.neighbours().size() > grf_msgs::MAX_NEIGHBOURS || s.segments().size() > grf_msgs::MAX_SENSED_SEGMENTS ||
-      s.circles().size() > grf_msgs::MAX_SENSED_CIRCLES) {
+  if (s.neighbours().size() > grf_msgs::MAX_NEIGHBOURS || s.messages().size() > grf_msgs::MAX_SENSED_MESSAGES ||
+      s.segments().size() > grf_msgs::MAX_SENSED_SEGMENTS || s.circles().size() > grf_msgs::MAX_SENSED_CIRCLES) {
     return Reject::Oversize;
   }
   if (s.robot_id() != self_id || !shape.knownId(s.robot_id())) return Reject::UnknownId;
   if (s.extra_copies() > grf_msgs::MAX_EXTRA_COPIES) return Reject::Invalid;
   if (!finite(s.vx()) || !finite(s.vy()) || !finite(s.x()) || !finite(s.y())) return Reject::NonFinite;
   std::int64_t previous = -1;
+  std::size_t message_doubles = 0;
   for (const auto& n : s.neighbours()) {
     if (!shape.knownId(n.id())) return Reject::UnknownId;
     if (n.id() == self_id || static_cast<std::int64_t>(n.id()) <= previous) return Reject::Duplicate;
     previous = n.id();
     if (!groupOk(shape, n.id(), n.group())) return Reject::UnknownGroup;
     if (!finite(n.rx()) || !finite(n.ry()) || !finite(n.rvx()) || !finite(n.rvy())) return Reject::NonFinite;
-    if (Reject r = checkMessage(n.message(), shape); r != Reject::None) return r;
+    // Each message is empty or of the controller's size, and together they fill messages.
+    if (n.message_size() > grf_msgs::MAX_CONTROLLER_MESSAGE) return Reject::Oversize;
+    if (n.message_size() != 0 && n.message_size() != shape.message_size) return Reject::Invalid;
+    message_doubles += n.message_size();
+  }
+  if (message_doubles != s.messages().size()) return Reject::Invalid;
+  for (const double v : s.messages()) {
+    if (!finite(v)) return Reject::NonFinite;
   }
   if (Reject r = checkSegments(s.segments()); r != Reject::None) return r;
   return checkCircles(s.circles());
