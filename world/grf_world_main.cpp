@@ -49,6 +49,10 @@ int run(int argc, char** argv) {
                  "Write the run's report (counters; bridge runs: poses, safety stops, latency) to this JSON file");
   app.add_option("--checkpoint", options.checkpoint,
                  "Save the state here every step; a world restarted with the same --run-id resumes from it");
+  app.add_option("--crash-after-checkpoint", options.crash_after_checkpoint,
+                 "Fault injection (restart tests): die right after saving the checkpoint of this step, before its "
+                 "samples go out")
+      ->check(CLI::PositiveNumber);
   grf::app::addLogLevelOption(app, log_level);
   if (const auto rc = grf::cli::parse(app, argc, argv, kProgram)) return *rc;
   if (const auto rc = grf::app::start(kProgram, log_level)) return *rc;

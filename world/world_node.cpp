@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -314,12 +315,33 @@ class WorldNode {
       }
     }
     state_ = c->state;
+    // The messages to relay at this step (pso-orca's): each of the controller's size.
+    if (!c->messages.empty()) {
+      if (pending_messages_.empty()) {
+        throw std::runtime_error("checkpoint " + options_.checkpoint + " holds controller messages, and controller " +
+                                 controllerName(scenario_.controller) + " sends none");
+      }
+      for (std::uint32_t i = 0; i < n_; ++i) {
+        if (!c->messages[i].empty() && c->messages[i].size() != maxControllerMessage(scenario_)) {
+          throw std::runtime_error("checkpoint " + options_.checkpoint + ": robot " + std::to_string(i) +
+                                   "'s message has " + std::to_string(c->messages[i].size()) + " doubles, not " +
+                                   std::to_string(maxControllerMessage(scenario_)));
+        }
+      }
+      pending_messages_ = c->messages;
+    }
     report_.resumed_at = state_.step;
     spdlog::info("resuming run {} at step {} from checkpoint {}", run_id_, state_.step, options_.checkpoint);
   }
 
   void saveCheckpoint() {
-    if (!options_.checkpoint.empty()) writeCheckpoint(options_.checkpoint, Checkpoint{run_id_, state_});
+    if (options_.checkpoint.empty()) return;
+    writeCheckpoint(options_.checkpoint, Checkpoint{run_id_, state_, pending_messages_});
+    if (options_.crash_after_checkpoint != 0 && state_.step == options_.crash_after_checkpoint) {
+      std::fprintf(stderr, "grf-world: --crash-after-checkpoint: dying after the checkpoint of step %llu\n",
+                   static_cast<unsigned long long>(state_.step));
+      ::_exit(9);
+    }
   }
 
   // grf/world now: the run, and the operator's actions in force.

@@ -23,6 +23,10 @@ struct WorldOptions {
   std::string checkpoint;
   /// Where the run's report (WorldReport as JSON) is written at the end. Empty: none.
   std::string report;
+  /// Fault injection for restart tests: the process dies (_exit 9, as kill -9 would leave it:
+  /// nothing more written or published) right after saving the checkpoint of this step, before
+  /// the step's samples go out, so that no agent has answered it. 0: never.
+  std::uint64_t crash_after_checkpoint = 0;
 };
 
 /// Bridge runs: a summary of numbers (seconds).

@@ -33,6 +33,7 @@ grf_system_test(duplicate_agent 207 240)
 grf_system_test(world_killed 208 240)
 grf_system_test(monitor_restart 209 240)
 grf_system_test(world_restart 210 300)
+grf_system_test(world_restart_pso 216 300)
 grf_system_test(world_killed_realtime 211 240)
 # Bridge mode: grf-world --mode bridge with grf-robot-emu over UDP (the ROS 2 topics).
 grf_system_test(bridge 212 240)

@@ -688,6 +688,39 @@ def test_world_restart(run):
     check(same, "the monitor's trajectory.csv is byte-identical to grf-sim's")
 
 
+def test_world_restart_pso(run):
+    """The same with pso-orca, whose agents gossip through the world, and a crash between the
+    checkpoint of step 40 and that step's sensing (--crash-after-checkpoint: no agent has
+    answered it, so each needs its neighbours' messages of step 39 from the new world): the
+    restarted world relays them from its checkpoint, and the run is grf-sim's, byte for byte."""
+    ckpt = run.dir / "world.checkpoint"
+    args = ["--steps", "3000", "--run-id", "restart-pso", "--checkpoint", ckpt]
+    scenario = run.src / "tests/launch/pso-3x3.yaml"
+    # Five robots a group and a shorter range than the file's: kin counts differ from robot to
+    # robot, so a message (n) missing for one step changes the run.
+    size = ["--set", "groups.size=5", "--set", "model.sensing_range=0.8"]
+    lockstep = ["--mode", "lockstep", "--monitor", "--set", "run.transport=star", *size]
+    world = run.world(scenario, *lockstep, *args, "--crash-after-checkpoint", "40")
+    run.common = [*run.common, "--set", "run.transport=star"]
+    monitor = run.monitor()
+    agents = [run.agent(i) for i in range(15)]
+    check(run.wait_exit(world, 120) == 9, "the world dies after the checkpoint of step 40 (exit 9)")
+    text = ckpt.read_text()
+    check(re.search(r"^step 40$", text, re.M) is not None, "the checkpoint is of step 40")
+    check(re.search(r"^\d+ \d+ \S+ \S+ \S+ \S+ 10 ", text, re.M) is not None,
+          "the checkpoint holds the agents' messages (1 + 3 x 3 groups = 10 doubles)")
+    world2 = run.start("world2", [run.bin / "world/grf-world", scenario, *run.common, "--wait-agents-s", "60",
+                                  *lockstep, *args])
+    check(run.wait_exit(world2, 180) == 0, "the restarted world finishes the run, exit 0")
+    check(run.wait_exit(monitor, 30) == 0, "grf-monitor exits 0")
+    for a in agents:
+        check(run.wait_exit(a, 30) == 0, f"{a.name} exits 0")
+    check("resuming run restart-pso at step 40" in world2.text(), "the new world resumed at step 40")
+    sim = run.sim(scenario, "--steps", "3000", *size)
+    same = (run.dir / "dist/trajectory.csv").read_bytes() == (sim / "trajectory.csv").read_bytes()
+    check(same, "the monitor's trajectory.csv is byte-identical to grf-sim's")
+
+
 def test_duplicate_agent(run):
     """A second agent started with an id already running is reported by the world (two writers
     alternating on one robot's commands), and the run goes on until it is stopped."""

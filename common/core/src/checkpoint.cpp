@@ -45,7 +45,12 @@ std::uint64_t getCount(const std::string& path, int line, const std::string& tok
 void writeCheckpoint(const std::string& path, const Checkpoint& c) {
   std::string text = std::string(kMagic) + "\nrun_id " + c.run_id + "\nstep " + std::to_string(c.state.step) +
                      "\nrobots " + std::to_string(c.state.robots.size()) + "\n";
-  for (const RobotState& r : c.state.robots) {
+  if (!c.messages.empty() && c.messages.size() != c.state.robots.size()) {
+    throw std::invalid_argument("writeCheckpoint: " + std::to_string(c.messages.size()) + " messages for " +
+                                std::to_string(c.state.robots.size()) + " robots");
+  }
+  for (std::size_t i = 0; i < c.state.robots.size(); ++i) {
+    const RobotState& r = c.state.robots[i];
     text += std::to_string(r.id) + ' ' + std::to_string(r.group) + ' ';
     putDouble(text, r.position.x);
     text += ' ';
@@ -54,6 +59,13 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
     putDouble(text, r.velocity.x);
     text += ' ';
     putDouble(text, r.velocity.y);
+    if (!c.messages.empty() && !c.messages[i].empty()) {
+      text += ' ' + std::to_string(c.messages[i].size());
+      for (const double v : c.messages[i]) {
+        text += ' ';
+        putDouble(text, v);
+      }
+    }
     text += '\n';
   }
   text += "end\n";
@@ -106,6 +118,22 @@ std::optional<Checkpoint> readCheckpoint(const std::string& path) {
     r.group = static_cast<std::uint32_t>(getCount(path, n, t[1]));
     r.position = {getDouble(path, n, t[2]), getDouble(path, n, t[3])};
     r.velocity = {getDouble(path, n, t[4]), getDouble(path, n, t[5])};
+    // A message: its length, then its doubles (none on most lines).
+    std::string count_token;
+    if (ls >> count_token) {
+      const std::uint64_t m = getCount(path, n, count_token);
+      if (m == 0 || m > 1000000) bad(path, n, "a message of " + count_token + " doubles");
+      c.messages.resize(robots);
+      std::vector<double>& msg = c.messages[i];
+      msg.resize(m);
+      for (double& v : msg) {
+        std::string token;
+        if (!(ls >> token)) bad(path, n, "a message shorter than its length " + count_token);
+        v = getDouble(path, n, token);
+      }
+      std::string extra;
+      if (ls >> extra) bad(path, n, "'" + extra + "' after the robot's message");
+    }
   }
   next("'end'");
   if (line != "end") bad(path, n, "expected 'end'");
