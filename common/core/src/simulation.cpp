@@ -19,8 +19,14 @@ Simulation::Simulation(const Scenario& scenario, unsigned threads)
       start_(threads_),
       done_(threads_) {
   controller_per_robot_ = controllerKeepsState(scenario_);
-  const std::size_t controllers = controller_per_robot_ ? state_.robots.size() : threads_;
-  for (std::size_t c = 0; c < controllers; ++c) controllers_.push_back(makeController(scenario_));
+  // Per worker, each worker makes its own (below, in its thread): the allocator then takes its
+  // scratch space from that thread's arena, so no two workers write into one cache line. Made
+  // one after another here, two samplers shared lines and a 300-robot run took 10 % longer on
+  // two threads.
+  controllers_.resize(controller_per_robot_ ? state_.robots.size() : threads_);
+  for (std::size_t c = 0; c < (controller_per_robot_ ? controllers_.size() : 1); ++c) {
+    controllers_[c] = makeController(scenario_);
+  }
   if (controller_per_robot_ && controllerSendsMessages(scenario_)) {
     // What each robot's controller says before its first step: its neighbours read it at step 0.
     messages_.resize(state_.robots.size());
@@ -71,6 +77,9 @@ void Simulation::workMetrics(unsigned worker) {
 }
 
 void Simulation::workerLoop(unsigned worker) {
+  // Before the first barrier, which the constructor's first phase waits at. The scenario made
+  // controller 0 already, so this one does not throw.
+  if (!controller_per_robot_) controllers_[worker] = makeController(scenario_);
   for (;;) {
     start_.arriveAndWait();
     if (stopping_.load()) return;
