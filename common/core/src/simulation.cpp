@@ -35,6 +35,7 @@ Simulation::Simulation(const Scenario& scenario, unsigned threads)
     sequential_ = scenario_.controller == Controller::PsoOrca && scenario_.pso.update == PsoUpdate::Sequential;
   }
   buffers_.resize(threads_);
+  buffers_[0] = std::make_unique<WorkerBuffer>();
   for (unsigned w = 1; w < threads_; ++w) workers_.emplace_back([this, w] { workerLoop(w); });
   sensing_.update(state_);
   runPhase(true, !sequential_ && state_.step < scenario_.steps);
@@ -50,7 +51,7 @@ void Simulation::work(unsigned worker) {
   if (phase_metrics_) workMetrics(worker);
   if (!phase_decide_) return;
   const auto n = static_cast<std::uint32_t>(state_.robots.size());
-  Neighbourhood& nb = buffers_[worker].nb;
+  Neighbourhood& nb = buffers_[worker]->nb;
   for (;;) {
     const std::uint32_t begin = next_robot_.fetch_add(kChunk, std::memory_order_relaxed);
     if (begin >= n) break;
@@ -71,7 +72,7 @@ void Simulation::workMetrics(unsigned worker) {
     if (t == 0) {
       metrics_computer_.clusterPass(state_, metrics_);
     } else {
-      metrics_computer_.groupPairs(state_, t - 1, metrics_, buffers_[worker].pairs);
+      metrics_computer_.groupPairs(state_, t - 1, metrics_, buffers_[worker]->pairs);
     }
   }
 }
@@ -80,6 +81,7 @@ void Simulation::workerLoop(unsigned worker) {
   // Before the first barrier, which the constructor's first phase waits at. The scenario made
   // controller 0 already, so this one does not throw.
   if (!controller_per_robot_) controllers_[worker] = makeController(scenario_);
+  buffers_[worker] = std::make_unique<WorkerBuffer>();
   for (;;) {
     start_.arriveAndWait();
     if (stopping_.load()) return;
@@ -121,7 +123,7 @@ void Simulation::step(bool with_metrics) {
   if (sequential_) {
     // The published PSO's order: robots one by one in index order, each seeing the messages
     // its lower-index neighbours published a moment ago (one thread: the order is the rule).
-    Neighbourhood& nb = buffers_[0].nb;
+    Neighbourhood& nb = buffers_[0]->nb;
     for (std::uint32_t i = 0; i < state_.robots.size(); ++i) {
       sensing_.sense(i, nb);
       commands_[i] = controllers_[i]->nextVelocity(nb);

@@ -67,12 +67,15 @@ class Simulation {
   std::vector<std::vector<double>> messages_;
   bool sequential_ = false;
   void collectMessages();
-  // One cache line apart at least: workers write their own neighbourhood buffer constantly.
+  // Each worker's own, made in its thread (as its controller): workers write their
+  // neighbourhood buffer constantly, and the allocator's per-thread arenas keep two workers'
+  // buffers, and what they grow, off each other's cache lines. (Side by side in one array,
+  // even a cache line apart, they cost a 10 000-robot run 6 % on two threads.)
   struct alignas(64) WorkerBuffer {
     Neighbourhood nb;
     MetricsComputer::PairScratch pairs;
   };
-  std::vector<WorkerBuffer> buffers_;
+  std::vector<std::unique_ptr<WorkerBuffer>> buffers_;
 
   unsigned threads_;
   std::atomic<std::uint32_t> next_robot_{0};
