@@ -124,11 +124,11 @@ note "trajectory equals grf-sim's byte for byte"
 # Least privilege at endpoint creation (the local access-control check of Fast DDS).
 try_write() {  # IDENTITY TOPIC PARTITION EXPECTED(created|refused)
   local out rc=0
-  # Fast DDS prints its own errors on stdout too, from its logging thread (in any order): the
-  # probe's verdict is its line that starts with "created" or "refused:".
+  # Fast DDS prints its own errors on stdout too, from its logging thread: the probe flushes
+  # that log before its verdict, "created" or "refused: ..." (found even inside another line).
   GRF_SECURITY_DIR="$work/creds" GRF_SECURITY_IDENTITY=$1 "$probe" "${common[@]}" --set run.transport=secure \
     try-write --topic "$2" ${3:+--partition "$3"} >"$work/try-write.out" 2>/dev/null || rc=$?
-  out=$(grep -E '^(created$|refused: )' "$work/try-write.out" | tail -n 1)
+  out=$(grep -oE '(^created$|refused: .*)' "$work/try-write.out" | tail -n 1)
   case $4 in
     created) [ $rc -eq 0 ] && [ "$out" = created ] || fail "$1 could not create a writer on $2 ${3:+in $3}: $out" ;;
     refused) [ $rc -eq 1 ] && [[ $out == refused:* ]] || fail "$1 was let create a writer on $2 ${3:+in $3} (rc $rc: $out)" ;;

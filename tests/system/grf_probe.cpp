@@ -31,6 +31,7 @@
 #include <thread>
 #include <vector>
 
+#include <fastdds/dds/log/Log.hpp>
 #include <spdlog/spdlog.h>
 
 #include "GrfTypesPubSubTypes.h"
@@ -372,12 +373,17 @@ int eavesdrop(const Common& c, std::int32_t participant_id, std::int64_t cmd_rob
 
 template <class PubSubType>
 int tryWriter(dds::Participant& p, const std::string& topic, const std::string& partition) {
+  // Fast DDS reports a refusal from its logging thread too, on stdout, in pieces: the verdict
+  // waits until that thread has written everything (else it could land inside one of its lines,
+  // as it did in security.access, twice in a row on 2026-12-25).
   try {
     dds::Writer<PubSubType> w(p, topic.c_str(), dds::writerQos(dds::TopicKind::World, {}), nullptr, partition);
   } catch (const dds::DdsError& e) {
+    eprosima::fastdds::dds::Log::Flush();
     std::printf("refused: %s\n", e.what());
     return 1;
   }
+  eprosima::fastdds::dds::Log::Flush();
   std::printf("created\n");
   return 0;
 }
