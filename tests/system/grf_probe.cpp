@@ -31,8 +31,8 @@
 #include <thread>
 #include <vector>
 
-#include <fastdds/dds/log/Log.hpp>
 #include <spdlog/spdlog.h>
+#include <fastdds/dds/log/Log.hpp>
 
 #include "GrfTypesPubSubTypes.h"
 #include "grf/app/app.hpp"
