@@ -702,13 +702,21 @@ class WorldNode {
     Clock::time_point next = check.next;
     const std::vector<std::uint32_t>& alive = check.alive;
     if (!metricsDone(t)) {
-      if (now - monitor_heard_ >= timeout) {
+      // Until the monitor's first metrics its reader may not have matched this world's
+      // grf/swarm writer yet, though the world has matched it (each side matches on the other's
+      // announcement, and a lost one is repeated only later: a 5 % lossy link once cost the
+      // monitor step 0): the first answer gets the discovery wait, later ones a step's timeout.
+      const double monitor_timeout_s = last_metrics_step_
+                                           ? scenario_.run.command_timeout_s
+                                           : std::max(options_.wait_agents_s, scenario_.run.command_timeout_s);
+      const Clock::duration monitor_timeout = toDuration(monitor_timeout_s);
+      if (now - monitor_heard_ >= monitor_timeout) {
         ++report_.monitor_timeouts;
         monitor_sync_ = false;
         spdlog::warn("step {}: no metrics from the monitor within {} s: no longer waiting for it", t,
-                     scenario_.run.command_timeout_s);
+                     monitor_timeout_s);
       } else {
-        next = std::min(next, monitor_heard_ + timeout);
+        next = std::min(next, monitor_heard_ + monitor_timeout);
       }
     }
     if (!alive.empty() && now >= next_warn) {
