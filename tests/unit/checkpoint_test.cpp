@@ -3,6 +3,7 @@
 #include "grf/checkpoint.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <bit>
 #include <cmath>
@@ -15,8 +16,10 @@
 namespace grf {
 namespace {
 
+// Per process too: ctest may run this binary's tests, or a sanitizer build's, side by side.
 std::string tempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("grf-checkpoint-test-" + name)).string();
+  return (std::filesystem::temp_directory_path() / ("grf-checkpoint-test-" + std::to_string(::getpid()) + "-" + name))
+      .string();
 }
 
 Checkpoint sample() {

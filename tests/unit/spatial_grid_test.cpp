@@ -28,9 +28,17 @@ std::vector<std::uint32_t> bruteWithin(const std::vector<Vec2>& pts, Vec2 p, dou
   return out;
 }
 
+// The grid's answer in visit order (collectWithin appends: what was in `out` before stays).
+std::vector<std::uint32_t> visited(const SpatialGrid& g, Vec2 p, double r) {
+  std::vector<std::uint32_t> out{7u, 9u};
+  g.collectWithin(p, r, out);
+  EXPECT_TRUE(out.size() >= 2 && out[0] == 7u && out[1] == 9u) << "collectWithin replaced what it appends to";
+  out.erase(out.begin(), out.begin() + 2);
+  return out;
+}
+
 std::vector<std::uint32_t> gridWithin(const SpatialGrid& g, Vec2 p, double r) {
-  std::vector<std::uint32_t> out;
-  g.forEachWithin(p, r, [&](std::uint32_t j) { out.push_back(j); });
+  std::vector<std::uint32_t> out = visited(g, p, r);
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -46,11 +54,6 @@ void expectQueriesMatch(const std::vector<Vec2>& pts, double cell, const std::ve
       EXPECT_TRUE(std::adjacent_find(got.begin(), got.end()) == got.end())
           << "a point was visited twice (cell " << cell << ", r " << r << ")";
       EXPECT_EQ(got, bruteWithin(pts, q, r)) << "query (" << q.x << ", " << q.y << ") r " << r << " cell " << cell;
-      // collectWithin() appends the very points forEachWithin() visits, in its order.
-      std::vector<std::uint32_t> visited{7u}, collected{7u};
-      g.forEachWithin(q, r, [&](std::uint32_t j) { visited.push_back(j); });
-      g.collectWithin(q, r, collected);
-      EXPECT_EQ(collected, visited) << "query (" << q.x << ", " << q.y << ") r " << r << " cell " << cell;
     }
   }
 }
@@ -111,7 +114,7 @@ TEST(SpatialGridTest, DegenerateSets) {
   SpatialGrid g;
   g.build(none, 0.3);
   int calls = 0;
-  g.forEachWithin({0.0, 0.0}, 1.0, [&](std::uint32_t) { ++calls; });
+  calls += static_cast<int>(visited(g, {0.0, 0.0}, 1.0).size());
   g.forEachPairWithin(1.0, [&](std::uint32_t, std::uint32_t) { ++calls; });
   EXPECT_EQ(calls, 0);
 
@@ -147,20 +150,17 @@ TEST(SpatialGridTest, IndicesWithinACellAreInIncreasingOrder) {
   for (int i = 0; i < 64; ++i) pts.push_back({u(rng), u(rng)});
   SpatialGrid g;
   g.build(pts, 1.0);
-  std::vector<std::uint32_t> seen;
-  g.forEachWithin({0.005, 0.005}, 0.5, [&](std::uint32_t j) { seen.push_back(j); });
+  const std::vector<std::uint32_t> seen = visited(g, {0.005, 0.005}, 0.5);
   ASSERT_EQ(seen.size(), pts.size());
   EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
 
   // And in general: the visit order of a query is the same on every rebuild.
   auto many = randomPoints(rng, 500, -3.0, 3.0);
-  std::vector<std::uint32_t> first, second;
   g.build(many, 0.3);
-  g.forEachWithin({0.1, 0.2}, 0.6, [&](std::uint32_t j) { first.push_back(j); });
+  const std::vector<std::uint32_t> first = visited(g, {0.1, 0.2}, 0.6);
   SpatialGrid h;
   h.build(many, 0.3);
-  h.forEachWithin({0.1, 0.2}, 0.6, [&](std::uint32_t j) { second.push_back(j); });
-  EXPECT_EQ(first, second);
+  EXPECT_EQ(first, visited(h, {0.1, 0.2}, 0.6));
 }
 
 TEST(SpatialGridTest, EachPairVisitedOnce) {

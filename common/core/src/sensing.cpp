@@ -58,7 +58,7 @@ void SensingModel::sense(std::uint32_t index, Neighbourhood& out) const {
       if (j != index) ids.push_back(j);
   } else {
     grid_.collectWithin(self.position, search_range_, ids);
-    std::sort(ids.begin(), ids.end());  // a global view is gathered in id order
+    std::sort(ids.begin(), ids.end());  // the grid's order is by cell (a global view is in id order)
     // Itself (at distance 0, unless its position is NaN).
     const auto self_at = std::lower_bound(ids.begin(), ids.end(), index);
     if (self_at != ids.end() && *self_at == index) ids.erase(self_at);

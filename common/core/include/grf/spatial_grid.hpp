@@ -15,25 +15,21 @@ class SpatialGrid {
   // Rebuilds the grid over `points` with square cells of side `cell` (> 0).
   void build(const std::vector<Vec2>& points, double cell);
 
-  // Calls f(j) for every point j with |points[j] - p| <= r (r <= cell for one ring of cells;
-  // larger r visits more rings). Order is by cell, not by index: sort if order matters.
-  template <class F>
-  void forEachWithin(Vec2 p, double r, F&& f) const {
-    const double r2 = r * r;
-    forEachRowRun(p, r, [&](std::uint32_t begin, std::uint32_t end) {
-      for (std::uint32_t k = begin; k < end; ++k) {
-        const Vec2 d = cell_points_[k] - p;
-        if (d.x * d.x + d.y * d.y <= r2) f(order_[k]);
-      }
-    });
-  }
-
-  // Appends to `out` the points forEachWithin() would visit, in its order. Branch-free: each
-  // point of a row's run is written and the count advanced by the test, so the distance test
-  // (taken about a third of the time in a 3 x 3 block of cells) costs no mispredictions.
+  // Appends to `out` every point j with |points[j] - p| <= r (r <= cell for one ring of cells;
+  // larger r visits more rings), in cell order, not by index: sort if order matters. A row's
+  // cells are consecutive, and so are their points: one run per row. Branch-free: each point of
+  // a run is written and the count advanced by the test, so the distance test (taken about a
+  // third of the time in a 3 x 3 block of cells) costs no mispredictions.
   void collectWithin(Vec2 p, double r, std::vector<std::uint32_t>& out) const {
+    if (points_ == nullptr || points_->empty()) return;
+    const int reach = reachFor(r);
+    const int cx = cellX(p.x), cy = cellY(p.y);
     const double r2 = r * r;
-    forEachRowRun(p, r, [&](std::uint32_t begin, std::uint32_t end) {
+    const int x0 = std::max(0, cx - reach), x1 = std::min(nx_ - 1, cx + reach);
+    if (x0 > x1) return;
+    for (int y = std::max(0, cy - reach); y <= std::min(ny_ - 1, cy + reach); ++y) {
+      const std::size_t row = static_cast<std::size_t>(y) * nx_;
+      const std::uint32_t begin = start_[row + x0], end = start_[row + x1 + 1];
       const std::size_t base = out.size();
       out.resize(base + (end - begin));
       std::uint32_t* w = out.data() + base;
@@ -44,7 +40,7 @@ class SpatialGrid {
         kept += d.x * d.x + d.y * d.y <= r2 ? 1 : 0;
       }
       out.resize(base + kept);
-    });
+    }
   }
 
   // Calls f(i, j) once for every unordered pair i < j with |points[i] - points[j]| <= r.
@@ -64,21 +60,6 @@ class SpatialGrid {
  private:
   int cellX(double x) const { return clampCell(std::floor((x - min_x_) / cell_), nx_); }
   int cellY(double y) const { return clampCell(std::floor((y - min_y_) / cell_), ny_); }
-  // Calls run(begin, end) for each row of the cells a query of radius r around p visits: a
-  // row's cells are consecutive, and so are their points, cell_points_[begin .. end) (the same
-  // points in the same order as cell by cell, with one loop instead of one per cell).
-  template <class Run>
-  void forEachRowRun(Vec2 p, double r, Run&& run) const {
-    if (points_ == nullptr || points_->empty()) return;
-    const int reach = reachFor(r);
-    const int cx = cellX(p.x), cy = cellY(p.y);
-    const int x0 = std::max(0, cx - reach), x1 = std::min(nx_ - 1, cx + reach);
-    if (x0 > x1) return;
-    for (int y = std::max(0, cy - reach); y <= std::min(ny_ - 1, cy + reach); ++y) {
-      const std::size_t row = static_cast<std::size_t>(y) * nx_;
-      run(start_[row + x0], start_[row + x1 + 1]);
-    }
-  }
   // Clamps in double before converting, so far-away, infinite or NaN coordinates stay defined.
   static int clampCell(double c, int n) {
     if (!(c > 0.0)) return 0;
