@@ -44,15 +44,45 @@ class SpatialGrid {
   }
 
   // Calls f(i, j) once for every unordered pair i < j with |points[i] - points[j]| <= r.
+  // Cell by cell: the pairs within a cell, then those with the cells after it in its row and
+  // in the rows after it within reach, so each pair is tested once and nothing is gathered.
   template <class F>
   void forEachPairWithin(double r, F&& f) const {
-    if (points_ == nullptr) return;
-    std::vector<std::uint32_t> near;
-    for (std::uint32_t i = 0; i < points_->size(); ++i) {
-      near.clear();
-      collectWithin((*points_)[i], r, near);
-      for (const std::uint32_t j : near) {
-        if (j > i) f(i, j);
+    if (points_ == nullptr || points_->empty()) return;
+    const int reach = reachFor(r);
+    if (reach < 0) return;
+    const double r2 = r * r;
+    // a and b are slots of cell_points_; f gets the points' indices, the smaller first.
+    const auto pairsBetween = [&](std::uint32_t a0, std::uint32_t a1, std::uint32_t b0, std::uint32_t b1) {
+      for (std::uint32_t a = a0; a < a1; ++a) {
+        const Vec2 pa = cell_points_[a];
+        const std::uint32_t i = order_[a];
+        for (std::uint32_t b = std::max(b0, a + 1); b < b1; ++b) {
+          const Vec2 d = cell_points_[b] - pa;
+          if (d.x * d.x + d.y * d.y <= r2) {
+            const std::uint32_t j = order_[b];
+            if (i < j) {
+              f(i, j);
+            } else {
+              f(j, i);
+            }
+          }
+        }
+      }
+    };
+    for (int cy = 0; cy < ny_; ++cy) {
+      const std::size_t row = static_cast<std::size_t>(cy) * nx_;
+      const int y1 = std::min(ny_ - 1, cy + reach);
+      for (int cx = 0; cx < nx_; ++cx) {
+        const std::uint32_t begin = start_[row + cx], end = start_[row + cx + 1];
+        if (begin == end) continue;
+        // This cell and the cells after it in the row: one run of slots.
+        pairsBetween(begin, end, begin, start_[row + std::min(nx_ - 1, cx + reach) + 1]);
+        const int x0 = std::max(0, cx - reach), x1 = std::min(nx_ - 1, cx + reach);
+        for (int y = cy + 1; y <= y1; ++y) {
+          const std::size_t other = static_cast<std::size_t>(y) * nx_;
+          pairsBetween(begin, end, start_[other + x0], start_[other + x1 + 1]);
+        }
       }
     }
   }
