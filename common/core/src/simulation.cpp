@@ -6,7 +6,7 @@
 
 namespace grf {
 namespace {
-constexpr std::uint32_t kChunk = 4;  // robots taken at a time by a worker (dynamic balance)
+constexpr std::uint32_t kChunk = 4;  // the fewest robots a worker takes at a time
 }
 
 Simulation::Simulation(const Scenario& scenario, unsigned threads)
@@ -53,14 +53,26 @@ void Simulation::work(unsigned worker) {
   const auto n = static_cast<std::uint32_t>(state_.robots.size());
   Neighbourhood& nb = buffers_[worker]->nb;
   for (;;) {
-    const std::uint32_t begin = next_robot_.fetch_add(kChunk, std::memory_order_relaxed);
-    if (begin >= n) break;
-    const std::uint32_t end = std::min(n, begin + kChunk);
+    const auto [begin, end] = takeRobots(n);
+    if (begin == end) break;
     for (std::uint32_t i = begin; i < end; ++i) {
       sensing_.sense(i, nb);
       // A robot's own controller is used by one worker at a time: the barriers order the steps.
       commands_[i] = controllers_[controller_per_robot_ ? i : worker]->nextVelocity(nb);
     }
+  }
+}
+
+// Guided: a worker takes the rest's share of 2 x threads, at least kChunk, so chunks shrink as
+// the phase ends (the workers finish together) and the counter is updated a few dozen times a
+// step, not n / kChunk (10 000 robots: 2 500 updates, each moving its cache line between cores).
+Simulation::RobotRange Simulation::takeRobots(std::uint32_t n) {
+  std::uint32_t begin = next_robot_.load(std::memory_order_relaxed);
+  for (;;) {
+    if (begin >= n) return {n, n};
+    const std::uint32_t chunk = std::max(kChunk, (n - begin) / (2 * threads_));
+    const std::uint32_t end = n - begin > chunk ? begin + chunk : n;
+    if (next_robot_.compare_exchange_weak(begin, end, std::memory_order_relaxed)) return {begin, end};
   }
 }
 

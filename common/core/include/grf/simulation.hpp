@@ -78,15 +78,22 @@ class Simulation {
   std::vector<std::unique_ptr<WorkerBuffer>> buffers_;
 
   unsigned threads_;
-  std::atomic<std::uint32_t> next_robot_{0};
   // What the workers do between the barriers (written before start_, read after it): the
   // metrics' parts first (task 0 the cluster pass, task 1 + g the pairs of group g, from
-  // next_task_), then the robots' velocities (chunks from next_robot_).
+  // next_task_), then the robots' velocities (chunks from next_robot_, takeRobots()).
   bool phase_metrics_ = false, phase_decide_ = false;
-  std::atomic<std::uint32_t> next_task_{0};
+  // The two counters the workers take work from, each on a cache line of its own: an update
+  // by one worker then costs the other nothing on the fields it only reads (on one line, the
+  // robot counter's updates alone cost a 10 000-robot run 4 % on two threads).
+  alignas(64) std::atomic<std::uint32_t> next_robot_{0};
+  alignas(64) std::atomic<std::uint32_t> next_task_{0};
+  struct RobotRange {
+    std::uint32_t begin, end;
+  };
+  RobotRange takeRobots(std::uint32_t n);
   // The step whose velocities commands_ holds (decided ahead, at the end of the step before).
   std::optional<std::uint64_t> decided_step_;
-  std::atomic<bool> stopping_{false};
+  alignas(64) std::atomic<bool> stopping_{false};
   SpinBarrier start_;
   SpinBarrier done_;
   std::vector<std::thread> workers_;
