@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include "grf/obstacles.hpp"
 #include "grf/sensing.hpp"
@@ -42,6 +44,42 @@ TEST(Sensing, RangeLimitedSortedAndRelative) {
     EXPECT_EQ(n.rel_velocity.x, 0.1 * ids[k]);
     EXPECT_EQ(n.rel_velocity.y, 0.0);
   }
+}
+
+// Every robot's neighbours, against all pairs: the robots within range, by increasing index,
+// whether the indices near a robot are few and close (a group's robots gathered, indices in a
+// row, spanning one or several 64-bit words) or spread over the swarm (robots scattered).
+TEST(Sensing, NeighboursAreThoseInRangeByIncreasingIndex) {
+  const ModelParams mp;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto check = [&](const SwarmState& s) {
+    SensingModel sm(mp, {}, {}, 1);
+    sm.update(s);
+    Neighbourhood nb;
+    for (std::uint32_t i = 0; i < s.robots.size(); ++i) {
+      sm.sense(i, nb);
+      std::vector<std::uint32_t> want, got;
+      for (std::uint32_t j = 0; j < s.robots.size(); ++j) {
+        const Vec2 d = s.robots[j].position - s.robots[i].position;
+        if (j != i && d.x * d.x + d.y * d.y <= mp.sensing_range * mp.sensing_range) want.push_back(j);
+      }
+      for (const Neighbour& n : nb.neighbours) got.push_back(n.id);
+      ASSERT_EQ(got, want) << "robot " << i << " of " << s.robots.size();
+    }
+  };
+  for (const std::uint32_t group : {10u, 64u, 150u}) {
+    // Groups gathered: robot i in a disc around its group's centre.
+    SwarmState gathered;
+    for (std::uint32_t i = 0; i < 4 * group; ++i) {
+      const double cx = 2.0 * static_cast<double>(i / group), r = 0.4 * unit(rng), a = 6.283185307179586 * unit(rng);
+      gathered.robots.push_back({i, i / group, {cx + r * std::cos(a), r * std::sin(a)}, {}});
+    }
+    check(gathered);
+  }
+  SwarmState scattered;
+  for (std::uint32_t i = 0; i < 3000; ++i) scattered.robots.push_back({i, i % 7, {20.0 * unit(rng), 20.0 * unit(rng)}, {}});
+  check(scattered);
 }
 
 TEST(Sensing, PerObservationNoiseHasTheSpecifiedSigma) {

@@ -1,6 +1,7 @@
 #include "grf/sensing.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "grf/random.hpp"
@@ -13,6 +14,30 @@ namespace {
 std::vector<std::uint32_t>& candidateScratch() {
   thread_local std::vector<std::uint32_t> ids;
   return ids;
+}
+
+// Sorts distinct ids. A robot's candidates usually span few ids (its group's are consecutive),
+// so they are set as bits of a bitmap over their range and read back in order: a few
+// mispredicted branches per 64 ids, where std::sort mispredicts about once per id. A sparse
+// set (a wide range for its size) is left to std::sort.
+void sortDistinct(std::vector<std::uint32_t>& ids) {
+  if (ids.size() < 2) return;
+  const auto [lo_at, hi_at] = std::minmax_element(ids.begin(), ids.end());
+  const std::uint32_t lo = *lo_at;
+  const std::size_t words = (static_cast<std::size_t>(*hi_at - lo) >> 6) + 1;
+  if (words > ids.size() + 8) {
+    std::sort(ids.begin(), ids.end());
+    return;
+  }
+  thread_local std::vector<std::uint64_t> bitmap;
+  bitmap.assign(words, 0);
+  for (const std::uint32_t id : ids) bitmap[(id - lo) >> 6] |= std::uint64_t{1} << ((id - lo) & 63u);
+  std::size_t k = 0;
+  for (std::size_t w = 0; w < words; ++w) {
+    for (std::uint64_t b = bitmap[w]; b != 0; b &= b - 1) {
+      ids[k++] = lo + static_cast<std::uint32_t>(64 * w) + static_cast<std::uint32_t>(std::countr_zero(b));
+    }
+  }
 }
 }  // namespace
 
@@ -58,7 +83,7 @@ void SensingModel::sense(std::uint32_t index, Neighbourhood& out) const {
       if (j != index) ids.push_back(j);
   } else {
     grid_.collectWithin(self.position, search_range_, ids);
-    std::sort(ids.begin(), ids.end());  // the grid's order is by cell (a global view is in id order)
+    sortDistinct(ids);  // the grid's order is by cell (a global view is in id order); each point once
     // Itself (at distance 0, unless its position is NaN).
     const auto self_at = std::lower_bound(ids.begin(), ids.end(), index);
     if (self_at != ids.end() && *self_at == index) ids.erase(self_at);
