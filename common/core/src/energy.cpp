@@ -156,17 +156,22 @@ GRF_CANDIDATE_LOOP void kineticTerms(std::size_t n, const double* __restrict pai
     for (std::size_t k = 0; k < n; ++k) finish(k, gx[k], gy[k]);
     return;
   }
-  for (std::size_t k = 0; k < n; ++k) {
-    double g_x = gx[k], g_y = gy[k];
-    double s;
-    if (kind == SpeedLimit::Box) {
+  // One loop per kind of limit: with the test inside, GCC computes both scalings for every
+  // candidate (a division, and a square root and a division) and selects one.
+  if (kind == SpeedLimit::Box) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const double g_x = gx[k], g_y = gy[k];
       const double ax = std::fabs(g_x), ay = std::fabs(g_y);
       const double m = ax > ay ? ax : ay;
-      s = m > g_limit ? g_limit / m : 1.0;
-    } else {
-      const double n2 = g_x * g_x + g_y * g_y;
-      s = n2 > g_limit * g_limit ? g_limit / std::sqrt(n2) : 1.0;
+      const double s = m > g_limit ? g_limit / m : 1.0;
+      finish(k, g_x * s, g_y * s);
     }
+    return;
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const double g_x = gx[k], g_y = gy[k];
+    const double n2 = g_x * g_x + g_y * g_y;
+    const double s = n2 > g_limit * g_limit ? g_limit / std::sqrt(n2) : 1.0;
     finish(k, g_x * s, g_y * s);
   }
 }
