@@ -11,9 +11,10 @@ namespace grf {
 namespace {
 
 // Cells are made a hair larger than asked so that a query of radius exactly `cell` (the usual
-// case) never needs a second ring because of rounding in (x - min) / cell: two points at most
-// r apart then always lie in cells at most ceil(r / cell_) apart.
-constexpr double kCellInflation = 1.0 + 1e-9;
+// case) never needs a second ring because of rounding in (x - min) * (1 / cell): two points at
+// most r apart then always lie in cells at most ceil(r / cell_) apart. The cell coordinate q
+// is off by at most about 2 ulp(q), under 1e-8 while q < 2^25 (cells are capped at 4n + 16).
+constexpr double kCellInflation = 1.0 + 1e-8;
 
 double cellsAlong(double extent, double side) { return std::floor(extent / side) + 1.0; }
 
@@ -49,6 +50,7 @@ void SpatialGrid::build(const std::vector<Vec2>& points, double cell) {
     min_x_ = std::isfinite(min_x) ? min_x : 0.0;
     min_y_ = std::isfinite(min_y) ? min_y : 0.0;
     cell_ = std::numeric_limits<double>::infinity();
+    inv_cell_ = 0.0;
     nx_ = ny_ = 1;
   } else {
     if (cellsAlong(w, side) * cellsAlong(h, side) > cap) {
@@ -66,6 +68,7 @@ void SpatialGrid::build(const std::vector<Vec2>& points, double cell) {
     min_x_ = min_x;
     min_y_ = min_y;
     cell_ = side;
+    inv_cell_ = 1.0 / side;
     nx_ = static_cast<int>(cellsAlong(w, side));
     ny_ = static_cast<int>(cellsAlong(h, side));
   }
@@ -76,13 +79,17 @@ void SpatialGrid::build(const std::vector<Vec2>& points, double cell) {
   start_.assign(cells + 1, 0);
   order_.resize(n);
   cell_points_.resize(n);
-  const auto cellOf = [this](const Vec2& p) {
-    return static_cast<std::size_t>(cellY(p.y)) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(cellX(p.x));
-  };
-  for (const Vec2& p : points) ++start_[cellOf(p) + 1];
+  cell_of_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& p = points[i];
+    const std::size_t c =
+        static_cast<std::size_t>(cellY(p.y)) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(cellX(p.x));
+    cell_of_[i] = static_cast<std::uint32_t>(c);
+    ++start_[c + 1];
+  }
   for (std::size_t c = 1; c <= cells; ++c) start_[c] += start_[c - 1];
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t k = start_[cellOf(points[i])]++;
+    const std::uint32_t k = start_[cell_of_[i]]++;
     order_[k] = static_cast<std::uint32_t>(i);
     cell_points_[k] = points[i];
   }

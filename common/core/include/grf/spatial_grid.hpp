@@ -88,8 +88,10 @@ class SpatialGrid {
   }
 
  private:
-  int cellX(double x) const { return clampCell(std::floor((x - min_x_) / cell_), nx_); }
-  int cellY(double y) const { return clampCell(std::floor((y - min_y_) / cell_), ny_); }
+  // By the reciprocal of the side, not a division: its extra rounding is far inside the cells'
+  // inflation (spatial_grid.cpp), so points at most r apart still lie ceil(r / cell_) cells apart.
+  int cellX(double x) const { return clampCell(std::floor((x - min_x_) * inv_cell_), nx_); }
+  int cellY(double y) const { return clampCell(std::floor((y - min_y_) * inv_cell_), ny_); }
   // Clamps in double before converting, so far-away, infinite or NaN coordinates stay defined.
   static int clampCell(double c, int n) {
     if (!(c > 0.0)) return 0;
@@ -104,11 +106,12 @@ class SpatialGrid {
   }
 
   const std::vector<Vec2>* points_ = nullptr;
-  double cell_ = 1.0, min_x_ = 0.0, min_y_ = 0.0;
+  double cell_ = 1.0, inv_cell_ = 1.0, min_x_ = 0.0, min_y_ = 0.0;
   int nx_ = 1, ny_ = 1;
   std::vector<std::uint32_t> start_;  // cell c holds order_[start_[c] .. start_[c+1])
   std::vector<std::uint32_t> order_;
   std::vector<Vec2> cell_points_;  // points[order_[k]]: a query reads its cells' points in a row
+  std::vector<std::uint32_t> cell_of_;  // build(): each point's cell, computed once
 };
 
 }  // namespace grf
