@@ -47,6 +47,10 @@ GRF_CANDIDATE_LOOP void sameGroupTerms(const Potential phi, std::size_t n, const
 //   loop's mask would where no mate is lost (1 e is e), and where one is, the candidate's pair
 //   sum is dropped for E_break.
 // Potential's arithmetic is written out in the order operator() evaluates it.
+// With First the sums are taken as reset (resetSums(): pair, gx, gy and broken 0, mass m)
+// instead of loaded, for the first neighbour a batch meets: the same additions to the same
+// values, so the same bits, without the reset's stores and this pass's loads.
+template <bool First>
 __attribute__((target("avx512f,avx512dq"))) void sameGroupTermsAvx512(
     const Potential::Coefficients& pc, bool pair_within_range, std::size_t n, const double* __restrict ox,
     const double* __restrict oy, const double* __restrict ux, const double* __restrict uy, double qx, double qy,
@@ -75,10 +79,12 @@ __attribute__((target("avx512f,avx512dq"))) void sameGroupTermsAvx512(
         _mm512_add_pd(_mm512_sub_pd(linear_part, _mm512_mul_pd(repulsive, t6)), _mm512_mul_pd(charge_coulomb, inv));
     const __mmask8 in_range = _mm512_cmp_pd_mask(d, vlambda, _CMP_LE_OQ);
     const __mmask8 consensus = _mm512_cmp_pd_mask(d, vsafe, _CMP_GT_OQ) & _mm512_cmp_pd_mask(d, vlambda, _CMP_LT_OQ);
-    const __m512d b = _mm512_loadu_pd(broken + k), p = _mm512_loadu_pd(pair + k);
+    const __m512d zero = _mm512_setzero_pd();
+    const __m512d b = First ? zero : _mm512_loadu_pd(broken + k), p = First ? zero : _mm512_loadu_pd(pair + k);
     _mm512_storeu_pd(broken + k, _mm512_mask_mov_pd(b, static_cast<__mmask8>(~in_range), one));
     _mm512_storeu_pd(pair + k, pair_within_range ? _mm512_mask_add_pd(p, in_range, p, e) : _mm512_add_pd(p, e));
-    const __m512d sx = _mm512_loadu_pd(gx + k), sy = _mm512_loadu_pd(gy + k), sm = _mm512_loadu_pd(mass + k);
+    const __m512d sx = First ? zero : _mm512_loadu_pd(gx + k), sy = First ? zero : _mm512_loadu_pd(gy + k);
+    const __m512d sm = First ? vm : _mm512_loadu_pd(mass + k);
     _mm512_storeu_pd(gx + k, _mm512_mask_add_pd(sx, consensus, sx, _mm512_sub_pd(vwx, _mm512_loadu_pd(ux + k))));
     _mm512_storeu_pd(gy + k, _mm512_mask_add_pd(sy, consensus, sy, _mm512_sub_pd(vwy, _mm512_loadu_pd(uy + k))));
     _mm512_storeu_pd(mass + k, _mm512_mask_add_pd(sm, consensus, sm, vm));
@@ -389,7 +395,8 @@ void EnergyModel::pairTermsReference(std::size_t padded, bool pair_within_range)
   const double* __restrict oy = oy_.data();
   const double* __restrict ux = cux_.data();
   const double* __restrict uy = cuy_.data();
-  resetSums(padded, m, pair, gx, gy, mass, broken);
+  // The sums are reset here, or by the first group mate's pass (sameGroupTermsAvx512<true>).
+  bool reset = false;
   // The relative margin covers the roundings of both distances.
   const double cutoff = (r_safe + reach_) * (1.0 + 1e-9) + 1e-12;
   const Potential phi = phi_;
@@ -406,18 +413,25 @@ void EnergyModel::pairTermsReference(std::size_t padded, bool pair_within_range)
       const double c = params_.charge_same;
 #if defined(__x86_64__) && defined(__GNUC__)
       if (avx512) {
-        sameGroupTermsAvx512(coefficients, pair_within_range, padded, ox, oy, ux, uy, qx, qy, wx, wy, lambda, r_safe,
-                             k_pair, c, m, broken, pair, gx, gy, mass);
+        const auto terms = reset ? sameGroupTermsAvx512<false> : sameGroupTermsAvx512<true>;
+        terms(coefficients, pair_within_range, padded, ox, oy, ux, uy, qx, qy, wx, wy, lambda, r_safe, k_pair, c, m,
+              broken, pair, gx, gy, mass);
+        reset = true;
         continue;
       }
 #endif
+      if (!reset) resetSums(padded, m, pair, gx, gy, mass, broken);
+      reset = true;
       sameGroupTerms(phi, padded, ox, oy, ux, uy, qx, qy, wx, wy, lambda, r_safe, k_pair, c, m, broken, pair, gx, gy,
                      mass);
     } else {
+      if (!reset) resetSums(padded, m, pair, gx, gy, mass, broken);
+      reset = true;
       const double c = params_.charge_other;
       otherGroupTerms(phi, padded, ox, oy, qx, qy, r_safe, k_pair, c, pair);
     }
   }
+  if (!reset) resetSums(padded, m, pair, gx, gy, mass, broken);
 }
 
 // Paper profile: every neighbour at every distance, constant consensus term, E_k(vmax - |u|).
