@@ -12,11 +12,12 @@
 namespace grf {
 namespace {
 
-using Draw = void (*)(const StreamKey&, double*, std::size_t, LanePath);
+using Draw = void (*)(const StreamKey&, double*, std::size_t, LanePath, WedgeTest);
 
-std::vector<double> batch(Draw draw, const StreamKey& key, std::size_t n, LanePath path = LanePath::Fastest) {
+std::vector<double> batch(Draw draw, const StreamKey& key, std::size_t n, LanePath path = LanePath::Fastest,
+                          WedgeTest wedge = WedgeTest::Bounds) {
   std::vector<double> v(n);
-  draw(key, v.data(), n, path);
+  draw(key, v.data(), n, path, wedge);
   return v;
 }
 
@@ -67,6 +68,20 @@ TEST(RandomLanes, EveryCodePathGivesTheSameBits) {
   }
 }
 
+// The wedges decided from chord and tangent give what the shape itself gives, on every slow
+// draw of 20 000 batches of 512 (about 50 000 slow draws of each kind, from every layer's
+// wedge many times over).
+TEST(RandomLanes, WedgeBoundsDecideAsTheShapeDoes) {
+  for (Draw d : {Draw{drawNormals}, Draw{drawExponentials}}) {
+    for (std::uint64_t robot = 0; robot < 20000; ++robot) {
+      const StreamKey key{21, robot, 4, Purpose::Accept, 0};
+      ASSERT_TRUE(sameBits(batch(d, key, 512, LanePath::Fastest, WedgeTest::Bounds),
+                           batch(d, key, 512, LanePath::Fastest, WedgeTest::Exp)))
+          << robot;
+    }
+  }
+}
+
 struct Moments {
   double mean = 0, var = 0, skew = 0, kurt = 0;
   double chi2 = 0;  // over 40 bins of equal probability under `cdf`
@@ -79,7 +94,7 @@ Moments moments(Draw d, Purpose purpose, std::size_t batches, std::size_t size, 
   std::vector<double> bins(kBins, 0.0), v(size);
   double s1 = 0, s2 = 0, s3 = 0, s4 = 0, beyond = 0;
   for (std::size_t b = 0; b < batches; ++b) {
-    d({5, b, 17, purpose, 0}, v.data(), size, LanePath::Fastest);
+    d({5, b, 17, purpose, 0}, v.data(), size, LanePath::Fastest, WedgeTest::Bounds);
     for (double x : v) {
       s1 += x;
       s2 += x * x;

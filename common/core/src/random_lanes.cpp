@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <optional>
 
 #include "candidate_loop.hpp"
@@ -33,14 +34,21 @@ constexpr double kExponentialV = 0.0009796789906620215;
 
 // x[0] the base strip's width, x[1] = r, x[kLayers] = 0; f = the density's shape at x; the
 // fast table holds (x[i], x[i+1] / x[i]) side by side, so one 16-byte load serves a lane.
+// For the wedge of layer i (1 <= i < kLayers, x in [x[i+1], x[i]]): the slope of the chord
+// through its corners, the shape's slope at x[i], and whether the shape is convex (+1) or
+// concave (-1) over the whole layer (0: it changes there).
 struct Ziggurat {
   double x[kLayers + 1];
   double f[kLayers + 1];
   alignas(64) double fast[2 * kLayers];
+  double chord[kLayers];
+  double tangent[kLayers];
+  signed char curvature[kLayers];
 };
 
-template <typename Shape, typename Inverse>
-Ziggurat makeZiggurat(double r, double v, Shape shape, Inverse inverse) {
+// `inflection`: the shape is concave below it and convex above.
+template <typename Shape, typename Inverse, typename Slope>
+Ziggurat makeZiggurat(double r, double v, Shape shape, Inverse inverse, Slope slope, double inflection) {
   Ziggurat z{};
   z.x[0] = v / shape(r);
   z.x[1] = r;
@@ -50,6 +58,9 @@ Ziggurat makeZiggurat(double r, double v, Shape shape, Inverse inverse) {
   for (std::size_t i = 0; i < kLayers; ++i) {
     z.fast[2 * i] = z.x[i];
     z.fast[2 * i + 1] = z.x[i + 1] / z.x[i];
+    z.chord[i] = (z.f[i + 1] - z.f[i]) / (z.x[i + 1] - z.x[i]);
+    z.tangent[i] = slope(z.x[i]);
+    z.curvature[i] = z.x[i + 1] >= inflection ? 1 : (z.x[i] <= inflection ? -1 : 0);
   }
   return z;
 }
@@ -57,10 +68,33 @@ Ziggurat makeZiggurat(double r, double v, Shape shape, Inverse inverse) {
 double normalShape(double t) { return std::exp(-0.5 * t * t); }
 double exponentialShape(double t) { return std::exp(-t); }
 
-const Ziggurat kNormal =
-    makeZiggurat(kNormalR, kNormalV, normalShape, [](double y) { return std::sqrt(-2.0 * std::log(y)); });
-const Ziggurat kExponential =
-    makeZiggurat(kExponentialR, kExponentialV, exponentialShape, [](double y) { return -std::log(y); });
+const Ziggurat kNormal = makeZiggurat(
+    kNormalR, kNormalV, normalShape, [](double y) { return std::sqrt(-2.0 * std::log(y)); },
+    [](double t) { return -t * normalShape(t); }, 1.0);
+const Ziggurat kExponential = makeZiggurat(
+    kExponentialR, kExponentialV, exponentialShape, [](double y) { return -std::log(y); },
+    [](double t) { return -exponentialShape(t); }, -std::numeric_limits<double>::infinity());
+
+// How far outside the chord-tangent band a wedge point must lie to be decided without the
+// shape: far beyond the roundings of the band (a few 1e-16: every f <= 1) and of the shape's
+// own exp (its argument rounded twice, |-t t / 2| <= 8.2, and exp within an ulp: under 3e-15).
+constexpr double kWedgeMargin = 1e-13;
+
+// y < shape(v), for v in layer i's span and y in its wedge. Between x[i+1] and x[i] a convex
+// shape lies above its tangent at x[i] and below the chord, a concave one the other way, so a
+// point clearly below the lower line or above the upper one is decided from them: the same
+// answer as y < shape(v), which is computed for the rest (and with `bounds` off, for all).
+template <typename Shape>
+bool underShape(const Ziggurat& z, std::size_t i, double v, double y, Shape shape, bool bounds) {
+  if (bounds && z.curvature[i] != 0 && v >= z.x[i + 1] && v <= z.x[i]) {
+    const double dv = v - z.x[i];
+    const double chord = z.f[i] + dv * z.chord[i], tangent = z.f[i] + dv * z.tangent[i];
+    const double lower = z.curvature[i] > 0 ? tangent : chord, upper = z.curvature[i] > 0 ? chord : tangent;
+    if (y < lower - kWedgeMargin) return true;
+    if (y > upper + kWedgeMargin) return false;
+  }
+  return y < shape(v);
+}
 
 std::uint64_t mix(std::uint64_t z) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
@@ -230,6 +264,7 @@ __attribute__((target("avx512f,avx512vl,avx512dq"))) std::size_t roundsAvx512(La
   // Lanes 0-3 of a pair vector hold entries 0-3 (x, ratio, x, ratio ...), the other entries 4-7.
   const __m512i evens = _mm512_set_epi64(14, 12, 10, 8, 6, 4, 2, 0);
   const __m512i odds = _mm512_set_epi64(15, 13, 11, 9, 7, 5, 3, 1);
+  const __m512i layer_mask = _mm512_set1_epi64(static_cast<long long>(kLayers - 1));
   // The shifts and rotates in their masked form, all lanes on: GCC 12's plain forms pass an
   // undefined source that -Wmaybe-uninitialized reports.
   constexpr __mmask8 kAll = 0xff;
@@ -245,7 +280,17 @@ __attribute__((target("avx512f,avx512vl,avx512dq"))) std::size_t roundsAvx512(La
     s3 = _mm512_maskz_rol_epi64(kAll, s3, 45);
     alignas(64) std::uint64_t words[kLanes];
     _mm512_store_si512(words, w);
-    const auto entry = [&](std::size_t i) { return _mm_load_pd(fast + 2 * layerOf(words[i])); };
+    // The lanes' byte offsets into the table (layer times 16, 14 bits) narrowed to eight 16-bit
+    // fields of two general registers: one shuffle and two moves take them out of the vector,
+    // where taking each 64-bit lane out on its own costs a dozen shuffles, the round's bound.
+    const __m128i offsets16 = _mm512_maskz_cvtepi64_epi16(kAll, _mm512_maskz_slli_epi64(kAll, _mm512_and_si512(w, layer_mask), 4));
+    const std::uint64_t offsets_low = static_cast<std::uint64_t>(_mm_cvtsi128_si64(offsets16));
+    const std::uint64_t offsets_high = static_cast<std::uint64_t>(_mm_extract_epi64(offsets16, 1));
+    const char* table = reinterpret_cast<const char*>(fast);
+    const auto entry = [&](std::size_t i) {
+      const std::uint64_t field = (i < 4 ? offsets_low >> (16 * i) : offsets_high >> (16 * (i - 4))) & 0xffffu;
+      return _mm_load_pd(reinterpret_cast<const double*>(table + field));
+    };
     // (A lambda would not inherit this function's target: the inserts are written out.)
     __m512d lo = _mm512_castpd128_pd512(entry(0)), hi = _mm512_castpd128_pd512(entry(4));
     lo = _mm512_insertf64x2(lo, entry(1), 1);
@@ -288,7 +333,7 @@ bool haveAvx512() {
 
 // The slow path of a draw whose fast test failed: the tail beyond r, or the wedge test, and
 // on rejection a whole new draw from the fallback stream.
-double normalSlow(RandomStream& s, std::uint64_t w) {
+double normalSlow(RandomStream& s, std::uint64_t w, bool bounds) {
   for (;;) {
     const std::size_t layer = layerOf(w);
     const bool negative = (w & kSignBit) != 0;
@@ -304,9 +349,8 @@ double normalSlow(RandomStream& s, std::uint64_t w) {
       return negative ? -v : v;
     }
     v = unit52(w) * kNormal.x[layer];
-    if (kNormal.f[layer] + s.uniform() * (kNormal.f[layer + 1] - kNormal.f[layer]) < normalShape(v)) {
-      return negative ? -v : v;
-    }
+    const double y = kNormal.f[layer] + s.uniform() * (kNormal.f[layer + 1] - kNormal.f[layer]);
+    if (underShape(kNormal, layer, v, y, normalShape, bounds)) return negative ? -v : v;
     w = s.nextU64();
     const double u = unit52(w);
     if (u < kNormal.fast[2 * layerOf(w) + 1]) {
@@ -316,7 +360,7 @@ double normalSlow(RandomStream& s, std::uint64_t w) {
   }
 }
 
-double exponentialSlow(RandomStream& s, std::uint64_t w) {
+double exponentialSlow(RandomStream& s, std::uint64_t w, bool bounds) {
   double offset = 0.0;
   for (;;) {
     const std::size_t layer = layerOf(w);
@@ -325,7 +369,7 @@ double exponentialSlow(RandomStream& s, std::uint64_t w) {
     } else {
       const double v = unit52(w) * kExponential.x[layer];
       const double y = kExponential.f[layer] + s.uniform() * (kExponential.f[layer + 1] - kExponential.f[layer]);
-      if (y < exponentialShape(v)) return offset + v;
+      if (underShape(kExponential, layer, v, y, exponentialShape, bounds)) return offset + v;
     }
     w = s.nextU64();
     const double u = unit52(w);
@@ -337,7 +381,8 @@ double exponentialSlow(RandomStream& s, std::uint64_t w) {
 // draws are finished in index order, so a longer batch extends a shorter one. Rounds go in
 // chunks so that the slow records stay on the stack.
 template <bool Signed, typename Slow>
-void draw(const StreamKey& key, const Ziggurat& z, double* out, std::size_t n, LanePath path, Slow slow_path) {
+void draw(const StreamKey& key, const Ziggurat& z, double* out, std::size_t n, LanePath path, WedgeTest wedge,
+          Slow slow_path) {
   constexpr std::size_t kChunkRounds = 64;
   Lanes lanes = seedLanes(key);
   std::optional<RandomStream> fallback;  // made on the first slow draw
@@ -373,7 +418,7 @@ void draw(const StreamKey& key, const Ziggurat& z, double* out, std::size_t n, L
         if (!fallback)
           fallback.emplace(
               RandomStream::fromState(lanes.fallback[0], lanes.fallback[1], lanes.fallback[2], lanes.fallback[3]));
-        out[done + index] = slow_path(*fallback, slow[k].words[i]);
+        out[done + index] = slow_path(*fallback, slow[k].words[i], wedge == WedgeTest::Bounds);
       }
     }
     done += want;
@@ -382,12 +427,12 @@ void draw(const StreamKey& key, const Ziggurat& z, double* out, std::size_t n, L
 
 }  // namespace
 
-void drawNormals(const StreamKey& key, double* out, std::size_t n, LanePath path) {
-  draw<true>(key, kNormal, out, n, path, normalSlow);
+void drawNormals(const StreamKey& key, double* out, std::size_t n, LanePath path, WedgeTest wedge) {
+  draw<true>(key, kNormal, out, n, path, wedge, normalSlow);
 }
 
-void drawExponentials(const StreamKey& key, double* out, std::size_t n, LanePath path) {
-  draw<false>(key, kExponential, out, n, path, exponentialSlow);
+void drawExponentials(const StreamKey& key, double* out, std::size_t n, LanePath path, WedgeTest wedge) {
+  draw<false>(key, kExponential, out, n, path, wedge, exponentialSlow);
 }
 
 }  // namespace grf

@@ -27,15 +27,22 @@ struct StreamKey {
 // runs. All give the same bits; Avx2 and Portable are there to test that.
 enum class LanePath { Fastest, Avx2, Portable };
 
+// How a draw that fails the fast test decides its wedge: from the shape's chord and tangent
+// over the layer where they decide it, else from the shape (an exp); or from the shape always.
+// Both give the same bits; Exp is there to test that.
+enum class WedgeTest { Bounds, Exp };
+
 // Draws come in rounds of this many (one per lane): asking for a whole number of rounds saves
 // the scalar code of a partial last round, and costs nothing else.
 inline constexpr std::size_t kDrawRound = 8;
 
 // out[0..n) = standard normal draws of the keyed batch stream (the same n from the same key
 // always give the same values; a longer batch extends a shorter one).
-void drawNormals(const StreamKey& key, double* out, std::size_t n, LanePath path = LanePath::Fastest);
+void drawNormals(const StreamKey& key, double* out, std::size_t n, LanePath path = LanePath::Fastest,
+                 WedgeTest wedge = WedgeTest::Bounds);
 
 // out[0..n) = standard exponential draws (P(X > x) = exp(-x)), likewise.
-void drawExponentials(const StreamKey& key, double* out, std::size_t n, LanePath path = LanePath::Fastest);
+void drawExponentials(const StreamKey& key, double* out, std::size_t n, LanePath path = LanePath::Fastest,
+                      WedgeTest wedge = WedgeTest::Bounds);
 
 }  // namespace grf
