@@ -78,7 +78,8 @@ TEST(Sensing, NeighboursAreThoseInRangeByIncreasingIndex) {
     check(gathered);
   }
   SwarmState scattered;
-  for (std::uint32_t i = 0; i < 3000; ++i) scattered.robots.push_back({i, i % 7, {20.0 * unit(rng), 20.0 * unit(rng)}, {}});
+  for (std::uint32_t i = 0; i < 3000; ++i)
+    scattered.robots.push_back({i, i % 7, {20.0 * unit(rng), 20.0 * unit(rng)}, {}});
   check(scattered);
 }
 

@@ -278,12 +278,11 @@ __attribute__((target("avx512f,avx512vl,avx512dq"))) std::size_t roundsAvx512(La
     s0 = _mm512_xor_si512(s0, s3);
     s2 = _mm512_xor_si512(s2, t);
     s3 = _mm512_maskz_rol_epi64(kAll, s3, 45);
-    alignas(64) std::uint64_t words[kLanes];
-    _mm512_store_si512(words, w);
     // The lanes' byte offsets into the table (layer times 16, 14 bits) narrowed to eight 16-bit
     // fields of two general registers: one shuffle and two moves take them out of the vector,
     // where taking each 64-bit lane out on its own costs a dozen shuffles, the round's bound.
-    const __m128i offsets16 = _mm512_maskz_cvtepi64_epi16(kAll, _mm512_maskz_slli_epi64(kAll, _mm512_and_si512(w, layer_mask), 4));
+    const __m128i offsets16 =
+        _mm512_maskz_cvtepi64_epi16(kAll, _mm512_maskz_slli_epi64(kAll, _mm512_and_si512(w, layer_mask), 4));
     const std::uint64_t offsets_low = static_cast<std::uint64_t>(_mm_cvtsi128_si64(offsets16));
     const std::uint64_t offsets_high = static_cast<std::uint64_t>(_mm_extract_epi64(offsets16, 1));
     const char* table = reinterpret_cast<const char*>(fast);
@@ -310,12 +309,13 @@ __attribute__((target("avx512f,avx512vl,avx512dq"))) std::size_t roundsAvx512(La
     }
     _mm512_storeu_pd(out + r * kLanes, v);
     const unsigned mask = ~static_cast<unsigned>(_mm512_cmp_pd_mask(u, ratio, _CMP_LT_OQ)) & 0xffu;
-    if (mask != 0) {
-      SlowRound& s = slow[slow_rounds++];
-      s.round = r;
-      s.mask = mask;
-      std::memcpy(s.words, words, sizeof words);
-    }
+    // Recorded every round and kept when a lane failed: a branch here would be mispredicted
+    // at nearly every slow round.
+    SlowRound& s = slow[slow_rounds];
+    s.round = r;
+    s.mask = mask;
+    _mm512_storeu_si512(s.words, w);
+    slow_rounds += mask != 0 ? 1 : 0;
   }
   _mm512_store_si512(l.s0, s0);
   _mm512_store_si512(l.s1, s1);
@@ -412,9 +412,11 @@ void draw(const StreamKey& key, const Ziggurat& z, double* out, std::size_t n, L
       std::memcpy(out + done + r * kLanes, values, (std::min(want, (r + 1) * kLanes) - r * kLanes) * sizeof(double));
     }
     for (std::size_t k = 0; k < slow_rounds; ++k) {
-      for (std::size_t i = 0; i < kLanes; ++i) {
+      // The slow lanes by increasing lane (one or two of eight, usually).
+      for (unsigned lanes_left = slow[k].mask; lanes_left != 0; lanes_left &= lanes_left - 1) {
+        const std::size_t i = static_cast<std::size_t>(std::countr_zero(lanes_left));
         const std::size_t index = slow[k].round * kLanes + i;
-        if ((slow[k].mask >> i & 1u) == 0 || index >= want) continue;
+        if (index >= want) break;
         if (!fallback)
           fallback.emplace(
               RandomStream::fromState(lanes.fallback[0], lanes.fallback[1], lanes.fallback[2], lanes.fallback[3]));

@@ -110,7 +110,7 @@ class SpatialGrid {
   int nx_ = 1, ny_ = 1;
   std::vector<std::uint32_t> start_;  // cell c holds order_[start_[c] .. start_[c+1])
   std::vector<std::uint32_t> order_;
-  std::vector<Vec2> cell_points_;  // points[order_[k]]: a query reads its cells' points in a row
+  std::vector<Vec2> cell_points_;       // points[order_[k]]: a query reads its cells' points in a row
   std::vector<std::uint32_t> cell_of_;  // build(): each point's cell, computed once
 };
 
