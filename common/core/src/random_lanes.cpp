@@ -128,10 +128,26 @@ GRF_CANDIDATE_LOOP void splitMixLanes(std::uint64_t z, std::uint64_t* __restrict
 
 // The key through the mixer part by part (as RandomStream does, with another final constant,
 // so a batch is unrelated to the scalar stream of the same key), then 36 SplitMix64 outputs.
+// The mixed (seed, robot, step) is kept per thread for the next key: a robot's step draws two
+// batches (proposals, then accept draws) whose keys differ only after it, and a chain of
+// three dependent mixes is a fifth of a seeding.
+std::uint64_t mixedPrefix(const StreamKey& k) {
+  struct Prefix {
+    std::uint64_t seed = 0, robot = 0, step = 0, mixed = 0;
+    bool valid = false;
+  };
+  thread_local Prefix last;
+  if (!last.valid || last.seed != k.seed || last.robot != k.robot || last.step != k.step) {
+    std::uint64_t z = mix(k.seed + 0x9e3779b97f4a7c15ULL);
+    z = mix(z ^ (k.robot + 0x632be59bd9b4e019ULL));
+    z = mix(z ^ (k.step + 0x85157af5a2f2b3d1ULL));
+    last = {k.seed, k.robot, k.step, z, true};
+  }
+  return last.mixed;
+}
+
 Lanes seedLanes(const StreamKey& k) {
-  std::uint64_t z = mix(k.seed + 0x9e3779b97f4a7c15ULL);
-  z = mix(z ^ (k.robot + 0x632be59bd9b4e019ULL));
-  z = mix(z ^ (k.step + 0x85157af5a2f2b3d1ULL));
+  std::uint64_t z = mixedPrefix(k);
   z = mix(z ^ (static_cast<std::uint64_t>(k.purpose) + 0xd6e8feb86659fd93ULL));
   z = mix(z ^ (k.extra + 0x3c79ac492ba7b653ULL));
   Lanes l;  // every word written below
