@@ -232,6 +232,13 @@ TEST_F(EnergyTest, MateLoopsGiveTheSameBits) {
       ASSERT_EQ(bits(a[k]), bits(b[k])) << "energy, trial " << trial << " candidate " << k;
       broken += a[k] >= mp.break_energy ? 1 : 0;
     }
+    // Read in place from arrays padded as energiesPadded() asks: the same bits as copied.
+    std::vector<double> px(ux), py(uy);
+    px.resize(EnergyModel::paddedSize(n), ux[n - 1]);
+    py.resize(EnergyModel::paddedSize(n), uy[n - 1]);
+    fast.energiesPadded(px.data(), py.data(), n, b.data());
+    for (std::size_t k = 0; k < n; ++k)
+      ASSERT_EQ(bits(a[k]), bits(b[k])) << "padded, trial " << trial << " candidate " << k;
     fast.potentials(ux.data(), uy.data(), n, a.data());
     portable.potentials(ux.data(), uy.data(), n, b.data());
     for (std::size_t k = 0; k < n; ++k)

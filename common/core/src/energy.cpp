@@ -186,24 +186,20 @@ GRF_CANDIDATE_LOOP void kineticTerms(std::size_t n, const double* __restrict pai
 // maxpd or a blend in each instruction set, exact either way).
 using V8 = double __attribute__((vector_size(64)));
 
-// The candidates, their offsets u dt, and the largest |u dt|^2 among them (NaN ignored: r2 > m
-// ? r2 : m keeps m), in one pass; any_nan tells whether an |u dt|^2 was NaN. A max is exact and
-// order-free, so eight running maxima give the value of one.
-GRF_CANDIDATE_LOOP double copyCandidates(std::size_t n, const double* __restrict ux, const double* __restrict uy,
-                                         double dt, double* __restrict cux, double* __restrict cuy,
-                                         double* __restrict ox, double* __restrict oy, bool& any_nan) {
+// The candidates' offsets u dt, and the largest |u dt|^2 among them (NaN ignored: r2 > m ? r2
+// : m keeps m), in one pass over n, a multiple of 8; any_nan tells whether an |u dt|^2 was NaN.
+// A max is exact and order-free, so eight running maxima give the value of one.
+GRF_CANDIDATE_LOOP double candidateOffsets(std::size_t n, const double* __restrict ux, const double* __restrict uy,
+                                           double dt, double* __restrict ox, double* __restrict oy, bool& any_nan) {
   V8 m8 = {};
   using L8 = long __attribute__((vector_size(64)));
   L8 nan8 = {};
-  std::size_t k = 0;
-  for (; k + 8 <= n; k += 8) {
+  for (std::size_t k = 0; k < n; k += 8) {
     // (memcpy, not helpers: a vector passed to or from a function would change the ABI.)
     V8 x, y;
     __builtin_memcpy(&x, ux + k, sizeof x);
     __builtin_memcpy(&y, uy + k, sizeof y);
     const V8 dx = x * dt, dy = y * dt;
-    __builtin_memcpy(cux + k, &x, sizeof x);
-    __builtin_memcpy(cuy + k, &y, sizeof y);
     __builtin_memcpy(ox + k, &dx, sizeof dx);
     __builtin_memcpy(oy + k, &dy, sizeof dy);
     const V8 r2 = dx * dx + dy * dy;
@@ -215,15 +211,6 @@ GRF_CANDIDATE_LOOP double copyCandidates(std::size_t n, const double* __restrict
   for (int i = 0; i < 8; ++i) {
     m = m8[i] > m ? m8[i] : m;
     nan = nan || nan8[i] != 0;
-  }
-  for (; k < n; ++k) {
-    cux[k] = ux[k];
-    cuy[k] = uy[k];
-    ox[k] = ux[k] * dt;
-    oy[k] = uy[k] * dt;
-    const double r2 = ox[k] * ox[k] + oy[k] * oy[k];
-    m = r2 > m ? r2 : m;
-    nan = nan || r2 != r2;
   }
   any_nan = nan;
   return m;
@@ -239,26 +226,31 @@ constexpr double kBoundedOffsetSquare = 1e300;
 EnergyModel::EnergyModel(const ModelParams& params)
     : params_(params), phi_(params.potential), obstacle_range_(params.obstacle_range) {}
 
-// Copies the candidates into padded scratch arrays: the candidate loops then run over a
-// multiple of 8 lanes with no scalar remainder (padding repeats the last candidate, so it
-// leaves the largest offset as it is).
-std::size_t EnergyModel::load(const double* ux, const double* uy, std::size_t n) {
-  const std::size_t padded = (n + 7) / 8 * 8;
+// The candidates as the loops read them: padded to a multiple of 8 lanes (no scalar
+// remainder), the padding repeating the last candidate (so it leaves the largest offset as it
+// is). Copied into scratch arrays, unless the caller's arrays are padded so already.
+std::size_t EnergyModel::load(const double* ux, const double* uy, std::size_t n, bool padded_input) {
+  const std::size_t padded = paddedSize(n);
   if (pair_.size() < padded) {
     for (auto* v : {&pair_, &gx_, &gy_, &mass_, &broken_, &ox_, &oy_, &cux_, &cuy_}) v->resize(padded);
   }
-  // Over the real candidates (the padding repeats the last one, so it would change nothing).
+  if (padded_input) {
+    cx_ = ux;
+    cy_ = uy;
+  } else {
+    std::copy(ux, ux + n, cux_.begin());
+    std::copy(uy, uy + n, cuy_.begin());
+    std::fill(cux_.begin() + static_cast<std::ptrdiff_t>(n), cux_.begin() + static_cast<std::ptrdiff_t>(padded),
+              ux[n - 1]);
+    std::fill(cuy_.begin() + static_cast<std::ptrdiff_t>(n), cuy_.begin() + static_cast<std::ptrdiff_t>(padded),
+              uy[n - 1]);
+    cx_ = cux_.data();
+    cy_ = cuy_.data();
+  }
   bool any_nan = false;
-  const double reach2 =
-      copyCandidates(n, ux, uy, params_.dt, cux_.data(), cuy_.data(), ox_.data(), oy_.data(), any_nan);
+  const double reach2 = candidateOffsets(padded, cx_, cy_, params_.dt, ox_.data(), oy_.data(), any_nan);
   reach_ = std::sqrt(reach2);
   bounded_candidates_ = !any_nan && reach2 <= kBoundedOffsetSquare;
-  for (std::size_t k = n; k < padded; ++k) {
-    cux_[k] = cux_[n - 1];
-    cuy_[k] = cuy_[n - 1];
-    ox_[k] = ox_[n - 1];
-    oy_[k] = oy_[n - 1];
-  }
   return padded;
 }
 
@@ -305,7 +297,7 @@ void EnergyModel::prepare(const Neighbourhood& nb) {
 double EnergyModel::obstacleEnergy(Vec2 u) {
   double e = 0.0;
   const double x = u.x, y = u.y;
-  load(&x, &y, 1);
+  load(&x, &y, 1, false);
   obstacleTerms(1, &e);
   return e;
 }
@@ -344,7 +336,15 @@ void EnergyModel::obstacleTerms(std::size_t n, double* out) {
 
 void EnergyModel::energies(const double* ux, const double* uy, std::size_t n, double* out) {
   if (n == 0) return;
-  const std::size_t padded = load(ux, uy, n);
+  energiesOfLoaded(n, load(ux, uy, n, false), out);
+}
+
+void EnergyModel::energiesPadded(const double* ux, const double* uy, std::size_t n, double* out) {
+  if (n == 0) return;
+  energiesOfLoaded(n, load(ux, uy, n, true), out);
+}
+
+void EnergyModel::energiesOfLoaded(std::size_t n, std::size_t padded, double* out) {
   obstacleTerms(n, out);
   if (params_.profile == Profile::Reference) {
     pairAndKineticReference(n, padded, out);
@@ -355,7 +355,7 @@ void EnergyModel::energies(const double* ux, const double* uy, std::size_t n, do
 
 void EnergyModel::potentials(const double* ux, const double* uy, std::size_t n, double* out) {
   if (n == 0) return;
-  const std::size_t padded = load(ux, uy, n);
+  const std::size_t padded = load(ux, uy, n, false);
   obstacleTerms(n, out);
   if (params_.profile == Profile::Reference) {
     pairTermsReference(padded, true);
@@ -375,9 +375,8 @@ double EnergyModel::energy(Vec2 u) {
 void EnergyModel::pairAndKineticReference(std::size_t n, std::size_t padded, double* out) {
   pairTermsReference(padded, false);
   const bool scale = anyOverLimit(n, gx_.data(), gy_.data(), params_.consensus_limit, params_.speed_limit);
-  kineticTerms(n, pair_.data(), gx_.data(), gy_.data(), mass_.data(), broken_.data(), cux_.data(), cuy_.data(),
-               params_.consensus_limit, params_.speed_limit, scale, params_.max_speed, params_.kinetic_floor,
-               params_.break_energy, out);
+  kineticTerms(n, pair_.data(), gx_.data(), gy_.data(), mass_.data(), broken_.data(), cx_, cy_, params_.consensus_limit,
+               params_.speed_limit, scale, params_.max_speed, params_.kinetic_floor, params_.break_energy, out);
 }
 
 // A robot of another group adds only within r_safe of a candidate's position, so one farther
@@ -393,8 +392,8 @@ void EnergyModel::pairTermsReference(std::size_t padded, bool pair_within_range)
   double* __restrict broken = broken_.data();
   const double* __restrict ox = ox_.data();
   const double* __restrict oy = oy_.data();
-  const double* __restrict ux = cux_.data();
-  const double* __restrict uy = cuy_.data();
+  const double* __restrict ux = cx_;
+  const double* __restrict uy = cy_;
   // The sums are reset here, or by the first group mate's pass (sameGroupTermsAvx512<true>).
   bool reset = false;
   // The relative margin covers the roundings of both distances.
@@ -438,8 +437,8 @@ void EnergyModel::pairTermsReference(std::size_t padded, bool pair_within_range)
 void EnergyModel::pairAndKineticPaper(std::size_t n, std::size_t padded, double* out) {
   pairTermsPaper(padded);
   const double* __restrict pair = pair_.data();
-  const double* __restrict ux = cux_.data();
-  const double* __restrict uy = cuy_.data();
+  const double* __restrict ux = cx_;
+  const double* __restrict uy = cy_;
   const double vmax = params_.max_speed, m = params_.mass;
   for (std::size_t k = 0; k < n; ++k) {
     const double speed_gap = vmax - std::sqrt(ux[k] * ux[k] + uy[k] * uy[k]);

@@ -169,8 +169,9 @@ GRF_CANDIDATE_LOOP Vec2 runChain(Vec2 x0, double e0, const double* ux, const dou
 GrfSampler::GrfSampler(const ModelParams& model, const SamplerParams& sampler, std::uint64_t seed)
     : sp_(sampler), seed_(seed), energy_(model) {
   const std::size_t n = static_cast<std::size_t>(sp_.proposals) + 1;
-  ux_.resize(n);
-  uy_.resize(n);
+  // Padded for EnergyModel::energiesPadded(), which then reads them in place.
+  ux_.resize(EnergyModel::paddedSize(n));
+  uy_.resize(EnergyModel::paddedSize(n));
   e_.resize(n);
   // Whole rounds of draws (a longer batch extends a shorter one: the first K are the same).
   exp_draws_.resize(wholeRounds(n - 1));
@@ -217,7 +218,9 @@ Vec2 GrfSampler::nextVelocity(const Neighbourhood& nb) {
       }
     }
   }
-  energy_.energies(ux_.data(), uy_.data(), k_count + 1, e_.data());
+  std::fill(ux_.begin() + static_cast<std::ptrdiff_t>(k_count) + 1, ux_.end(), ux_[k_count]);
+  std::fill(uy_.begin() + static_cast<std::ptrdiff_t>(k_count) + 1, uy_.end(), uy_[k_count]);
+  energy_.energiesPadded(ux_.data(), uy_.data(), k_count + 1, e_.data());
   drawExponentials({seed_, nb.self_id, nb.step, Purpose::Accept}, exp_draws_.data(), exp_draws_.size());
   const Vec2 x = runChain(v, e_[0], ux_.data() + 1, uy_.data() + 1, e_.data() + 1, exp_draws_.data(), k_max,
                           temperatureAt(nb.step), sp_.burn_in, sp_.output);

@@ -28,6 +28,11 @@ class EnergyModel {
 
   // out[k] = E(u_k) for the n candidates (ux[k], uy[k]), already speed-limited.
   void energies(const double* ux, const double* uy, std::size_t n, double* out);
+  // energies() of arrays readable to paddedSize(n), their entries past n repeating entry
+  // n - 1 (the sampler's): read where they are instead of copied.
+  void energiesPadded(const double* ux, const double* uy, std::size_t n, double* out);
+  // n rounded up to the candidate loops' lanes (8).
+  static constexpr std::size_t paddedSize(std::size_t n) { return (n + 7) / 8 * 8; }
 
   double energy(Vec2 u);
 
@@ -45,7 +50,8 @@ class EnergyModel {
   double obstacleEnergy(Vec2 u);
 
  private:
-  std::size_t load(const double* ux, const double* uy, std::size_t n);
+  std::size_t load(const double* ux, const double* uy, std::size_t n, bool padded_input);
+  void energiesOfLoaded(std::size_t n, std::size_t padded, double* out);
   void obstacleTerms(std::size_t n, double* out);
   void pairAndKineticReference(std::size_t n, std::size_t padded, double* out);
   // Fills pair_, gx_, gy_, mass_, broken_ (broken_[k] != 0: a mate lost). pair_within_range
@@ -68,6 +74,8 @@ class EnergyModel {
 
   // Per-candidate scratch.
   std::vector<double> pair_, gx_, gy_, mass_, broken_, ox_, oy_, cux_, cuy_;
+  const double* cx_ = nullptr;  // the candidates loaded: cux_ / cuy_ or the caller's padded arrays
+  const double* cy_ = nullptr;
   double reach_ = 0.0;  // the largest candidate offset |u dt| of the batch loaded
   // Whether every input of the mates' loop is bounded (|neighbour p, v| <= 1e150 and the
   // candidates' |u dt|^2 <= 1e300, none NaN), so that no sum or difference in it overflows.
