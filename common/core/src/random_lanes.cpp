@@ -43,7 +43,7 @@ struct Ziggurat {
   alignas(64) double fast[2 * kLayers];
   double chord[kLayers];
   double tangent[kLayers];
-  signed char curvature[kLayers];
+  int curvature[kLayers];
 };
 
 // `inflection`: the shape is concave below it and convex above.
