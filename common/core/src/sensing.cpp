@@ -84,13 +84,11 @@ void SensingModel::sense(std::uint32_t index, Neighbourhood& out) const {
   } else {
     grid_.collectWithin(self.position, search_range_, ids);
     sortDistinct(ids);  // the grid's order is by cell (a global view is in id order); each point once
-    // Itself (at distance 0, unless its position is NaN).
-    const auto self_at = std::lower_bound(ids.begin(), ids.end(), index);
-    if (self_at != ids.end() && *self_at == index) ids.erase(self_at);
   }
   builder_.begin(out, self.id, self.group, state_->step, self.velocity);
   out.own_position = self.position;
   for (const std::uint32_t j : ids) {
+    if (j == index) continue;  // itself (at distance 0, unless its position is NaN)
     const RobotState& other = state_->robots[j];
     Vec2 rel_position, rel_velocity;
     if (noise_.level <= 0.0) {
