@@ -240,10 +240,8 @@ std::size_t EnergyModel::load(const double* ux, const double* uy, std::size_t n,
   } else {
     std::copy(ux, ux + n, cux_.begin());
     std::copy(uy, uy + n, cuy_.begin());
-    std::fill(cux_.begin() + static_cast<std::ptrdiff_t>(n), cux_.begin() + static_cast<std::ptrdiff_t>(padded),
-              ux[n - 1]);
-    std::fill(cuy_.begin() + static_cast<std::ptrdiff_t>(n), cuy_.begin() + static_cast<std::ptrdiff_t>(padded),
-              uy[n - 1]);
+    padCandidates(cux_.data(), n);
+    padCandidates(cuy_.data(), n);
     cx_ = cux_.data();
     cy_ = cuy_.data();
   }
@@ -394,8 +392,13 @@ void EnergyModel::pairTermsReference(std::size_t padded, bool pair_within_range)
   const double* __restrict oy = oy_.data();
   const double* __restrict ux = cx_;
   const double* __restrict uy = cy_;
-  // The sums are reset here, or by the first group mate's pass (sameGroupTermsAvx512<true>).
+  // The sums are reset by the first group mate's AVX-512 pass (sameGroupTermsAvx512<true>), or
+  // here, before the first other pass or when no neighbour adds anything.
   bool reset = false;
+  const auto resetOnce = [&] {
+    if (!reset) resetSums(padded, m, pair, gx, gy, mass, broken);
+    reset = true;
+  };
   // The relative margin covers the roundings of both distances.
   const double cutoff = (r_safe + reach_) * (1.0 + 1e-9) + 1e-12;
   const Potential phi = phi_;
@@ -419,18 +422,16 @@ void EnergyModel::pairTermsReference(std::size_t padded, bool pair_within_range)
         continue;
       }
 #endif
-      if (!reset) resetSums(padded, m, pair, gx, gy, mass, broken);
-      reset = true;
+      resetOnce();
       sameGroupTerms(phi, padded, ox, oy, ux, uy, qx, qy, wx, wy, lambda, r_safe, k_pair, c, m, broken, pair, gx, gy,
                      mass);
     } else {
-      if (!reset) resetSums(padded, m, pair, gx, gy, mass, broken);
-      reset = true;
+      resetOnce();
       const double c = params_.charge_other;
       otherGroupTerms(phi, padded, ox, oy, qx, qy, r_safe, k_pair, c, pair);
     }
   }
-  if (!reset) resetSums(padded, m, pair, gx, gy, mass, broken);
+  resetOnce();
 }
 
 // Paper profile: every neighbour at every distance, constant consensus term, E_k(vmax - |u|).

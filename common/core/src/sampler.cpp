@@ -218,8 +218,8 @@ Vec2 GrfSampler::nextVelocity(const Neighbourhood& nb) {
       }
     }
   }
-  std::fill(ux_.begin() + static_cast<std::ptrdiff_t>(k_count) + 1, ux_.end(), ux_[k_count]);
-  std::fill(uy_.begin() + static_cast<std::ptrdiff_t>(k_count) + 1, uy_.end(), uy_[k_count]);
+  EnergyModel::padCandidates(ux_.data(), k_count + 1);
+  EnergyModel::padCandidates(uy_.data(), k_count + 1);
   energy_.energiesPadded(ux_.data(), uy_.data(), k_count + 1, e_.data());
   drawExponentials({seed_, nb.self_id, nb.step, Purpose::Accept}, exp_draws_.data(), exp_draws_.size());
   const Vec2 x = runChain(v, e_[0], ux_.data() + 1, uy_.data() + 1, e_.data() + 1, exp_draws_.data(), k_max,

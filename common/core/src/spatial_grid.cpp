@@ -12,8 +12,9 @@ namespace {
 
 // Cells are made a hair larger than asked so that a query of radius exactly `cell` (the usual
 // case) never needs a second ring because of rounding in (x - min) * (1 / cell): two points at
-// most r apart then always lie in cells at most ceil(r / cell_) apart. The cell coordinate q
-// is off by at most about 2 ulp(q), under 1e-8 while q < 2^25 (cells are capped at 4n + 16).
+// most r apart then always lie in cells at most ceil(r / cell_) apart. Two points' cell
+// coordinates q carry independent roundings (the subtraction and the product) of at most 2 ulp(q)
+// together, under 1e-8 while q < 2^24: cells are capped at 4n + 16, so for n under 4 million.
 constexpr double kCellInflation = 1.0 + 1e-8;
 
 double cellsAlong(double extent, double side) { return std::floor(extent / side) + 1.0; }

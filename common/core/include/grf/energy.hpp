@@ -4,6 +4,7 @@
 // compiler vectorises them.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -33,6 +34,9 @@ class EnergyModel {
   void energiesPadded(const double* ux, const double* uy, std::size_t n, double* out);
   // n rounded up to the candidate loops' lanes (8).
   static constexpr std::size_t paddedSize(std::size_t n) { return (n + 7) / 8 * 8; }
+  // Pads x[0..n) (n >= 1) to paddedSize(n), repeating x[n - 1]: the padding energiesPadded()
+  // asks for, and load()'s own.
+  static void padCandidates(double* x, std::size_t n) { std::fill(x + n, x + paddedSize(n), x[n - 1]); }
 
   double energy(Vec2 u);
 
