@@ -34,6 +34,20 @@ TEST(Determinism, ThreadCountDoesNotChangeTheTrajectory) {
   EXPECT_EQ(one, runTrajectory(s, 3, "t3"));
 }
 
+TEST(Determinism, RangesThatDoNotDivideTheRobotsOrAreEmpty) {
+  // Each worker starts on a range of its own and then takes from the others' (Simulation::
+  // takeRobots): 24 robots over 5 workers, and 4 robots over 7 (three ranges empty), decide
+  // every robot once, as one thread does.
+  const Scenario s = small();
+  const std::string one = runTrajectory(s, 1, "u1");
+  EXPECT_EQ(one, runTrajectory(s, 5, "u5"));
+  const Scenario tiny = parseScenario(
+      "name: det\nseed: 5\nsteps: 150\narena: {half_width: 1.0}\ngroups: {count: 2, size: 2}\n", "<determinism>");
+  const std::string tiny_one = runTrajectory(tiny, 1, "v1");
+  ASSERT_GT(tiny_one.size(), 150u * 4u * 20u);
+  EXPECT_EQ(tiny_one, runTrajectory(tiny, 7, "v7"));
+}
+
 TEST(Determinism, WithNoiseAndObstaclesToo) {
   const Scenario s =
       small("noise: {level: 0.06}\n", "{half_width: 1.5, obstacles: [{circle: {x: 0.0, y: 0.0, radius: 0.3}}]}");

@@ -26,14 +26,20 @@ OrcaSafety::OrcaSafety(std::unique_ptr<VelocityController> inner, const ModelPar
       range_(params.neighbourDistance(model)),
       max_neighbours_(params.max_neighbours) {}
 
+OrcaSafety::Scratch& OrcaSafety::scratch() {
+  thread_local Scratch s;
+  return s;
+}
+
 Vec2 OrcaSafety::nextVelocity(const Neighbourhood& nb) {
   preferred_ = inner_->nextVelocity(nb);
-  orcaNeighbourList(nb, range_, max_neighbours_, list_, sort_scratch_);
-  neighbours_.clear();
-  for (const std::uint32_t k : list_) {
-    neighbours_.push_back({nb.neighbours[k].rel_position, nb.neighbours[k].rel_velocity});
+  Scratch& s = scratch();
+  orcaNeighbourList(nb, range_, max_neighbours_, s.list, s.sort);
+  s.neighbours.clear();
+  for (const std::uint32_t k : s.list) {
+    s.neighbours.push_back({nb.neighbours[k].rel_position, nb.neighbours[k].rel_velocity});
   }
-  return orcaVelocity(nb.own_velocity, preferred_, neighbours_, solver_, scratch_).velocity;
+  return orcaVelocity(nb.own_velocity, preferred_, s.neighbours, solver_, s.solver).velocity;
 }
 
 }  // namespace grf

@@ -46,9 +46,12 @@ PsoController::PsoController(const ModelParams& model, const OrcaParams& orca, c
       clock_(pso.clock, model.dt),
       memory_(groups),
       empty_memory_(pso.initial_memory == PsoInitialMemory::Empty),
-      message_(psoMessageSize(groups), 0.0),
-      local_(groups),
-      neighbour_memory_(groups) {}
+      message_(psoMessageSize(groups), 0.0) {}
+
+PsoController::Scratch& PsoController::scratch() {
+  thread_local Scratch s;
+  return s;
+}
 
 void PsoController::start(std::uint32_t self_id) {
   // Drawn at creation in the code (x, then y); keyed by the robot, so the same whenever drawn.
@@ -59,13 +62,13 @@ void PsoController::start(std::uint32_t self_id) {
   started_ = true;
 }
 
-void PsoController::readMessage(std::span<const double> m) {
+void PsoController::readMessage(std::span<const double> m, Scratch& s) const {
   // A neighbour that has published nothing yet (or not a PSO message) is a new agent: n = 0,
   // memory empty.
   const bool ok = m.size() == psoMessageSize(groups_);
-  neighbour_n_ = ok ? static_cast<int>(m[0]) : 0;
+  s.neighbour_n = ok ? static_cast<int>(m[0]) : 0;
   for (std::uint32_t g = 0; g < groups_; ++g) {
-    neighbour_memory_[g] =
+    s.neighbour_memory[g] =
         ok ? PsoSighting{static_cast<int>(m[1 + 3 * g]), {m[2 + 3 * g], m[3 + 3 * g]}} : PsoSighting{};
   }
 }
@@ -91,35 +94,37 @@ Vec2 PsoController::nextVelocity(const Neighbourhood& nb) {
   Vec2 rep;
   int n_rep = 0;
   int best = 0;
-  for (PsoSighting& l : local_) l = PsoSighting{};
-  orcaNeighbourList(nb, list_range_, max_neighbours_, list_, sort_scratch_);
-  for (const std::uint32_t k : list_) {
+  Scratch& s = scratch();
+  s.local.assign(groups_, PsoSighting{});
+  s.neighbour_memory.resize(groups_);
+  orcaNeighbourList(nb, list_range_, max_neighbours_, s.list, s.sort);
+  for (const std::uint32_t k : s.list) {
     const Neighbour& j = nb.neighbours[k];
     const Vec2 pj = p + j.rel_position;
-    readMessage(nb.messageOf(j));
+    readMessage(nb.messageOf(j), s);
     const bool known_group = j.group < groups_;
     if (j.group == f) {
       ++n_;
-      if (neighbour_n_ >= best) {  // ties to the farther neighbour
-        best = neighbour_n_;
+      if (s.neighbour_n >= best) {  // ties to the farther neighbour
+        best = s.neighbour_n;
         gbest_ = pj;
       }
     } else {
       if (known_group) {
-        ++local_[j.group].count;
-        local_[j.group].position = pj;
+        ++s.local[j.group].count;
+        s.local[j.group].position = pj;
       }
       rep = rep + (p - pj);
       ++n_rep;
-      const PsoSighting& reported = neighbour_memory_[f];
+      const PsoSighting& reported = s.neighbour_memory[f];
       if (reported.count > other_memory_.count && length(reported.position - p) > sensing_range_) {
         other_memory_ = reported;
         empty_memory_ = false;
       }
     }
-    if (known_group && local_[j.group].count > memory_[j.group].count) memory_[j.group] = local_[j.group];
+    if (known_group && s.local[j.group].count > memory_[j.group].count) memory_[j.group] = s.local[j.group];
     for (std::uint32_t g = 0; g < groups_; ++g) {
-      if (neighbour_memory_[g].count > memory_[g].count) memory_[g] = neighbour_memory_[g];
+      if (s.neighbour_memory[g].count > memory_[g].count) memory_[g] = s.neighbour_memory[g];
     }
   }
 
@@ -149,7 +154,7 @@ Vec2 PsoController::nextVelocity(const Neighbourhood& nb) {
 
   // 7. The preferred velocity.
   Vec2 pref;
-  if (list_.empty()) {
+  if (s.list.empty()) {
     // A: alone. The goal redraw is dead (gv is already computed) but draws.
     if (length(goal - p) < kPsoNear) {
       latticeDraw(rs);

@@ -16,6 +16,7 @@ Simulation::Simulation(const Scenario& scenario, unsigned threads)
       metrics_computer_(scenario.metrics, scenario.groupCount()),
       commands_(state_.robots.size()),
       threads_(std::max(1u, threads)),
+      ranges_(std::make_unique<RobotRangeWord[]>(threads_)),
       start_(threads_),
       done_(threads_) {
   controller_per_robot_ = controllerKeepsState(scenario_);
@@ -30,9 +31,10 @@ Simulation::Simulation(const Scenario& scenario, unsigned threads)
   if (controller_per_robot_ && controllerSendsMessages(scenario_)) {
     // What each robot's controller says before its first step: its neighbours read it at step 0.
     messages_.resize(state_.robots.size());
-    collectMessages();
+    for (std::size_t i = 0; i < messages_.size(); ++i) copyMessage(*controllers_[i], messages_[i]);
     sensing_.setMessages(&messages_);
     sequential_ = scenario_.controller == Controller::PsoOrca && scenario_.pso.update == PsoUpdate::Sequential;
+    if (!sequential_) next_messages_.resize(messages_.size());
   }
   buffers_.resize(threads_);
   buffers_[0] = std::make_unique<WorkerBuffer>();
@@ -50,30 +52,57 @@ Simulation::~Simulation() {
 void Simulation::work(unsigned worker) {
   if (phase_metrics_) workMetrics(worker);
   if (!phase_decide_) return;
-  const auto n = static_cast<std::uint32_t>(state_.robots.size());
   Neighbourhood& nb = buffers_[worker]->nb;
   for (;;) {
-    const auto [begin, end] = takeRobots(n);
+    const auto [begin, end] = takeRobots(worker);
     if (begin == end) break;
     for (std::uint32_t i = begin; i < end; ++i) {
       sensing_.sense(i, nb);
       // A robot's own controller is used by one worker at a time: the barriers order the steps.
-      commands_[i] = controllers_[controller_per_robot_ ? i : worker]->nextVelocity(nb);
+      VelocityController& controller = *controllers_[controller_per_robot_ ? i : worker];
+      commands_[i] = controller.nextVelocity(nb);
+      // Into the next step's copies: this step's are still read by the others' sensing.
+      if (!next_messages_.empty()) copyMessage(controller, next_messages_[i]);
     }
   }
 }
 
-// Guided: a worker takes the rest's share of 2 x threads, at least kChunk, so chunks shrink as
-// the phase ends (the workers finish together) and the counter is updated a few dozen times a
-// step, not n / kChunk (10 000 robots: 2 500 updates, each moving its cache line between cores).
-Simulation::RobotRange Simulation::takeRobots(std::uint32_t n) {
-  std::uint32_t begin = next_robot_.load(std::memory_order_relaxed);
-  for (;;) {
-    if (begin >= n) return {n, n};
-    const std::uint32_t chunk = std::max(kChunk, (n - begin) / (2 * threads_));
-    const std::uint32_t end = n - begin > chunk ? begin + chunk : n;
-    if (next_robot_.compare_exchange_weak(begin, end, std::memory_order_relaxed)) return {begin, end};
+namespace {
+std::uint64_t packRange(std::uint32_t front, std::uint32_t back) {
+  return (static_cast<std::uint64_t>(back) << 32) | front;
+}
+}  // namespace
+
+void Simulation::resetRanges() {
+  const std::uint64_t n = state_.robots.size();
+  for (unsigned w = 0; w < threads_; ++w) {
+    ranges_[w].word.store(
+        packRange(static_cast<std::uint32_t>(n * w / threads_), static_cast<std::uint32_t>(n * (w + 1) / threads_)),
+        std::memory_order_relaxed);
   }
+}
+
+// Guided: a chunk is the rest of its range over 2 x threads, at least kChunk, so chunks shrink
+// as the phase ends (the workers finish together) and the words are updated a few dozen times
+// a step, not n / kChunk (10 000 robots: 2 500 updates, each moving its cache line between
+// cores). A worker's own range from the front, then the others' from the back.
+Simulation::RobotRange Simulation::takeRobots(unsigned worker) {
+  for (unsigned k = 0; k < threads_; ++k) {
+    const unsigned w = (worker + k) % threads_;
+    const bool own = k == 0;
+    std::atomic<std::uint64_t>& word = ranges_[w].word;
+    std::uint64_t cur = word.load(std::memory_order_relaxed);
+    for (;;) {
+      const auto front = static_cast<std::uint32_t>(cur), back = static_cast<std::uint32_t>(cur >> 32);
+      if (front >= back) break;
+      const std::uint32_t rest = back - front;
+      const std::uint32_t chunk = std::min(rest, std::max(kChunk, rest / (2 * threads_)));
+      const RobotRange taken = own ? RobotRange{front, front + chunk} : RobotRange{back - chunk, back};
+      const std::uint64_t next = own ? packRange(taken.end, back) : packRange(front, taken.begin);
+      if (word.compare_exchange_weak(cur, next, std::memory_order_relaxed)) return taken;
+    }
+  }
+  return {0, 0};
 }
 
 void Simulation::workMetrics(unsigned worker) {
@@ -108,7 +137,7 @@ void Simulation::runPhase(bool metrics, bool decide) {
   phase_metrics_ = metrics;
   phase_decide_ = decide;
   next_task_.store(0, std::memory_order_relaxed);
-  next_robot_.store(0, std::memory_order_relaxed);
+  if (decide) resetRanges();
   if (!workers_.empty()) start_.arriveAndWait();
   work(0);
   if (!workers_.empty()) done_.arriveAndWait();
@@ -116,15 +145,13 @@ void Simulation::runPhase(bool metrics, bool decide) {
   if (decide) {
     decided_step_ = state_.step;
     // Synchronous: this step's messages are read at the next step.
-    if (!messages_.empty()) collectMessages();
+    messages_.swap(next_messages_);
   }
 }
 
-void Simulation::collectMessages() {
-  for (std::size_t i = 0; i < messages_.size(); ++i) {
-    const std::span<const double> m = controllers_[i]->message();
-    messages_[i].assign(m.begin(), m.end());
-  }
+void Simulation::copyMessage(const VelocityController& controller, std::vector<double>& to) {
+  const std::span<const double> m = controller.message();
+  to.assign(m.begin(), m.end());
 }
 
 void Simulation::computeMetrics() {
@@ -139,8 +166,7 @@ void Simulation::step(bool with_metrics) {
     for (std::uint32_t i = 0; i < state_.robots.size(); ++i) {
       sensing_.sense(i, nb);
       commands_[i] = controllers_[i]->nextVelocity(nb);
-      const std::span<const double> m = controllers_[i]->message();
-      messages_[i].assign(m.begin(), m.end());
+      copyMessage(*controllers_[i], messages_[i]);
     }
   } else if (decided_step_ != state_.step) {
     runPhase(false, true);  // decided ahead unless the previous step was the scenario's last

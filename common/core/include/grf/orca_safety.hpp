@@ -37,10 +37,14 @@ class OrcaSafety final : public VelocityController {
   double range_;
   std::size_t max_neighbours_;
   Vec2 preferred_;
-  std::vector<std::uint32_t> list_;
-  std::vector<std::pair<double, std::uint32_t>> sort_scratch_;
-  std::vector<OrcaNeighbour> neighbours_;
-  OrcaScratch scratch_;
+  // Working space of one step, one per thread (as PsoController's).
+  struct Scratch {
+    std::vector<std::uint32_t> list;
+    std::vector<std::pair<double, std::uint32_t>> sort;
+    std::vector<OrcaNeighbour> neighbours;
+    OrcaScratch solver;
+  };
+  static Scratch& scratch();
 };
 
 }  // namespace grf

@@ -81,7 +81,17 @@ class PsoController final : public VelocityController {
 
  private:
   void start(std::uint32_t self_id);
-  void readMessage(std::span<const double> m);  // into neighbour_memory_, neighbour_n_
+  // Working space of one step, one per thread (not per robot: a swarm's controllers would
+  // each keep their own, and the workers deciding them write all of it).
+  struct Scratch {
+    std::vector<PsoSighting> local;
+    std::vector<PsoSighting> neighbour_memory;
+    int neighbour_n = 0;
+    std::vector<std::uint32_t> list;
+    std::vector<std::pair<double, std::uint32_t>> sort;
+  };
+  static Scratch& scratch();
+  void readMessage(std::span<const double> m, Scratch& s) const;  // into s.neighbour_memory, s.neighbour_n
   void writeMessage();
 
   double sensing_range_;
@@ -99,13 +109,6 @@ class PsoController final : public VelocityController {
   PsoSighting other_memory_;
   bool empty_memory_ = true;
   std::vector<double> message_;
-
-  // Scratch of one step.
-  std::vector<PsoSighting> local_;
-  std::vector<PsoSighting> neighbour_memory_;
-  int neighbour_n_ = 0;
-  std::vector<std::uint32_t> list_;
-  std::vector<std::pair<double, std::uint32_t>> sort_scratch_;
 };
 
 }  // namespace grf

@@ -64,9 +64,11 @@ class Simulation {
   bool controller_per_robot_ = false;
   // Controllers that gossip (controllerSendsMessages): each robot's last message, by index,
   // read by the sensing; sequential_: robots updated one by one, reading this step's messages.
-  std::vector<std::vector<double>> messages_;
+  // Otherwise each worker copies a robot's new message into next_messages_ as it decides it,
+  // and the two swap after the phase (the copies made in parallel, none after it).
+  std::vector<std::vector<double>> messages_, next_messages_;
   bool sequential_ = false;
-  void collectMessages();
+  static void copyMessage(const VelocityController& controller, std::vector<double>& to);
   // Each worker's own, made in its thread (as its controller): workers write their
   // neighbourhood buffer constantly, and the allocator's per-thread arenas keep two workers'
   // buffers, and what they grow, off each other's cache lines. (Side by side in one array,
@@ -80,17 +82,25 @@ class Simulation {
   unsigned threads_;
   // What the workers do between the barriers (written before start_, read after it): the
   // metrics' parts first (task 0 the cluster pass, task 1 + g the pairs of group g, from
-  // next_task_), then the robots' velocities (chunks from next_robot_, takeRobots()).
+  // next_task_), then the robots' velocities (takeRobots()).
   bool phase_metrics_ = false, phase_decide_ = false;
-  // The two counters the workers take work from, each on a cache line of its own: an update
-  // by one worker then costs the other nothing on the fields it only reads (on one line, the
-  // robot counter's updates alone cost a 10 000-robot run 4 % on two threads).
-  alignas(64) std::atomic<std::uint32_t> next_robot_{0};
+  // The robots split into one range per worker, each range's unclaimed part [front, back) in
+  // one word: its worker takes chunks from the front, a worker whose range is done takes
+  // chunks from the back of another's. So a robot is mostly decided by the same worker step
+  // after step, and what its controller keeps (per-robot controllers) stays in that core's
+  // cache. Each word and the task counter on a cache line of their own: an update by one worker
+  // then costs the others nothing on the fields they only read (on one line, the robot
+  // counter's updates alone cost a 10 000-robot run 4 % on two threads).
+  struct alignas(64) RobotRangeWord {
+    std::atomic<std::uint64_t> word{0};
+  };
+  std::unique_ptr<RobotRangeWord[]> ranges_;
   alignas(64) std::atomic<std::uint32_t> next_task_{0};
   struct RobotRange {
     std::uint32_t begin, end;
   };
-  RobotRange takeRobots(std::uint32_t n);
+  RobotRange takeRobots(unsigned worker);
+  void resetRanges();
   // The step whose velocities commands_ holds (decided ahead, at the end of the step before).
   std::optional<std::uint64_t> decided_step_;
   alignas(64) std::atomic<bool> stopping_{false};
