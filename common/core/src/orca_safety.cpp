@@ -15,7 +15,11 @@ void orcaNeighbourList(const Neighbourhood& nb, double range, std::size_t max, s
   }
   // nb.neighbours is in increasing id order, so the index breaks distance ties by id.
   const std::size_t keep = std::min(max, scratch.size());
-  std::partial_sort(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(keep), scratch.end());
+  // (distance, index) pairs are distinct, so any selection then sort gives partial_sort's order;
+  // for the few robots a list holds, this is several times faster than its heap.
+  const auto kept_end = scratch.begin() + static_cast<std::ptrdiff_t>(keep);
+  if (keep < scratch.size()) std::nth_element(scratch.begin(), kept_end, scratch.end());
+  std::sort(scratch.begin(), kept_end);
   out.clear();
   for (std::size_t k = 0; k < keep; ++k) out.push_back(scratch[k].second);
 }
