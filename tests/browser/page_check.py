@@ -7,7 +7,8 @@
 Live: waits for grfView.ready, checks canvas#arena data-robots-drawn == N, samples K times
 (0.3 s apart) the shown (#step, #clusters) pair, printing "shown STEP CLUSTERS" lines, checks
 the step increases, and with --metrics-log (a CSV "step,clusters" written independently of the
-page) checks every sampled pair against it (waiting up to 5 s for the file to reach the step).
+page) checks every sampled pair against it (waiting up to 5 s for the file to reach the step; a step
+the file skips, as a best-effort reader may, is passed over, but one pair at least must match).
 Replay: also clicks play and checks the step advances, pauses, moves the slider and checks the
 shown step follows, and exports the animated SVG (grfExportSvg) and checks it parses and has one
 frame group per trajectory step every 50 steps.
@@ -96,18 +97,27 @@ def live_checks(d, args):
         samples.append((step, cl))
         print("shown %d %d" % (step, cl), flush=True)
     if args.metrics_log:
+        # grf/metrics is best-effort (architecture.md): the recorder may not hear a step the page
+        # shows. Such a step is passed over once the log has a later one; every step both saw
+        # must agree, and at least one must be in both.
+        agreed, unheard = 0, []
         for step, cl in samples:
             deadline = time.monotonic() + 5.0
             while True:
                 log = read_metrics_log(args.metrics_log)
-                if step in log:
+                if step in log or (log and max(log) > step):
                     break
                 if time.monotonic() >= deadline:
-                    raise Fail("metrics log %s has no step %d after 5 s" % (args.metrics_log, step))
+                    raise Fail("metrics log %s has no step %d or later after 5 s" % (args.metrics_log, step))
                 time.sleep(0.1)
+            if step not in log:
+                unheard.append(step)
+                continue
             check(as_int(log[step]) == cl,
                   "step %d: the page shows clusters %d, the metrics log says %s" % (step, cl, log[step]))
-        print("metrics log agrees on %d samples" % len(samples))
+            agreed += 1
+        check(agreed > 0, "none of the shown steps %s is in the metrics log" % [s for s, _ in samples])
+        print("metrics log agrees on %d samples%s" % (agreed, " (not heard by the recorder: %s)" % unheard if unheard else ""))
     steps = [s for s, _ in samples]
     for a, b in zip(steps, steps[1:]):
         check(b >= a, "the shown step went back from %d to %d" % (a, b))

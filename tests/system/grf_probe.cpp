@@ -259,7 +259,15 @@ int printSamples(const Common& c, const char* topic, dds::TopicKind kind, bool u
   qs.realtime = sc.run.mode == grf::RunMode::RealTime;
   qs.command_deadline_s = sc.run.command_deadline_s;
   dds::Notifier n;
-  dds::Reader<PubSubType> reader(*session.participant, topic, dds::readerQos(kind, qs), &n, {}, partition);
+  // The nodes keep the newest sample of a per-step topic (keep-last 1); a recorder keeps what it
+  // hears until it has printed it, so a moment without the CPU (a loaded test machine: a
+  // real-time step is 20 ms) loses nothing that arrived.
+  fdds::DataReaderQos rq = dds::readerQos(kind, qs);
+  constexpr std::int32_t kRecorderDepth = 1000;
+  rq.history().depth = kRecorderDepth;
+  rq.resource_limits().max_samples_per_instance = kRecorderDepth;
+  rq.resource_limits().max_samples = rq.resource_limits().max_instances * kRecorderDepth;
+  dds::Reader<PubSubType> reader(*session.participant, topic, rq, &n, {}, partition);
   typename PubSubType::type sample;
   fdds::SampleInfo si;
   const auto deadline = Clock::now() + std::chrono::duration<double>(c.timeout_s);
