@@ -48,6 +48,15 @@ TEST(Determinism, RangesThatDoNotDivideTheRobotsOrAreEmpty) {
   EXPECT_EQ(tiny_one, runTrajectory(tiny, 7, "v7"));
 }
 
+TEST(Determinism, AdaptiveStepToo) {
+  // Each robot's sigma follows its own past (one sampler per robot): still the same run on
+  // any number of threads, and another run than the fixed step's.
+  const Scenario s = small("sampler: {proposal: adaptive}\n");
+  const std::string one = runTrajectory(s, 1, "a1");
+  EXPECT_EQ(one, runTrajectory(s, 3, "a3"));
+  EXPECT_NE(one, runTrajectory(small(), 1, "a0"));
+}
+
 TEST(Determinism, WithNoiseAndObstaclesToo) {
   const Scenario s =
       small("noise: {level: 0.06}\n", "{half_width: 1.5, obstacles: [{circle: {x: 0.0, y: 0.0, radius: 0.3}}]}");

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numeric>
+#include <stdexcept>
 #include <vector>
 
 #include "grf/random.hpp"
@@ -165,6 +166,58 @@ TEST(GrfSampler, DeterministicPerSeedRobotAndStep) {
   // Calling again with the same input gives the same output (no hidden state).
   const Vec2 ve = a.nextVelocity(sample(10));
   EXPECT_EQ(va.x, ve.x);
+}
+
+TEST(Chain, AcceptedProposalsCountsTheChainsAccepts) {
+  // The energies and draws of UphillAcceptedWhenWithinTheExponentialDraw: one accept, then two.
+  Chain c(4);
+  const double t = 2.0, l2 = std::log(2.0);
+  c.e = {t * l2, 2 * t * l2, 3 * t * l2, 4 * t * l2};
+  c.xi = {0.70, 0.69, 1.3, 0.1};
+  EXPECT_EQ(acceptedProposals(0.0, c.e.data(), c.xi.data(), 4, t), 1);
+  c.xi = {0.70, 0.69, 1.4, 0.1};
+  EXPECT_EQ(acceptedProposals(0.0, c.e.data(), c.xi.data(), 4, t), 2);
+  for (int i = 0; i < 4; ++i) c.e[i] = -i;
+  EXPECT_EQ(acceptedProposals(1.0, c.e.data(), c.xi.data(), 4, t), 4);
+}
+
+// sampler.proposal adaptive: sigma starts at sampler.sigma (the first step is the normal
+// proposal's, bit for bit), moves against the acceptance's gap to the target, and stays within
+// its bounds; a sampler keeps one robot's sigma.
+TEST(GrfSampler, AdaptiveStepFollowsTheAcceptance) {
+  const ModelParams mp;
+  SamplerParams normal;
+  SamplerParams adaptive = normal;
+  adaptive.proposal = ProposalDraws::Adaptive;
+  GrfSampler a(mp, adaptive, 42), n(mp, normal, 42);
+  EXPECT_EQ(a.sigma(), normal.sigma);
+  const Vec2 va = a.nextVelocity(sample(10)), vn = n.nextVelocity(sample(10));
+  EXPECT_EQ(va.x, vn.x);
+  EXPECT_EQ(va.y, vn.y);
+  EXPECT_NE(a.sigma(), normal.sigma);
+  EXPECT_EQ(n.sigma(), normal.sigma);
+  for (const double target : {0.0, 1.0}) {
+    SamplerParams p = adaptive;
+    p.adaptive_target = target;
+    p.adaptive_gain = 0.5;
+    GrfSampler s(mp, p, 7);
+    double last = s.sigma();
+    for (std::uint64_t step = 0; step < 60; ++step) {
+      Neighbourhood nb = sample(step);
+      s.nextVelocity(nb);
+      // A low target: every step accepts more than it, sigma grows; a high one, it shrinks.
+      if (target < 0.5) {
+        EXPECT_GE(s.sigma(), last) << step;
+      } else {
+        EXPECT_LE(s.sigma(), last) << step;
+      }
+      last = s.sigma();
+    }
+    EXPECT_EQ(last, target < 0.5 ? p.adaptive_sigma_max : p.adaptive_sigma_min) << "target " << target;
+  }
+  Neighbourhood other = sample(11);
+  other.self_id += 1;
+  EXPECT_THROW(a.nextVelocity(other), std::logic_error);
 }
 
 TEST(GrfSampler, OutputIsSpeedLimitedAndDrivenToFullSpeed) {

@@ -366,6 +366,14 @@ TEST(ScenarioErrors, WrongTypes) {
   EXPECT_NE(top.find("must be a map"), std::string::npos) << top;
 }
 
+TEST(ScenarioErrors, AdaptiveStepBounds) {
+  expectError("name: a\nsampler:\n  adaptive_sigma_min: 0.3\n  adaptive_sigma_max: 0.2\n", 4,
+              "sampler.adaptive_sigma_max", "must be >= sampler.adaptive_sigma_min (0.3), got 0.2");
+  expectError("name: a\nsampler: {adaptive_target: 1}\n", 2, "sampler.adaptive_target");
+  expectError("name: a\nsampler: {adaptive_gain: 0}\n", 2, "sampler.adaptive_gain");
+  EXPECT_EQ(errorOf("name: a\nsampler: {proposal: adaptive, adaptive_sigma_min: 0.2, adaptive_sigma_max: 0.2}\n"), "");
+}
+
 TEST(ScenarioErrors, UnknownKeys) {
   expectError("name: a\nsensing_range: 0.3\n", 2, "sensing_range", "unknown key");
   expectError("model:\n  dt: 0.02\n  sensing_rang: 0.3\n", 3, "model.sensing_rang", "unknown key");

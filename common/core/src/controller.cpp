@@ -40,7 +40,8 @@ bool needsGlobalView(const Scenario& s) {
 }
 
 bool controllerKeepsState(const Scenario& s) {
-  return s.controller == Controller::Minimal || s.controller == Controller::PsoOrca;
+  return s.controller == Controller::Minimal || s.controller == Controller::PsoOrca ||
+         (s.controller == Controller::Grf && s.sampler.proposal == ProposalDraws::Adaptive);
 }
 
 bool controllerSendsMessages(const Scenario& s) { return s.controller == Controller::PsoOrca; }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -166,8 +168,20 @@ GRF_CANDIDATE_LOOP Vec2 runChain(Vec2 x0, double e0, const double* ux, const dou
 #endif
 }
 
+int acceptedProposals(double e0, const double* energies, const double* exp_draws, int k, double temperature) {
+  double e_current = e0;
+  int accepted = 0;
+  for (int i = 0; i < k; ++i) {
+    if (energies[i] - temperature * exp_draws[i] <= e_current) {
+      e_current = energies[i];
+      ++accepted;
+    }
+  }
+  return accepted;
+}
+
 GrfSampler::GrfSampler(const ModelParams& model, const SamplerParams& sampler, std::uint64_t seed)
-    : sp_(sampler), seed_(seed), energy_(model) {
+    : sp_(sampler), seed_(seed), energy_(model), sigma_(sampler.sigma) {
   const std::size_t n = static_cast<std::size_t>(sp_.proposals) + 1;
   // Padded for EnergyModel::energiesPadded(), which then reads them in place.
   ux_.resize(EnergyModel::paddedSize(n));
@@ -203,7 +217,7 @@ Vec2 GrfSampler::nextVelocity(const Neighbourhood& nb) {
   } else {
     // Proposal k's offsets are normals 2(k-1) and 2(k-1)+1 of the step's batch.
     drawNormals({seed_, nb.self_id, nb.step, Purpose::Proposal}, normals_.data(), normals_.size());
-    centredProposals(k_count, v.x, v.y, sp_.sigma, normals_.data(), mp.max_speed, mp.speed_limit, ux_.data() + 1,
+    centredProposals(k_count, v.x, v.y, sigma_, normals_.data(), mp.max_speed, mp.speed_limit, ux_.data() + 1,
                      uy_.data() + 1);
     if (sp_.proposal == ProposalDraws::Mixture) {
       // Stratified, not drawn: exactly one proposal in wide_every is wide, at fixed places
@@ -222,8 +236,24 @@ Vec2 GrfSampler::nextVelocity(const Neighbourhood& nb) {
   EnergyModel::padCandidates(uy_.data(), k_count + 1);
   energy_.energiesPadded(ux_.data(), uy_.data(), k_count + 1, e_.data());
   drawExponentials({seed_, nb.self_id, nb.step, Purpose::Accept}, exp_draws_.data(), exp_draws_.size());
+  const double temperature = temperatureAt(nb.step);
   const Vec2 x = runChain(v, e_[0], ux_.data() + 1, uy_.data() + 1, e_.data() + 1, exp_draws_.data(), k_max,
-                          temperatureAt(nb.step), sp_.burn_in, sp_.output);
+                          temperature, sp_.burn_in, sp_.output);
+  if (sp_.proposal == ProposalDraws::Adaptive) {
+    // A Robbins-Monro step on log sigma towards the target acceptance: each step's chain is a
+    // Metropolis chain with the sigma its robot's past set, and the scale follows the robot's
+    // energy landscape (narrower in a group's steep well, wider where it is flat).
+    if (!adaptive_robot_) adaptive_robot_ = nb.self_id;
+    if (*adaptive_robot_ != nb.self_id) {
+      throw std::logic_error("GrfSampler: sampler.proposal adaptive keeps one robot's sigma; robot " +
+                             std::to_string(*adaptive_robot_) + "'s sampler was asked for robot " +
+                             std::to_string(nb.self_id));
+    }
+    const double share =
+        acceptedProposals(e_[0], e_.data() + 1, exp_draws_.data(), k_max, temperature) / static_cast<double>(k_max);
+    sigma_ = std::clamp(sigma_ * std::exp(sp_.adaptive_gain * (share - sp_.adaptive_target)), sp_.adaptive_sigma_min,
+                        sp_.adaptive_sigma_max);
+  }
   return limitSpeed(x, mp.max_speed, mp.speed_limit);
 }
 

@@ -135,6 +135,19 @@ void readWallMargin(const yaml::Value& v, const yaml::Section&, Scenario& s) {
   s.world.wall_margin = margin;
 }
 
+// sampler.adaptive_sigma_max: after adaptive_sigma_min (the table's order), so that the bounds
+// are checked against each other as given.
+void readAdaptiveSigmaMax(const yaml::Value& v, const yaml::Section&, Scenario& s) {
+  const double hi = v.number(yaml::kPositive);
+  if (hi < s.sampler.adaptive_sigma_min) {
+    v.error("must be >= sampler.adaptive_sigma_min (" + formatDouble(s.sampler.adaptive_sigma_min) + "), got " +
+            formatDouble(hi));
+  }
+  s.sampler.adaptive_sigma_max = hi;
+}
+
+const yaml::Range kOpenUnit{0.0, true, 1.0, true, std::nullopt};  // (0, 1)
+
 // run.source: peer and run.transport: star cannot work together; the error names whichever the
 // file gave.
 void readSource(const yaml::Value& v, const yaml::Section& sec, Scenario& s) {
@@ -280,6 +293,14 @@ std::vector<Key> makeKeys() {
       choice(GRF_FIELD(sampler.proposal), kProposalDraws),
       number(GRF_FIELD(sampler.wide_sigma), yaml::kPositive),
       integer(GRF_FIELD(sampler.wide_every), 1, kMaxProposals),
+      number(GRF_FIELD(sampler.adaptive_target), kOpenUnit),
+      number(GRF_FIELD(sampler.adaptive_gain), yaml::kPositive),
+      number(GRF_FIELD(sampler.adaptive_sigma_min), yaml::kPositive),
+      {"sampler.adaptive_sigma_max",
+       readAdaptiveSigmaMax,
+       [](const Scenario& s) { return formatDouble(s.sampler.adaptive_sigma_max); },
+       {},
+       {}},
 
       number(GRF_FIELD(noise.level), yaml::kUnit),
       choice(GRF_FIELD(noise.mode), kNoiseModes),

@@ -69,8 +69,10 @@ inline constexpr yaml::EnumTable<TemperatureSchedule, 2> kSchedules{
     {{"constant", TemperatureSchedule::Constant}, {"geometric", TemperatureSchedule::Geometric}}};
 inline constexpr yaml::EnumTable<SamplerOutput, 2> kOutputs{
     {{"mean", SamplerOutput::Mean}, {"sample", SamplerOutput::Sample}}};
-inline constexpr yaml::EnumTable<ProposalDraws, 3> kProposalDraws{
-    {{"normal", ProposalDraws::Normal}, {"published", ProposalDraws::Published}, {"mixture", ProposalDraws::Mixture}}};
+inline constexpr yaml::EnumTable<ProposalDraws, 4> kProposalDraws{{{"normal", ProposalDraws::Normal},
+                                                                   {"published", ProposalDraws::Published},
+                                                                   {"mixture", ProposalDraws::Mixture},
+                                                                   {"adaptive", ProposalDraws::Adaptive}}};
 inline constexpr yaml::EnumTable<GradientEnergy, 2> kGradientEnergies{
     {{"potential", GradientEnergy::Potential}, {"full", GradientEnergy::Full}}};
 inline constexpr yaml::EnumTable<WallMode, 2> kWallModes{{{"solid", WallMode::Solid}, {"open", WallMode::Open}}};

@@ -15,7 +15,7 @@ enum class SamplerOutput { Mean, Sample };
 // Where the proposals' offsets come from: the run's keyed normal batches; an emulation of the
 // published code's draws (two clock-seeded minstd_rand0 engines per chain; published_draws.hpp);
 // or, beyond the paper, a stratified mixture: every wide_every-th proposal with wide_sigma.
-enum class ProposalDraws { Normal, Published, Mixture };
+enum class ProposalDraws { Normal, Published, Mixture, Adaptive };
 enum class TemperatureSchedule { Constant, Geometric };
 enum class NoiseMode { PerObservation, PerRobot };
 enum class Controller { Grf, Gradient, GlobalPotential, Minimal, PsoOrca };
@@ -65,6 +65,12 @@ struct SamplerParams {
   ProposalDraws proposal = ProposalDraws::Normal;
   double wide_sigma = 0.5;  // mixture: the wide component's standard deviation
   int wide_every = 10;      // mixture: proposals k = wide_every, 2 wide_every, ... are wide
+  // adaptive: each robot's sigma (starting at `sigma`) scaled after every step by
+  // exp(gain (accepted share - target)), kept within [sigma_min, sigma_max].
+  double adaptive_target = 0.6;
+  double adaptive_gain = 0.05;
+  double adaptive_sigma_min = 0.1;
+  double adaptive_sigma_max = 0.45;
 };
 
 struct NoiseParams {
