@@ -15,10 +15,11 @@ set(GRF_LAUNCH_TEST_ENV
   GRF_BUILD_DIR=${PROJECT_BINARY_DIR}
   GRF_SOURCE_DIR=${PROJECT_SOURCE_DIR}
   GRF_TEST_WORK=${CMAKE_CURRENT_BINARY_DIR}/work)
-foreach(t IN ITEMS parity parity-minimal parity-minimal-70 parity-pso sigint kill-agent kill-launcher discovery source-peer source-mismatch)
+foreach(t IN ITEMS parity parity-adaptive parity-minimal parity-minimal-70 parity-pso sigint kill-agent kill-launcher discovery source-peer source-mismatch)
   add_test(NAME launch.${t} COMMAND bash ${GRF_LAUNCH_TEST} ${t})
 endforeach()
 set_tests_properties(launch.parity PROPERTIES ENVIRONMENT "${GRF_LAUNCH_TEST_ENV};GRF_TEST_DOMAIN=171")
+set_tests_properties(launch.parity-adaptive PROPERTIES ENVIRONMENT "${GRF_LAUNCH_TEST_ENV};GRF_TEST_DOMAIN=191")
 set_tests_properties(launch.parity-minimal PROPERTIES ENVIRONMENT "${GRF_LAUNCH_TEST_ENV};GRF_TEST_DOMAIN=187")
 set_tests_properties(launch.parity-pso PROPERTIES ENVIRONMENT "${GRF_LAUNCH_TEST_ENV};GRF_TEST_DOMAIN=188")
 set_tests_properties(launch.parity-minimal-70 PROPERTIES ENVIRONMENT "${GRF_LAUNCH_TEST_ENV};GRF_TEST_DOMAIN=189")
@@ -28,7 +29,7 @@ set_tests_properties(launch.kill-launcher PROPERTIES ENVIRONMENT "${GRF_LAUNCH_T
 set_tests_properties(launch.discovery PROPERTIES ENVIRONMENT "${GRF_LAUNCH_TEST_ENV};GRF_TEST_DOMAIN=176")
 set_tests_properties(launch.source-peer PROPERTIES ENVIRONMENT "${GRF_LAUNCH_TEST_ENV};GRF_TEST_DOMAIN=185")
 set_tests_properties(launch.source-mismatch PROPERTIES ENVIRONMENT "${GRF_LAUNCH_TEST_ENV};GRF_TEST_DOMAIN=186")
-set_tests_properties(launch.parity launch.parity-minimal launch.parity-minimal-70 launch.parity-pso launch.sigint launch.kill-agent launch.kill-launcher
+set_tests_properties(launch.parity launch.parity-adaptive launch.parity-minimal launch.parity-minimal-70 launch.parity-pso launch.sigint launch.kill-agent launch.kill-launcher
   launch.discovery launch.source-peer launch.source-mismatch PROPERTIES
   LABELS "system;launch" TIMEOUT 180 SKIP_RETURN_CODE 77)
 

@@ -14,6 +14,8 @@
 #   parity-minimal-70  the same with 70 robots (5 x 14, arena half-width 3, 150 steps): each
 #                  grf/sensing sample carries 69 neighbours, beyond the 64 one held before its
 #                  neighbours' messages moved to one flat sequence;
+#   parity-adaptive  the same with sampler.proposal adaptive: each agent keeps its robot's
+#                  proposal sigma from step to step (grf-sim keeps one sampler per robot);
 #   parity-pso     the same with pso-orca (tests/launch/pso-3x3.yaml): each agent's message
 #                  (its PSO fitness and memory) reaches its neighbours' agents through the world;
 #                  pso.update sequential (grf-sim only) is refused with an error naming the key;
@@ -30,7 +32,7 @@
 #                  the discovery timeout.
 # Environment (set by ctest): GRF_BUILD_DIR, GRF_SOURCE_DIR, GRF_TEST_WORK, GRF_TEST_DOMAIN.
 set -euo pipefail
-mode=${1:?usage: $0 parity|parity-minimal|parity-minimal-70|parity-pso|sigint|kill-agent|kill-launcher|discovery|source-peer|source-mismatch}
+mode=${1:?usage: $0 parity|parity-adaptive|parity-minimal|parity-minimal-70|parity-pso|sigint|kill-agent|kill-launcher|discovery|source-peer|source-mismatch}
 domain=${GRF_TEST_DOMAIN:-171}
 work=${GRF_TEST_WORK:-/tmp/grf-launch-tests}/$mode
 # shellcheck source=lib.sh
@@ -61,6 +63,25 @@ EOF
   "$sim" "$scenario" --seed $seed --out "$work/sim" --trajectory --quiet >/dev/null
   cmp "$work/sim/trajectory.csv" "$out/trajectory.csv" || fail "trajectory.csv differs from grf-sim's"
   cmp -s "$work/sim/metrics.csv" "$out/metrics.csv" || note "(note: metrics.csv differs from grf-sim's)"
+  pgid=$(launch_json "$out" process_group)
+  check_no_run_processes
+  check_no_shm_left
+  ;;
+
+parity-adaptive)
+  seed=7
+  adaptive=(--set sampler.proposal=adaptive)
+  rc=0
+  "$launch" "$scenario" --seed $seed "${adaptive[@]}" "${common[@]}" --timeout 150 >"$work/launch.out" 2>&1 || rc=$?
+  note "grf-launch exit $rc"
+  [ $rc -eq 0 ] || { cat "$work/launch.out" >&2; fail "grf-launch exited $rc"; }
+  check_csv "$out/trajectory.csv"
+  "$sim" "$scenario" --seed $seed "${adaptive[@]}" --out "$work/sim" --trajectory --quiet >/dev/null
+  cmp "$work/sim/trajectory.csv" "$out/trajectory.csv" || fail "trajectory.csv differs from grf-sim's"
+  # The check can tell: the fixed step gives another run.
+  "$sim" "$scenario" --seed $seed --out "$work/sim-fixed" --trajectory --quiet >/dev/null
+  ! cmp -s "$work/sim/trajectory.csv" "$work/sim-fixed/trajectory.csv" ||
+    fail "sampler.proposal adaptive makes no difference here"
   pgid=$(launch_json "$out" process_group)
   check_no_run_processes
   check_no_shm_left
