@@ -171,7 +171,20 @@ class WorldNode {
     // ones before it sees the world leave (in lock-step with --monitor it already has).
     if (!monitor_sync_) std::this_thread::sleep_for(std::chrono::milliseconds(200));
     // The run is over: said on grf/world (reliable), so that agents and the monitor end too,
-    // and tell this from a world that was killed (whose liveliness just lapses).
+    // and tell this from a world that was killed (whose liveliness just lapses). A run that
+    // ends at once (a setup error in an agent's first grf/status) may end before that agent's
+    // grf/world reader has matched this writer, and an agent that never hears a world waits
+    // for one: give every participant whose grf/status writer is matched up to 2 s to have
+    // its grf/world reader matched too.
+    if (world_w_ && status_r_) {
+      const auto deadline = Clock::now() + std::chrono::seconds(2);
+      const auto unmatched = [&] {
+        for (const auto& p : status_r_->writerParticipants())
+          if (!world_w_->readerMatchedIn(p)) return true;
+        return false;
+      };
+      while (unmatched() && Clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
     try {
       auto info = worldInfo();
       info->ended(true);

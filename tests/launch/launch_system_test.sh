@@ -224,6 +224,14 @@ source-mismatch)
   rc=0
   wait "$launcher_pid" || rc=$?
   launcher_pid=
+  # Bounded: an agent that never hears the world (gone before the agent's grf/world reader
+  # matched it) would wait for a world for ever; then this fails with the logs, not by ctest's
+  # timeout without them.
+  if ! wait_until 30 test -z "$(live_pids "$stray")"; then
+    cat "$work/agent-5.log" >&2
+    tail -n 20 "$out/logs/world.log" >&2
+    fail "the agent with --source sensing did not exit within 30 s of the launcher"
+  fi
   arc=0
   wait "$stray" || arc=$?
   note "grf-launch exit $rc, the stray agent's exit $arc"

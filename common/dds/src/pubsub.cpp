@@ -24,7 +24,37 @@ const char* policyName(fdds::QosPolicyId_t id) {
 }
 }  // namespace
 
+}  // namespace grf::dds::detail
+
+namespace grf::dds {
+
+void MatchedParticipants::change(const eprosima::fastrtps::rtps::InstanceHandle_t& remote, int count_change) {
+  if (count_change == 0) return;
+  const eprosima::fastrtps::rtps::GuidPrefix_t participant = eprosima::fastrtps::rtps::iHandle2GUID(remote).guidPrefix;
+  std::lock_guard<std::mutex> lock(mutex_);
+  int& n = endpoints_[participant];
+  n += count_change;
+  if (n <= 0) endpoints_.erase(participant);
+}
+
+bool MatchedParticipants::contains(const eprosima::fastrtps::rtps::GuidPrefix_t& participant) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return endpoints_.count(participant) != 0;
+}
+
+std::vector<eprosima::fastrtps::rtps::GuidPrefix_t> MatchedParticipants::list() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<eprosima::fastrtps::rtps::GuidPrefix_t> out;
+  for (const auto& [p, n] : endpoints_) out.push_back(p);
+  return out;
+}
+
+}  // namespace grf::dds
+
+namespace grf::dds::detail {
+
 void WriterListener::on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) {
+  participants.change(s.last_subscription_handle, s.current_count_change);
   counters.matched.store(s.current_count);
   if (s.current_count_change > 0) counters.ever_matched += s.current_count_change;
   if (notifier_ != nullptr) notifier_->notify();
@@ -39,6 +69,7 @@ void WriterListener::on_offered_incompatible_qos(fdds::DataWriter*, const fdds::
 }
 
 void ReaderListener::on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) {
+  participants.change(s.last_publication_handle, s.current_count_change);
   counters.matched.store(s.current_count);
   if (s.current_count_change > 0) counters.ever_matched += s.current_count_change;
   if (notifier_ != nullptr) notifier_->notify();

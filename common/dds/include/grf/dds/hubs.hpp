@@ -71,6 +71,12 @@ class HubWriter {
     return ok;
   }
   int matched() const { return matchedOverAll(writers_); }
+  /// Whether a reader of `participant` is matched with any of the writers.
+  bool readerMatchedIn(const eprosima::fastrtps::rtps::GuidPrefix_t& participant) const {
+    for (const auto& w : writers_)
+      if (w->matchedParticipants().contains(participant)) return true;
+    return false;
+  }
 
  private:
   std::vector<std::unique_ptr<Writer<PubSubType>>> writers_;
@@ -110,6 +116,13 @@ class HubReader {
     return hub < readers_.size() && readers_[hub]->take(sample, info);
   }
   int matched() const { return matchedOverAll(readers_); }
+  /// The participants of the writers matched with any of the readers.
+  std::vector<eprosima::fastrtps::rtps::GuidPrefix_t> writerParticipants() const {
+    std::vector<eprosima::fastrtps::rtps::GuidPrefix_t> all;
+    for (const auto& r : readers_)
+      for (const auto& p : r->matchedParticipants().list()) all.push_back(p);
+    return all;
+  }
 
  private:
   std::vector<std::unique_ptr<Reader<PubSubType>>> readers_;

@@ -22,8 +22,10 @@
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "grf/dds/participant.hpp"
 #include "grf/dds/validate.hpp"
@@ -80,6 +82,19 @@ struct EndpointCounters {
   std::atomic<std::uint64_t> liveliness_lost_events{0};
 };
 
+/// The participants whose endpoints are matched with a local one (a GUID prefix is a
+/// participant): a match or unmatch from the listener's thread, queries from any.
+class MatchedParticipants {
+ public:
+  void change(const eprosima::fastrtps::rtps::InstanceHandle_t& remote, int count_change);
+  bool contains(const eprosima::fastrtps::rtps::GuidPrefix_t& participant) const;
+  std::vector<eprosima::fastrtps::rtps::GuidPrefix_t> list() const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<eprosima::fastrtps::rtps::GuidPrefix_t, int> endpoints_;  // matched endpoints per participant
+};
+
 namespace detail {
 
 class WriterListener final : public eprosima::fastdds::dds::DataWriterListener {
@@ -94,6 +109,7 @@ class WriterListener final : public eprosima::fastdds::dds::DataWriterListener {
     ++counters.deadline_missed;
   }
   EndpointCounters counters;
+  MatchedParticipants participants;
 
  private:
   std::string topic_;
@@ -126,6 +142,7 @@ class ReaderListener final : public eprosima::fastdds::dds::DataReaderListener {
   void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
                              const eprosima::fastrtps::LivelinessChangedStatus& s) override;
   EndpointCounters counters;
+  MatchedParticipants participants;
 
  private:
   std::string topic_;
@@ -178,6 +195,8 @@ class Writer {
 
   int matched() const { return listener_.counters.matched.load(); }
   const EndpointCounters& counters() const { return listener_.counters; }
+  /// The participants of the readers matched now.
+  const MatchedParticipants& matchedParticipants() const { return listener_.participants; }
   eprosima::fastdds::dds::DataWriter* get() const { return writer_; }
 
  private:
@@ -224,6 +243,8 @@ class Reader {
 
   int matched() const { return listener_.counters.matched.load(); }
   int everMatched() const { return listener_.counters.ever_matched.load(); }
+  /// The participants of the writers matched now.
+  const MatchedParticipants& matchedParticipants() const { return listener_.participants; }
   /// Readers with a liveliness lease: whether the matched writers are alive as far as this
   /// reader knows. True until a writer was reported not alive, or every writer unmatched.
   bool writersAlive() const {
