@@ -216,7 +216,7 @@ EOF3
 source-mismatch)
   # Lock-step: the world waits for all six agents, so without the check it would wait for the
   # discovery timeout (120 s) and fail differently ("started without every agent").
-  start_launcher "$scenario" --source peer --agents 0-4 "${common[@]}" --timeout 150
+  start_launcher "$scenario" --source peer --agents 0-4 "${common[@]}" --timeout 60
   "$GRF_BUILD_DIR/agent/grf-agent" --id 5 --scenario "$scenario" --source sensing --set "run.domain=$domain" \
     >"$work/agent-5.log" 2>&1 &
   stray=$!
