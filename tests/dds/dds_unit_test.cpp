@@ -700,6 +700,31 @@ TEST(DdsParticipant, ShmProfileAndFilteredTopic) {
   EXPECT_THROW(p.filteredTopic(p.topic<msg::SensingPubSubType>(topics::kSensing), "bad", "step > %0", {"1"}), DdsError);
 }
 
+// Each endpoint's listener keeps the participants of its matched remotes (the world asks it
+// whether an agent heard on grf/status also reads grf/world): two participants, a writer on
+// one and a reader on the other, each sees the other's participant, and not once it is gone.
+TEST(DdsParticipant, MatchedParticipantsFollowTheMatches) {
+  Participant a({"shm", 232, "grf-dds-unit-test-a"});
+  Participant b({"shm", 232, "grf-dds-unit-test-b"});
+  const auto prefixOf = [](const Participant& p) { return p.get()->guid().guidPrefix; };
+  QosSettings qs;
+  Notifier n;
+  Writer<msg::SwarmMetricsPubSubType> writer(a, topics::kMetrics, writerQos(TopicKind::Metrics, qs), &n);
+  auto reader =
+      std::make_unique<Reader<msg::SwarmMetricsPubSubType>>(b, topics::kMetrics, readerQos(TopicKind::Metrics, qs), &n);
+  for (int i = 0; i < 250 && (writer.matched() < 1 || reader->matched() < 1); ++i)
+    n.wait(n.generation(), std::chrono::milliseconds(20));
+  ASSERT_EQ(writer.matched(), 1);
+  EXPECT_TRUE(writer.matchedParticipants().contains(prefixOf(b)));
+  EXPECT_FALSE(writer.matchedParticipants().contains(prefixOf(a)));
+  EXPECT_EQ(reader->matchedParticipants().list(), std::vector{prefixOf(a)});
+  reader.reset();
+  for (int i = 0; i < 250 && writer.matched() > 0; ++i) n.wait(n.generation(), std::chrono::milliseconds(20));
+  ASSERT_EQ(writer.matched(), 0);
+  EXPECT_FALSE(writer.matchedParticipants().contains(prefixOf(b)));
+  EXPECT_TRUE(writer.matchedParticipants().list().empty());
+}
+
 }  // namespace
 }  // namespace grf::dds
 
