@@ -210,8 +210,8 @@ Vec2 GrfSampler::nextVelocity(const Neighbourhood& nb) {
     // x from one engine, y from the other, each through a fresh distribution (published_draws.hpp).
     PublishedEngines engines = publishedEngines(seed_, nb.self_id, nb.step);
     for (std::size_t k = 1; k <= k_count; ++k) {
-      ux_[k] = freshNormal(engines.x, v.x, sp_.sigma);
-      uy_[k] = freshNormal(engines.y, v.y, sp_.sigma);
+      ux_[k] = freshNormal(engines.x, v.x, sigma_);
+      uy_[k] = freshNormal(engines.y, v.y, sigma_);
     }
     limitSpeeds(ux_.data() + 1, uy_.data() + 1, k_count, mp.max_speed, mp.speed_limit);
   } else {

@@ -146,8 +146,6 @@ void readAdaptiveSigmaMax(const yaml::Value& v, const yaml::Section&, Scenario& 
   s.sampler.adaptive_sigma_max = hi;
 }
 
-const yaml::Range kOpenUnit{0.0, true, 1.0, true, std::nullopt};  // (0, 1)
-
 // run.source: peer and run.transport: star cannot work together; the error names whichever the
 // file gave.
 void readSource(const yaml::Value& v, const yaml::Section& sec, Scenario& s) {
@@ -293,7 +291,7 @@ std::vector<Key> makeKeys() {
       choice(GRF_FIELD(sampler.proposal), kProposalDraws),
       number(GRF_FIELD(sampler.wide_sigma), yaml::kPositive),
       integer(GRF_FIELD(sampler.wide_every), 1, kMaxProposals),
-      number(GRF_FIELD(sampler.adaptive_target), kOpenUnit),
+      number(GRF_FIELD(sampler.adaptive_target), yaml::kUnitOpen),
       number(GRF_FIELD(sampler.adaptive_gain), yaml::kPositive),
       number(GRF_FIELD(sampler.adaptive_sigma_min), yaml::kPositive),
       {"sampler.adaptive_sigma_max",

@@ -77,6 +77,7 @@ inline const Range kNonNegative{0.0, false, std::nullopt, false, std::nullopt};
 inline const Range kUnit{0.0, false, 1.0, false, std::nullopt};         // [0, 1]
 inline const Range kUnitHalfOpen{0.0, false, 1.0, true, std::nullopt};  // [0, 1)
 inline const Range kUnitPositive{0.0, true, 1.0, false, std::nullopt};  // (0, 1]
+inline const Range kUnitOpen{0.0, true, 1.0, true, std::nullopt};       // (0, 1)
 
 // The file's names of an enum's values; the first is the fallback when writing.
 template <typename E>
