@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 
 #include "grf/scenario.hpp"
 #include "grf/sim_run.hpp"
+#include "grf/simulation.hpp"
 #include "text_files.hpp"
 
 namespace grf {
@@ -46,6 +48,47 @@ TEST(Determinism, RangesThatDoNotDivideTheRobotsOrAreEmpty) {
   const std::string tiny_one = runTrajectory(tiny, 1, "v1");
   ASSERT_GT(tiny_one.size(), 150u * 4u * 20u);
   EXPECT_EQ(tiny_one, runTrajectory(tiny, 7, "v7"));
+}
+
+// Drives a Simulation through every order of phases a caller can ask for: steps with and
+// without metrics, metrics asked for afterwards, and runs past the scenario's last step (no
+// decisions ahead). Each state and each metrics record is written down as text, exactly.
+std::string driveMixedPhases(const Scenario& s, unsigned threads) {
+  Simulation sim(s, threads);
+  std::ostringstream out;
+  out.precision(17);
+  const auto record = [&] {
+    for (const RobotState& r : sim.state().robots)
+      out << r.position.x << ' ' << r.position.y << ' ' << r.velocity.x << ' ' << r.velocity.y << '\n';
+    const SwarmMetrics& m = sim.metrics();
+    out << "m " << m.step << ' ' << m.clusters << ' ' << m.cohesion << ' ' << m.velocity_error << '\n';
+  };
+  record();
+  for (std::uint64_t k = 0; k < s.steps + 3; ++k) {
+    // The pattern's period (7) is prime to the parity of the velocities' two buffers.
+    const std::uint64_t r = k % 7;
+    sim.step(r == 0 || r == 4);
+    if (r == 2 || r == 5 || r == 6) sim.computeMetrics();
+    record();
+  }
+  return out.str();
+}
+
+TEST(Determinism, EveryOrderOfPhases) {
+  // On more threads the workers keep their own copy of the state, integrated by themselves, and
+  // start on the next step before the main thread asks for it (Simulation's early start); a
+  // metrics-only phase in between must find the state it measures, not the one they ran ahead
+  // to. The same states and metrics as one thread's, step by step.
+  Scenario s = small();
+  s.steps = 40;
+  const std::string one = driveMixedPhases(s, 1);
+  ASSERT_GT(one.size(), 40u * 24u * 40u);
+  EXPECT_EQ(one, driveMixedPhases(s, 2));
+  EXPECT_EQ(one, driveMixedPhases(s, 3));
+  // A controller that keeps state of its robots does not start early: the same on threads too.
+  Scenario pso = small("controller: pso-orca\n");
+  pso.steps = 40;
+  EXPECT_EQ(driveMixedPhases(pso, 1), driveMixedPhases(pso, 3));
 }
 
 TEST(Determinism, AdaptiveStepToo) {

@@ -6,20 +6,27 @@
 
 namespace grf {
 namespace {
-constexpr std::uint32_t kChunk = 4;  // the fewest robots a worker takes at a time
+constexpr std::uint32_t kChunk = 2;  // the fewest robots a worker takes at a time
+
+std::uint64_t packRange(std::uint32_t front, std::uint32_t back) {
+  return (static_cast<std::uint64_t>(back) << 32) | front;
 }
+}  // namespace
 
 Simulation::Simulation(const Scenario& scenario, unsigned threads)
     : scenario_(scenario),
       state_(initialState(scenario)),
       sensing_(scenario.model, scenario.noise, scenario.worldObstacles(), scenario.seed, needsGlobalView(scenario)),
       metrics_computer_(scenario.metrics, scenario.groupCount()),
-      commands_(state_.robots.size()),
       threads_(std::max(1u, threads)),
       ranges_(std::make_unique<RobotRangeWord[]>(threads_)),
-      start_(threads_),
       done_(threads_) {
+  // One set on one thread (no view to integrate), as before there were two.
+  for (unsigned c = 0; c < (threads_ > 1 ? 2u : 1u); ++c) commands_[c].resize(state_.robots.size());
   controller_per_robot_ = controllerKeepsState(scenario_);
+  // A robot decided twice for one step (early, then again after a metrics-only phase reset the
+  // ranges) must give the same velocity: so only controllers that keep nothing of a robot.
+  early_start_ = threads_ > 1 && !controller_per_robot_;
   // Per worker, each worker makes its own (below, in its thread): the allocator then takes its
   // scratch space from that thread's arena, so no two workers write into one cache line. Made
   // one after another here, two samplers shared lines and a 300-robot run took 10 % longer on
@@ -34,7 +41,8 @@ Simulation::Simulation(const Scenario& scenario, unsigned threads)
     for (std::size_t i = 0; i < messages_.size(); ++i) copyMessage(*controllers_[i], messages_[i]);
     sensing_.setMessages(&messages_);
     sequential_ = scenario_.controller == Controller::PsoOrca && scenario_.pso.update == PsoUpdate::Sequential;
-    if (!sequential_) next_messages_.resize(messages_.size());
+    copies_messages_ = !sequential_;
+    if (copies_messages_) next_messages_.resize(messages_.size());
   }
   buffers_.resize(threads_);
   buffers_[0] = std::make_unique<WorkerBuffer>();
@@ -45,37 +53,82 @@ Simulation::Simulation(const Scenario& scenario, unsigned threads)
 
 Simulation::~Simulation() {
   stopping_.store(true);
-  if (!workers_.empty()) start_.arriveAndWait();
+  start_.post();
   for (auto& t : workers_) t.join();
 }
 
 void Simulation::work(unsigned worker) {
+  syncView(worker, state_.step, phase_decide_);
   if (phase_metrics_) workMetrics(worker);
-  if (!phase_decide_) return;
+  if (phase_decide_) decideRobots(worker, state_.step);
+}
+
+void Simulation::decideRobots(unsigned worker, std::uint64_t step) {
+  const SensingModel& sensing = sensingOf(worker);
+  std::vector<Vec2>& commands = commandsFor(step);
   Neighbourhood& nb = buffers_[worker]->nb;
+  // Read once: the array of controllers shares its cache line with whatever the allocator put
+  // beside it (controller 0, written by the main thread all the time), and a load per robot
+  // cost a two-thread step 1-2 %.
+  VelocityController* const own = controller_per_robot_ ? nullptr : controllers_[worker].get();
   for (;;) {
     const auto [begin, end] = takeRobots(worker);
     if (begin == end) break;
     for (std::uint32_t i = begin; i < end; ++i) {
-      sensing_.sense(i, nb);
+      sensing.sense(i, nb);
       // A robot's own controller is used by one worker at a time: the barriers order the steps.
-      VelocityController& controller = *controllers_[controller_per_robot_ ? i : worker];
-      commands_[i] = controller.nextVelocity(nb);
+      VelocityController& controller = own != nullptr ? *own : *controllers_[i];
+      commands[i] = controller.nextVelocity(nb);
       // Into the next step's copies: this step's are still read by the others' sensing.
-      if (!next_messages_.empty()) copyMessage(controller, next_messages_[i]);
+      if (copies_messages_) copyMessage(controller, next_messages_[i]);
     }
   }
 }
 
-namespace {
-std::uint64_t packRange(std::uint32_t front, std::uint32_t back) {
-  return (static_cast<std::uint64_t>(back) << 32) | front;
+bool Simulation::decidesEarly(std::uint64_t decided_step) const {
+  return early_start_ && decided_step + 1 < scenario_.steps;
 }
-}  // namespace
 
-void Simulation::resetRanges() {
+void Simulation::decideEarly(unsigned worker, std::uint64_t step) {
+  syncView(worker, step, true);
+  const std::uint64_t n = state_.robots.size();  // the size only: never written after construction
+  ranges_[worker].word.store(packRange(static_cast<std::uint32_t>(n * worker / threads_),
+                                       static_cast<std::uint32_t>(n * (worker + 1) / threads_)),
+                             std::memory_order_relaxed);
+  decideRobots(worker, step);
+}
+
+void Simulation::syncView(unsigned worker, std::uint64_t now, bool sense) {
+  if (worker == 0) return;  // the main thread reads state_ and sensing_ themselves
+  if (!buffers_[worker]->view) buffers_[worker]->view = std::make_unique<WorkerView>();
+  WorkerView& view = *buffers_[worker]->view;
+  const std::size_t n = state_.robots.size();
+  if (view.state.step + 1 == now && view.state.robots.size() == n) {
+    // The velocities the main thread integrates state_ with; this phase writes the other set.
+    integrate(view.state, commandsFor(view.state.step), scenario_);
+  } else if (view.state.step != now || view.state.robots.size() != n) {
+    // The first phase, phases skipped (no metrics, no decisions), or a view an early start
+    // took ahead of a metrics-only phase. Only in a phase: state_ is not written during one.
+    view.state = state_;
+  }
+  if (sense && view.sensed_step != now) {
+    if (!view.sensing) view.sensing.emplace(sensing_);
+    view.sensing->update(view.state);
+    view.sensed_step = now;
+  }
+}
+
+const SwarmState& Simulation::stateOf(unsigned worker) const {
+  return worker == 0 ? state_ : buffers_[worker]->view->state;
+}
+
+const SensingModel& Simulation::sensingOf(unsigned worker) const {
+  return worker == 0 ? sensing_ : *buffers_[worker]->view->sensing;
+}
+
+void Simulation::resetRanges(unsigned count) {
   const std::uint64_t n = state_.robots.size();
-  for (unsigned w = 0; w < threads_; ++w) {
+  for (unsigned w = 0; w < count; ++w) {
     ranges_[w].word.store(
         packRange(static_cast<std::uint32_t>(n * w / threads_), static_cast<std::uint32_t>(n * (w + 1) / threads_)),
         std::memory_order_relaxed);
@@ -111,23 +164,28 @@ void Simulation::workMetrics(unsigned worker) {
     const std::uint32_t t = next_task_.fetch_add(1, std::memory_order_relaxed);
     if (t >= tasks) break;
     if (t == 0) {
-      metrics_computer_.clusterPass(state_, metrics_);
+      metrics_computer_.clusterPass(stateOf(worker), metrics_);
     } else {
-      metrics_computer_.groupPairs(state_, t - 1, metrics_, buffers_[worker]->pairs);
+      metrics_computer_.groupPairs(stateOf(worker), t - 1, metrics_, buffers_[worker]->pairs);
     }
   }
 }
 
 void Simulation::workerLoop(unsigned worker) {
-  // Before the first barrier, which the constructor's first phase waits at. The scenario made
-  // controller 0 already, so this one does not throw.
+  // Before the first phase, which only this thread reads them in. The scenario made controller
+  // 0 already, so this one does not throw.
   if (!controller_per_robot_) controllers_[worker] = makeController(scenario_);
   buffers_[worker] = std::make_unique<WorkerBuffer>();
+  std::uint32_t phase = 0;
   for (;;) {
-    start_.arriveAndWait();
+    phase = start_.wait(phase);
     if (stopping_.load()) return;
     work(worker);
+    // Read before the barrier: after it the main thread writes the next phase's.
+    const bool early = phase_decide_ && decidesEarly(state_.step);
+    const std::uint64_t next = state_.step + 1;
     done_.arriveAndWait();
+    if (early) decideEarly(worker, next);
   }
 }
 
@@ -137,15 +195,20 @@ void Simulation::runPhase(bool metrics, bool decide) {
   phase_metrics_ = metrics;
   phase_decide_ = decide;
   next_task_.store(0, std::memory_order_relaxed);
-  if (decide) resetRanges();
-  if (!workers_.empty()) start_.arriveAndWait();
+  // The workers started on their own ranges at the end of the last phase if it decided the
+  // step before this one (decideEarly, the same rule on both sides); otherwise all start here.
+  const bool started_early =
+      decide && last_decided_phase_ && *last_decided_phase_ + 1 == state_.step && decidesEarly(*last_decided_phase_);
+  if (decide) resetRanges(started_early ? 1 : threads_);
+  if (!workers_.empty()) start_.post();
   work(0);
   if (!workers_.empty()) done_.arriveAndWait();
   if (metrics) metrics_computer_.end(metrics_);
+  last_decided_phase_ = decide ? std::optional<std::uint64_t>(state_.step) : std::nullopt;
   if (decide) {
     decided_step_ = state_.step;
     // Synchronous: this step's messages are read at the next step.
-    messages_.swap(next_messages_);
+    if (copies_messages_) messages_.swap(next_messages_);
   }
 }
 
@@ -165,13 +228,13 @@ void Simulation::step(bool with_metrics) {
     Neighbourhood& nb = buffers_[0]->nb;
     for (std::uint32_t i = 0; i < state_.robots.size(); ++i) {
       sensing_.sense(i, nb);
-      commands_[i] = controllers_[i]->nextVelocity(nb);
+      commandsFor(state_.step)[i] = controllers_[i]->nextVelocity(nb);
       copyMessage(*controllers_[i], messages_[i]);
     }
   } else if (decided_step_ != state_.step) {
     runPhase(false, true);  // decided ahead unless the previous step was the scenario's last
   }
-  integrate(state_, commands_, scenario_);
+  integrate(state_, commandsFor(state_.step), scenario_);
   sensing_.update(state_);
   // The metrics of the new state and the robots' next velocities from it, in one parallel
   // phase: both only read the state, so the metrics run beside the robots instead of after

@@ -15,6 +15,7 @@
 #include "grf/scenario.hpp"
 #include "grf/sensing.hpp"
 #include "grf/spin_barrier.hpp"
+#include "grf/spin_signal.hpp"
 #include "grf/types.hpp"
 
 namespace grf {
@@ -56,7 +57,10 @@ class Simulation {
   SensingModel sensing_;
   MetricsComputer metrics_computer_;
   SwarmMetrics metrics_;
-  std::vector<Vec2> commands_;
+  // The velocities decided for step s are in commands_[s & 1]: a worker integrating its own
+  // copy of the state (WorkerBuffer::view) reads step s - 1's while others write step s's.
+  std::vector<Vec2> commands_[2];
+  std::vector<Vec2>& commandsFor(std::uint64_t step) { return commands_[threads_ > 1 ? step & 1 : 0]; }
 
   // Per worker: its controller and its neighbourhood buffer (controllers keep scratch space);
   // per robot instead when the controller keeps state of its robot (controllerKeepsState).
@@ -68,15 +72,35 @@ class Simulation {
   // and the two swap after the phase (the copies made in parallel, none after it).
   std::vector<std::vector<double>> messages_, next_messages_;
   bool sequential_ = false;
+  bool copies_messages_ = false;  // into next_messages_ (set before the workers start, then only read)
   static void copyMessage(const VelocityController& controller, std::vector<double>& to);
   // Each worker's own, made in its thread (as its controller): workers write their
   // neighbourhood buffer constantly, and the allocator's per-thread arenas keep two workers'
   // buffers, and what they grow, off each other's cache lines. (Side by side in one array,
   // even a cache line apart, they cost a 10 000-robot run 6 % on two threads.)
+  // Workers other than the main thread's also keep their own copy of the swarm state and of
+  // the sensing's index, brought to the current step at the start of each phase by integrating
+  // the last step's velocities themselves (the same function of the same inputs: the same
+  // bits). Redundant work (about 1 % of a step), but every array a worker reads in the phase is
+  // then in its own core's cache: with one shared copy, written by the main thread, the
+  // workers' reads of it and the main thread's serial integration and indexing after the
+  // workers' writes were cache misses, and the serial part of a two-thread step cost 2-3
+  // times its one-thread cost.
+  struct WorkerView {
+    SwarmState state;
+    std::optional<SensingModel> sensing;
+    std::optional<std::uint64_t> sensed_step;  // the step sensing was last updated for
+  };
   struct alignas(64) WorkerBuffer {
     Neighbourhood nb;
     MetricsComputer::PairScratch pairs;
+    std::unique_ptr<WorkerView> view;  // made by the worker's first phase; none for the main thread
   };
+  // Brings worker's view to step `now` (state_'s, or the next one when it starts early), and
+  // its sensing too if `sense`.
+  void syncView(unsigned worker, std::uint64_t now, bool sense);
+  const SwarmState& stateOf(unsigned worker) const;
+  const SensingModel& sensingOf(unsigned worker) const;
   std::vector<std::unique_ptr<WorkerBuffer>> buffers_;
 
   unsigned threads_;
@@ -100,11 +124,24 @@ class Simulation {
     std::uint32_t begin, end;
   };
   RobotRange takeRobots(unsigned worker);
-  void resetRanges();
+  void resetRanges(unsigned count);  // ranges 0 .. count - 1 to their initial split
+  // The robots' velocities for `step` (state_'s, or the next in an early start), from the
+  // ranges, into commandsFor(step).
+  void decideRobots(unsigned worker, std::uint64_t step);
+  // Early start: after a phase that decided step t, the workers other than the main thread do
+  // not wait for it to integrate, index and record. Each brings its own view to t + 1 and starts
+  // deciding its own range of step t + 1 at once, while the main thread does its serial part; the
+  // next phase then resets only the main thread's range. The worker filled that wait (4 % of a
+  // 300-robot step on two threads) with nothing before. Whether the workers started early is
+  // decided by the same rule on both sides, from what both know (decidesEarly).
+  bool decidesEarly(std::uint64_t decided_step) const;
+  void decideEarly(unsigned worker, std::uint64_t step);
+  bool early_start_ = false;
+  std::optional<std::uint64_t> last_decided_phase_;  // the step the last phase decided, if it did
   // The step whose velocities commands_ holds (decided ahead, at the end of the step before).
   std::optional<std::uint64_t> decided_step_;
   alignas(64) std::atomic<bool> stopping_{false};
-  SpinBarrier start_;
+  SpinSignal start_;  // the main thread posts a phase; the workers take it when they are free
   SpinBarrier done_;
   std::vector<std::thread> workers_;
 };
