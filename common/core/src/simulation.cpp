@@ -91,10 +91,7 @@ bool Simulation::decidesEarly(std::uint64_t decided_step) const {
 
 void Simulation::decideEarly(unsigned worker, std::uint64_t step) {
   syncView(worker, step, true);
-  const std::uint64_t n = state_.robots.size();  // the size only: never written after construction
-  ranges_[worker].word.store(packRange(static_cast<std::uint32_t>(n * worker / threads_),
-                                       static_cast<std::uint32_t>(n * (worker + 1) / threads_)),
-                             std::memory_order_relaxed);
+  resetRange(worker);
   decideRobots(worker, step);
 }
 
@@ -126,13 +123,13 @@ const SensingModel& Simulation::sensingOf(unsigned worker) const {
   return worker == 0 ? sensing_ : *buffers_[worker]->view->sensing;
 }
 
-void Simulation::resetRanges(unsigned count) {
+void Simulation::resetRange(unsigned worker) {
+  // The robots' count only: state_.robots is never resized after construction, so an early
+  // worker may read it while the main thread integrates.
   const std::uint64_t n = state_.robots.size();
-  for (unsigned w = 0; w < count; ++w) {
-    ranges_[w].word.store(
-        packRange(static_cast<std::uint32_t>(n * w / threads_), static_cast<std::uint32_t>(n * (w + 1) / threads_)),
-        std::memory_order_relaxed);
-  }
+  ranges_[worker].word.store(packRange(static_cast<std::uint32_t>(n * worker / threads_),
+                                       static_cast<std::uint32_t>(n * (worker + 1) / threads_)),
+                             std::memory_order_relaxed);
 }
 
 // Guided: a chunk is the rest of its range over 2 x threads, at least kChunk, so chunks shrink
@@ -199,7 +196,9 @@ void Simulation::runPhase(bool metrics, bool decide) {
   // step before this one (decideEarly, the same rule on both sides); otherwise all start here.
   const bool started_early =
       decide && last_decided_phase_ && *last_decided_phase_ + 1 == state_.step && decidesEarly(*last_decided_phase_);
-  if (decide) resetRanges(started_early ? 1 : threads_);
+  if (decide) {
+    for (unsigned w = 0; w < (started_early ? 1 : threads_); ++w) resetRange(w);
+  }
   if (!workers_.empty()) start_.post();
   work(0);
   if (!workers_.empty()) done_.arriveAndWait();

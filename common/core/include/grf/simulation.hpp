@@ -124,7 +124,7 @@ class Simulation {
     std::uint32_t begin, end;
   };
   RobotRange takeRobots(unsigned worker);
-  void resetRanges(unsigned count);  // ranges 0 .. count - 1 to their initial split
+  void resetRange(unsigned worker);  // its initial share of the robots: n w / T to n (w + 1) / T
   // The robots' velocities for `step` (state_'s, or the next in an early start), from the
   // ranges, into commandsFor(step).
   void decideRobots(unsigned worker, std::uint64_t step);

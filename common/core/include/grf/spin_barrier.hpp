@@ -1,14 +1,11 @@
 // A barrier for the simulation's per-step phases, which last a few hundred microseconds:
-// threads spin briefly before sleeping, since waking a sleeping thread costs tens of
-// microseconds on a virtual machine, a large part of a step.
+// threads spin briefly before sleeping (spinWaitWhileEqual).
 #pragma once
 
 #include <atomic>
 #include <cstdint>
 
-#if defined(__x86_64__)
-#include <immintrin.h>
-#endif
+#include "grf/spin_wait.hpp"
 
 namespace grf {
 
@@ -24,18 +21,10 @@ class SpinBarrier {
       generation_.notify_all();
       return;
     }
-    for (int i = 0; i < kSpins; ++i) {
-      if (generation_.load(std::memory_order_acquire) != generation) return;
-#if defined(__x86_64__)
-      _mm_pause();
-#endif
-    }
-    while (generation_.load(std::memory_order_acquire) == generation)
-      generation_.wait(generation, std::memory_order_acquire);
+    spinWaitWhileEqual(generation_, generation);
   }
 
  private:
-  static constexpr int kSpins = 4000;  // about 50 us
   const unsigned parties_;
   std::atomic<unsigned> arrived_{0};
   std::atomic<std::uint32_t> generation_{0};
