@@ -67,9 +67,9 @@ void Simulation::decideRobots(unsigned worker, std::uint64_t step) {
   const SensingModel& sensing = sensingOf(worker);
   std::vector<Vec2>& commands = commandsFor(step);
   Neighbourhood& nb = buffers_[worker]->nb;
-  // Read once: a load per robot from the array of controllers cost a two-thread step 1-2 %
-  // (perf: a stall on it in both threads), probably because the array shares its cache line with
-  // whatever the allocator put beside it, such as controller 0, which the main thread writes.
+  // Read once: perf put 3.7 % of a two-thread run's samples on a load per robot from the array
+  // of controllers (a stall in both threads), probably because the array shares its cache line
+  // with whatever the allocator put beside it, such as controller 0, which the main thread writes.
   VelocityController* const own = controller_per_robot_ ? nullptr : controllers_[worker].get();
   for (;;) {
     const auto [begin, end] = takeRobots(worker);
